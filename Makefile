@@ -1,0 +1,38 @@
+# tideplan: `make scenario=NAME` runs a scenario's stage chain, `make test` the test suite.
+# Both install missing Debian packages first (scripts/bootstrap) and build.
+
+BUILD    ?= build
+JOBS     ?= $(shell nproc)
+BIN      := $(BUILD)/bin
+scenario ?=
+
+.PHONY: all build bootstrap test bench clean scenario-run
+.DELETE_ON_ERROR:
+
+ifeq ($(scenario),)
+all: build
+else
+all: scenario-run
+endif
+
+bootstrap:
+	@scripts/bootstrap
+
+$(BUILD)/CMakeCache.txt: | bootstrap
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: bootstrap $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@$(BIN)/bench_tide_uniform
+
+clean:
+	rm -rf $(BUILD) out
+
+# The stage chain of a scenario; each stage reruns only when its inputs changed.
+scenario-run: build
+	@scripts/run-scenario $(scenario)

@@ -1,0 +1,76 @@
+# tideplan scenario defaults. Every key a scenario may set is here, with its default;
+# a scenario file (scenarios/NAME.yaml) only says what differs. Keys not listed here are
+# errors. docs/scenario.md explains each key.
+
+name: ""                  # defaults to the scenario file's name
+work_dir: ""              # artefacts and products; default out/<name>
+
+forecast:
+  path: ""                # model output: a file or a glob of files joined along time
+  layout: cf              # cf | roms | delft3d
+  variables: {}           # per-quantity overrides of the layout's variable names
+  current_layer: surface  # 3-D currents: surface | depth_average | a depth such as "5m"
+  synthetic:              # generate a synthetic forecast instead of reading one (sado)
+    enabled: false
+    start: "2018-09-10T00:00Z"
+    duration: 12d
+    step: 10min
+    resolution_m: 100
+
+area:
+  crs: auto               # "EPSG:32629", a WKT string, or auto (UTM zone of the area)
+  lon_min: 0.0
+  lon_max: 0.0
+  lat_min: 0.0
+  lat_max: 0.0
+  polygon: ""             # optional OGR file bounding the area instead of the box
+  resolution_m: 100
+
+obstacles:
+  model_land: true        # model land and dry cells are obstacles
+  outside_model: true     # cells outside the model domain are obstacles
+  land_polygons: ""       # OGR-readable coastline polygons (GeoJSON, GeoPackage, Shapefile)
+  exclusion_zones: []     # further OGR files of no-go polygons
+
+vehicle:
+  name: vehicle-1
+  speed_mps: 1.0
+  min_depth_m: 0.0        # water shallower than this (depth + water level) is an obstacle
+
+target:
+  lon: null               # give lon/lat, or x_m/y_m in the scenario CRS
+  lat: null
+  x_m: null
+  y_m: null
+  radius_m: 100.0
+
+window:
+  start: first_forecast_time  # ISO 8601 UTC, first_forecast_time, or low_tide
+  low_tide_after: null        # with start: low_tide, the first low water after this time
+  tide_station:               # where the water level is read for low_tide
+    lon: null
+    lat: null
+  duration: 12h
+  departure_step: 10min
+  arrival_margin: 0h          # the target may be reached this long after the last departure
+
+solver:
+  preset: default         # fast | default | accurate
+  terminal: unreachable   # unreachable | hold_last
+  internal_step: auto     # a duration, or auto (from max_step_length_m)
+  max_step_length_m: null # overrides the preset
+  unreachable_value: auto # M, a duration, or auto (10 x the window and margin, >= 1 day)
+  max_memory_gib: auto    # refuse grids needing more; auto = 80 % of physical memory
+  threads: 0              # 0 = all cores
+
+deployment:
+  allowed_departures: []  # list of {from: ISO, to: ISO}; empty = the whole window
+  isochrone_departures: [] # departure times (ISO) at which isochrones are drawn
+  isochrone_step: 1h
+  candidate_area: ""      # OGR polygons where deployment is possible (report); empty = all water
+
+rendezvous: []            # list of rendezvous plans (docs/scenario.md)
+
+export:
+  figures: true
+  report: true

@@ -1,0 +1,418 @@
+// Backward march of the value function by a semi-Lagrangian dynamic-programming step:
+//   V(t, x) = min over headings e of [ dt + V(t + dt, foot(x, e)) ],
+// with the foot point from a midpoint (RK2) step of dx/ds = v(s, x) + r e, V(t + dt, .)
+// interpolated bilinearly, and an exact arrival time where the target is reached within the
+// step. The update is monotone and explicit in time, so one pass from the horizon back to
+// the start of the window gives the answer; docs/solver.md has the argument.
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "core/grid_masks.hpp"
+#include "core/value_solver.hpp"
+
+namespace tideplan {
+namespace {
+
+constexpr float kInvalid = std::numeric_limits<float>::infinity();
+constexpr int kCoarseHeadings = 16;
+
+// What one backward step from t + dt to t reads.
+struct Step {
+  const PlaneGrid& g;
+  const float* later;  // V(t + dt, .); +inf where unreachable or obstacle
+  const float* u0;     // current at t
+  const float* v0;
+  const float* uh;  // current at t + dt/2
+  const float* vh;
+  const std::uint8_t* obstacle;  // at t
+  const std::uint8_t* near_obstacle;
+  const std::uint8_t* may_reach;  // a reachable node lies within one step
+  double dt, r;
+  TargetDisc target;
+  double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
+};
+
+// A heading as a unit vector: rotations by fixed angles need no trigonometry.
+struct Heading {
+  double ex, ey;
+  Heading rotated(double c, double s) const { return {c * ex - s * ey, s * ex + c * ey}; }
+  // Rotation by a small angle a (|a| <= 0.3): Taylor series to 1e-7, then renormalised.
+  Heading rotated_small(double a) const {
+    const double a2 = a * a;
+    const double c = 1 - a2 / 2 + a2 * a2 / 24, s = a * (1 - a2 / 6 + a2 * a2 / 120);
+    Heading h = rotated(c, s);
+    const double inv = 1 / std::sqrt(h.ex * h.ex + h.ey * h.ey);
+    return {h.ex * inv, h.ey * inv};
+  }
+};
+
+inline bool bilinear_cell(const Step& s, double x, double y, std::size_t& p, double& a,
+                          double& b) {
+  const PlaneGrid& g = s.g;
+  const double fi = (x - g.x0_m) * s.inv_dx, fj = (y - g.y0_m) * s.inv_dy;
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return false;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2);
+  const int j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  a = fi - i0;
+  b = fj - j0;
+  p = g.index(i0, j0);
+  return true;
+}
+
+inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
+  std::size_t p;
+  double a, b;
+  if (!bilinear_cell(s, x, y, p, a, b)) return false;
+  const std::size_t n = s.g.nx;
+  const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
+  u = w00 * s.uh[p] + w10 * s.uh[p + 1] + w01 * s.uh[p + n] + w11 * s.uh[p + n + 1];
+  v = w00 * s.vh[p] + w10 * s.vh[p + 1] + w01 * s.vh[p + n] + w11 * s.vh[p + n + 1];
+  return true;
+}
+
+// Bilinear interpolation over the reachable corners only, renormalised, so that values of
+// water next to land are not polluted by M; a point closer to unreachable corners than to
+// reachable ones (weight < 1/2) is itself unreachable.
+inline float sample_later(const Step& s, double x, double y) {
+  std::size_t p;
+  double a, b;
+  if (!bilinear_cell(s, x, y, p, a, b)) return kInvalid;
+  const std::size_t n = s.g.nx;
+  const float c[4] = {s.later[p], s.later[p + 1], s.later[p + n], s.later[p + n + 1]};
+  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  if (c[0] + c[1] + c[2] + c[3] < kInvalid)  // all four reachable: the common case
+    return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
+  double sum = 0, wsum = 0;
+  for (int k = 0; k < 4; ++k)
+    if (c[k] < kInvalid) {
+      sum += w[k] * c[k];
+      wsum += w[k];
+    }
+  if (wsum < 0.5) return kInvalid;
+  return static_cast<float>(sum / wsum);
+}
+
+// A straight leg must not cross an obstacle node: samples every half cell, nearest node.
+inline bool leg_is_clear(const Step& s, double x0, double y0, double x1, double y1) {
+  const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
+  const int n = 1 + static_cast<int>(len / (0.5 * std::min(s.g.dx_m, s.g.dy_m)));
+  for (int k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    const int i = static_cast<int>(std::lround(s.g.fi(x0 + f * (x1 - x0))));
+    const int j = static_cast<int>(std::lround(s.g.fj(y0 + f * (y1 - y0))));
+    if (i < 0 || j < 0 || i >= s.g.nx || j >= s.g.ny) return false;
+    if (s.obstacle[s.g.index(i, j)]) return false;
+  }
+  return true;
+}
+
+// V(t + dt) at the foot point reached by holding heading `theta` for one step from node p.
+inline float value_after_heading(const Step& s, std::size_t p, double x, double y, Heading h) {
+  const double ex = h.ex, ey = h.ey;
+  const double xm = x + 0.5 * s.dt * (s.u0[p] + s.r * ex);
+  const double ym = y + 0.5 * s.dt * (s.v0[p] + s.r * ey);
+  double um, vm;
+  if (!sample_current(s, xm, ym, um, vm)) return kInvalid;
+  const double xf = x + s.dt * (um + s.r * ex);
+  const double yf = y + s.dt * (vm + s.r * ey);
+  if (s.near_obstacle[p] && !(leg_is_clear(s, x, y, xm, ym) && leg_is_clear(s, xm, ym, xf, yf)))
+    return kInvalid;
+  return sample_later(s, xf, yf);
+}
+
+// Direction of steepest descent of V(t + dt) at node p, from central (or one-sided)
+// differences over reachable neighbours.
+inline bool descent_heading(const Step& s, int i, int j, Heading& h) {
+  const PlaneGrid& g = s.g;
+  const std::size_t p = g.index(i, j);
+  auto diff = [&](std::size_t lo, std::size_t hi, bool has_lo, bool has_hi, double h, double& d) {
+    const bool lo_ok = has_lo && s.later[lo] < kInvalid, hi_ok = has_hi && s.later[hi] < kInvalid;
+    if (lo_ok && hi_ok) d = (s.later[hi] - s.later[lo]) / (2 * h);
+    else if (hi_ok && s.later[p] < kInvalid) d = (s.later[hi] - s.later[p]) / h;
+    else if (lo_ok && s.later[p] < kInvalid) d = (s.later[p] - s.later[lo]) / h;
+    else return false;
+    return true;
+  };
+  double gx, gy;
+  if (!diff(p - 1, p + 1, i > 0, i < g.nx - 1, g.dx_m, gx)) return false;
+  if (!diff(p - g.nx, p + g.nx, j > 0, j < g.ny - 1, g.dy_m, gy)) return false;
+  const double norm = std::sqrt(gx * gx + gy * gy);
+  if (!(norm > 0)) return false;
+  h = {-gx / norm, -gy / norm};
+  return true;
+}
+
+const Heading* coarse_headings() {
+  static const auto table = [] {
+    std::array<Heading, kCoarseHeadings> t;
+    for (int k = 0; k < kCoarseHeadings; ++k) {
+      const double a = 2 * std::numbers::pi * k / kCoarseHeadings;
+      t[k] = {std::cos(a), std::sin(a)};
+    }
+    return t;
+  }();
+  return table.data();
+}
+
+// heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
+float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
+  const std::size_t p = s.g.index(i, j);
+  if (s.obstacle[p] || !s.may_reach[p]) return kInvalid;
+  const double x = s.g.x(i), y = s.g.y(j);
+  double best = kInvalid;
+
+  // Arrival within this step: exact for a current uniform over the step's reach.
+  const double dcx = s.target.x_m - x, dcy = s.target.y_m - y;
+  const double wx = s.uh[p], wy = s.vh[p];
+  const double reach = (s.r + std::sqrt(wx * wx + wy * wy)) * s.dt + s.target.radius_m;
+  if (dcx * dcx + dcy * dcy <= reach * reach) {
+    const double T = arrival_time_uniform(dcx, dcy, wx, wy, s.r, s.target.radius_m);
+    if (T <= s.dt) {
+      const double ax = x + wx * T, ay = y + wy * T;  // drift point; the disc is within r T of it
+      const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
+      const double f = toward > 0 ? s.r * T / toward : 0;
+      if (!s.near_obstacle[p] ||
+          leg_is_clear(s, x, y, ax + f * (s.target.x_m - ax), ay + f * (s.target.y_m - ay)))
+        best = T;
+    }
+  }
+
+  // Best heading for a full step: start from the last step's heading and the descent
+  // direction (a coarse scan where neither is known or land is near), then refine by a
+  // parabola through three headings.
+  float g0 = kInvalid;
+  Heading h0{1, 0};
+  auto consider = [&](Heading h) {
+    const float v = value_after_heading(s, p, x, y, h);
+    if (v < g0) g0 = v, h0 = h;
+  };
+  const bool has_previous = std::isfinite(heading_x);
+  const Heading previous{heading_x, heading_y};
+  if (has_previous) consider(previous);
+  Heading descent;
+  // The refinement below explores +-kDelta around the start, so a descent direction
+  // within that of the previous heading adds nothing.
+  constexpr double kDelta = 0.15;
+  if (descent_heading(s, i, j, descent) &&
+      !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
+    consider(descent);
+  if (s.near_obstacle[p] || g0 == kInvalid)
+    for (int k = 0; k < kCoarseHeadings; ++k) consider(coarse_headings()[k]);
+
+  if (g0 < kInvalid) {
+    double delta = g0 == kInvalid ? 0.2 : kDelta;
+    for (int level = 0; level < 3; ++level) {
+      const double c = std::cos(delta), sn = std::sin(delta);
+      float gm = value_after_heading(s, p, x, y, h0.rotated(c, -sn));
+      float gp = value_after_heading(s, p, x, y, h0.rotated(c, sn));
+      int slides = 0;
+      while ((gm < g0 || gp < g0) && slides < 8) {
+        if (gm < gp) {
+          gp = g0, g0 = gm, h0 = h0.rotated(c, -sn);
+          gm = value_after_heading(s, p, x, y, h0.rotated(c, -sn));
+        } else {
+          gm = g0, g0 = gp, h0 = h0.rotated(c, sn);
+          gp = value_after_heading(s, p, x, y, h0.rotated(c, sn));
+        }
+        ++slides;
+      }
+      double shift = 1;
+      const double curvature = double(gm) - 2.0 * g0 + gp;
+      if (gm < kInvalid && gp < kInvalid && curvature > 0) {
+        shift = std::clamp(0.5 * (double(gm) - gp) / curvature, -1.0, 1.0);
+        if (std::fabs(shift) > 1e-3) {
+          const Heading h1 = h0.rotated_small(shift * delta);
+          const float g1 = value_after_heading(s, p, x, y, h1);
+          if (g1 < g0) g0 = g1, h0 = h1;
+        }
+      }
+      // A parabola through headings this close to the optimum leaves an error of order
+      // delta^2 times the offset: one level is enough when no sliding was needed.
+      if (slides == 0 && std::fabs(shift) <= 0.5) break;
+      delta *= 0.25;
+    }
+    heading_x = static_cast<float>(h0.ex);
+    heading_y = static_cast<float>(h0.ey);
+    best = std::min(best, s.dt + double(g0));
+  }
+  return static_cast<float>(best);
+}
+
+struct Schedule {
+  std::vector<UtcSeconds> times;  // descending: horizon, ..., window start
+};
+
+Schedule internal_times(const DepartureWindow& w, double dt_target) {
+  Schedule s;
+  s.times.push_back(w.horizon_end);
+  auto split = [&](UtcSeconds from, UtcSeconds to) {  // from > to
+    const double span = from - to;
+    if (span <= 0) return;
+    const int n = std::max(1, static_cast<int>(std::ceil(span / dt_target - 1e-9)));
+    for (int k = 1; k <= n; ++k) s.times.push_back(k == n ? to : from - span * k / n);
+  };
+  split(w.horizon_end, w.last_departure());
+  for (int k = w.count - 1; k > 0; --k) split(w.departure(k), w.departure(k - 1));
+  return s;
+}
+
+void check_inputs(const FlowField& flow, const TargetDisc& target, double r,
+                  const DepartureWindow& w) {
+  if (flow.grid.nx < 2 || flow.grid.ny < 2)
+    throw InputError("the flow grid needs at least 2 x 2 nodes");
+  if (!(r > 0)) throw InputError("vehicle speed must be positive");
+  if (w.count < 1 || !(w.step_s > 0) || w.horizon_end < w.last_departure())
+    throw InputError("departure window is empty or ends after its horizon");
+  if (!flow.grid.contains(target.x_m, target.y_m))
+    throw InputError("target centre lies outside the flow grid");
+  if (flow.times.size() > 1) {
+    const double tol = 1.0;
+    if (w.start < flow.first_time() - tol || w.horizon_end > flow.last_time() + tol)
+      throw InputError("departure window " + format_iso8601(w.start) + " to " +
+                       format_iso8601(w.horizon_end) + " lies outside the forecast, which covers " +
+                       format_iso8601(flow.first_time()) + " to " + format_iso8601(flow.last_time()));
+  }
+}
+
+}  // namespace
+
+double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) {
+  if (s.unreachable_s > 0) return s.unreachable_s;
+  return std::max(86400.0, 10.0 * (w.horizon_end - w.start));
+}
+
+double solver_memory_bytes(const PlaneGrid& g, std::size_t flow_times, std::size_t departures,
+                           std::size_t speeds) {
+  // Flow: u, v (4 + 4) and obstacle (1) per layer; value: 4 per departure and speed;
+  // working layers: V later/now, 4 currents, heading (7 x 4) and 3 masks.
+  return double(g.size()) * (9.0 * flow_times + 4.0 * departures * speeds + 31.0);
+}
+
+ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target,
+                                   double speed_mps, const DepartureWindow& window,
+                                   const SolverSettings& settings, const ProgressFn& progress,
+                                   SolveReport* report) {
+  check_inputs(flow, target, speed_mps, window);
+  const PlaneGrid& g = flow.grid;
+  const std::size_t n = g.size();
+  const double r = speed_mps;
+  const double M = unreachable_value_for(window, settings);
+
+  ValueFunction out;
+  out.grid = g;
+  out.departures = window.departures();
+  out.speed_mps = r;
+  out.unreachable_s = M;
+  out.horizon_end = window.horizon_end;
+  out.seconds.assign(n * window.count, static_cast<float>(M));
+
+  // Inside the disc V = 0; for interpolation the nodes carry minus the time to its edge, which
+  // keeps V(t + dt) close to linear across the boundary.
+  std::vector<std::uint8_t> in_target(n);
+  std::vector<float> target_value(n);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t p = g.index(i, j);
+      const double d = target.distance_to_centre(g.x(i), g.y(j));
+      in_target[p] = d <= target.radius_m;
+      target_value[p] = static_cast<float>((d - target.radius_m) / r);
+    }
+
+  auto publish = [&](int k, const std::vector<float>& v) {
+    float* dst = out.layer(k);
+    for (std::size_t p = 0; p < n; ++p)
+      dst[p] = in_target[p] ? 0.0f : (v[p] < kInvalid ? v[p] : static_cast<float>(M));
+  };
+
+  std::vector<float> u0, v0, uh, vh;
+  std::vector<std::uint8_t> obstacle;
+  auto steady_at = [&](UtcSeconds t, SteadyReport& sr) {
+    flow.currents_at(t, u0, v0);
+    flow.obstacles_at(t, obstacle);
+    std::vector<float> v = solve_steady_value(g, u0.data(), v0.data(), obstacle.data(), target, r,
+                                              M, settings, &sr);
+    for (std::size_t p = 0; p < n; ++p) {
+      if (in_target[p]) v[p] = target_value[p];
+      else if (!(v[p] < 0.5 * M)) v[p] = kInvalid;
+    }
+    return v;
+  };
+
+  SolveReport rep;
+  rep.unreachable_s = M;
+  if (flow.times.size() == 1) {
+    // A single forecast time: the current never changes, V is the steady solution.
+    SteadyReport sr;
+    const std::vector<float> v = steady_at(flow.first_time(), sr);
+    for (int k = 0; k < window.count; ++k) publish(k, v);
+    rep.steady_sweeps = sr.sweeps;
+    if (report) *report = rep;
+    if (progress) progress(1.0);
+    return out;
+  }
+
+  std::vector<float> later(n, kInvalid), now(n, kInvalid);
+  if (settings.terminal == TerminalCondition::hold_last) {
+    SteadyReport sr;
+    later = steady_at(window.horizon_end, sr);
+    rep.steady_sweeps = sr.sweeps;
+  } else {
+    for (std::size_t p = 0; p < n; ++p) later[p] = in_target[p] ? target_value[p] : kInvalid;
+  }
+
+  const double vmax = flow.max_speed_mps();
+  const double dt_target =
+      settings.internal_step_s > 0 ? settings.internal_step_s : settings.max_step_length_m / (r + vmax);
+  const Schedule schedule = internal_times(window, dt_target);
+  const int steps = static_cast<int>(schedule.times.size()) - 1;
+  rep.internal_steps = steps;
+  rep.internal_step_s = steps > 0 ? (schedule.times.front() - schedule.times.back()) / steps : 0;
+
+  std::vector<float> heading_x(n, std::numeric_limits<float>::quiet_NaN()), heading_y(n, 0.0f);
+  std::vector<std::uint8_t> near_obstacle, may_reach, reachable(n);
+  int next_departure = window.count - 1;
+  auto publish_if_departure = [&](UtcSeconds t, const std::vector<float>& v) {
+    while (next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6) {
+      publish(next_departure, v);
+      --next_departure;
+    }
+  };
+  publish_if_departure(schedule.times.front(), later);
+
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  for (int k = 0; k < steps; ++k) {
+    const UtcSeconds t1 = schedule.times[k], t = schedule.times[k + 1];
+    const double dt = t1 - t;
+    flow.currents_at(t, u0, v0);
+    flow.currents_at(t + 0.5 * dt, uh, vh);
+    flow.obstacles_at(t, obstacle);
+    const int reach_cells =
+        2 + static_cast<int>(std::ceil((r + vmax) * dt / std::min(g.dx_m, g.dy_m)));
+    dilate_mask(g, obstacle.data(), reach_cells, near_obstacle);
+#pragma omp parallel for num_threads(threads)
+    for (std::size_t p = 0; p < n; ++p) reachable[p] = later[p] < kInvalid;
+    dilate_mask(g, reachable.data(), reach_cells, may_reach);
+
+    const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), obstacle.data(),
+                 near_obstacle.data(), may_reach.data(), dt, r, target, 1 / g.dx_m, 1 / g.dy_m};
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t p = g.index(i, j);
+        now[p] = in_target[p] ? target_value[p] : update_node(s, i, j, heading_x[p], heading_y[p]);
+      }
+    std::swap(now, later);
+    publish_if_departure(t, later);
+    if (progress) progress(double(k + 1) / steps);
+  }
+  if (report) *report = rep;
+  return out;
+}
+
+}  // namespace tideplan

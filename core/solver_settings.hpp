@@ -1,0 +1,29 @@
+#pragma once
+// Numerical settings of the value-function solvers, gathered in one place with named presets.
+#include <string>
+
+namespace tideplan {
+
+enum class TerminalCondition {
+  unreachable,  // V = M at the horizon outside the target: arrive before it or not at all
+  hold_last,    // the current is frozen at its last value after the horizon (steady problem)
+};
+
+struct SolverSettings {
+  TerminalCondition terminal = TerminalCondition::unreachable;
+  // Internal time step of the semi-Lagrangian march; 0 = automatic: the largest step that
+  // divides the departure step and moves the vehicle at most max_step_length_m per step.
+  double internal_step_s = 0;
+  double max_step_length_m = 350;
+  // M; 0 = automatic: 10 x (horizon - window start), at least 1 day.
+  double unreachable_s = 0;
+  // Steady fast-sweeping solver: stop when a full set of 4 sweeps changes no value by more
+  // than this (s), or after max_sweeps sweeps.
+  double steady_tolerance_s = 1e-3;
+  int steady_max_sweeps = 400;
+  int threads = 0;  // 0 = OpenMP default
+
+  static SolverSettings preset(const std::string& name);  // "fast", "default", "accurate"
+};
+
+}  // namespace tideplan

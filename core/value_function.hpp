@@ -1,0 +1,28 @@
+#pragma once
+// V(t, x): the least time (s) to reach the target disc when leaving x at departure time t,
+// for one vehicle speed. Cells where the target cannot be reached by the horizon, and
+// obstacles, hold the unreachable value M.
+#include <cstdint>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "core/plane_grid.hpp"
+
+namespace tideplan {
+
+struct ValueFunction {
+  PlaneGrid grid;
+  std::vector<UtcSeconds> departures;
+  double speed_mps = 1;
+  double unreachable_s = 0;  // M
+  UtcSeconds horizon_end = 0;
+  std::vector<float> seconds;  // [departure][y][x]
+
+  std::size_t layer_size() const { return grid.size(); }
+  float at(std::size_t k, int i, int j) const { return seconds[k * grid.size() + grid.index(i, j)]; }
+  const float* layer(std::size_t k) const { return &seconds[k * grid.size()]; }
+  float* layer(std::size_t k) { return &seconds[k * grid.size()]; }
+  bool reachable(float v) const { return v < 0.5 * unreachable_s; }
+};
+
+}  // namespace tideplan

@@ -1,0 +1,37 @@
+#pragma once
+// The one place where coordinates change reference system: WGS 84 lon/lat <-> the
+// scenario's projected CRS, through GDAL/PROJ.
+#include <memory>
+#include <string>
+#include <vector>
+
+class OGRCoordinateTransformation;
+
+namespace tideplan {
+
+class Projection {
+ public:
+  // "EPSG:32629", "+proj=..." or WKT; InputError when GDAL cannot make sense of it.
+  explicit Projection(const std::string& crs);
+  Projection(const Projection&) = delete;
+  Projection(Projection&&) noexcept;
+  ~Projection();
+
+  // The UTM zone of a position, as "EPSG:326zz" (north) or "EPSG:327zz" (south).
+  static std::string utm_zone_for(double lon_deg, double lat_deg);
+
+  const std::string& wkt() const { return wkt_; }
+  void to_plane(double lon, double lat, double& x, double& y) const;
+  void to_geo(double x, double y, double& lon, double& lat) const;
+  // In place: (lon, lat) arrays become (x, y).
+  void to_plane(std::vector<double>& lon_x, std::vector<double>& lat_y) const;
+  // Angle (radians, counter-clockwise) from true east to grid east at a position: a vector
+  // given east/north is rotated by minus this to get grid x/y components.
+  double grid_rotation_rad(double lon, double lat) const;
+
+ private:
+  std::string wkt_;
+  std::unique_ptr<OGRCoordinateTransformation> forward_, inverse_;
+};
+
+}  // namespace tideplan

@@ -1,0 +1,90 @@
+// Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed.
+#include <chrono>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "core/value_solver.hpp"
+#include "io/flow_artefact.hpp"
+#include "io/log.hpp"
+#include "io/place.hpp"
+#include "io/scenario_window.hpp"
+#include "io/value_artefact.hpp"
+#include "pipeline/stage/stage_main.hpp"
+
+using namespace tideplan;
+
+namespace {
+
+void check_target(const FlowField& flow, const TargetDisc& target, const std::string& source) {
+  const PlaneGrid& g = flow.grid;
+  if (!g.contains(target.x_m, target.y_m))
+    throw InputError(source + ": key 'target': the centre (" + std::to_string(target.x_m) + ", " +
+                     std::to_string(target.y_m) + ") m lies outside the grid (x " +
+                     std::to_string(g.x0_m) + " to " + std::to_string(g.x_max_m()) + ", y " +
+                     std::to_string(g.y0_m) + " to " + std::to_string(g.y_max_m()) + ")");
+  const int i = static_cast<int>(std::lround(g.fi(target.x_m)));
+  const int j = static_cast<int>(std::lround(g.fj(target.y_m)));
+  for (std::size_t k = 0; k < flow.times.size(); ++k)
+    if (flow.obstacle[flow.at(k, i, j)])
+      throw InputError(source + ": key 'target': the centre lies on an obstacle at " +
+                       format_iso8601(flow.times[k]) + " (expected a target in water)");
+}
+
+void run(const StageContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const auto flow_path = s.artefact("flow.nc");
+  const FlowHeader header = read_flow_header(flow_path);
+  const std::size_t departures = static_cast<std::size_t>(s.window.duration_s / s.window.departure_step_s) + 1;
+  const double need = solver_memory_bytes(header.grid, header.times, departures, s.speeds().size());
+  if (need > s.max_memory_bytes) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: grid %d x %d x %zu times needs %.1f GiB, more than the %.1f GiB allowed "
+                  "(solver.max_memory_gib); use a coarser area.resolution_m or a shorter window",
+                  flow_path.c_str(), header.grid.nx, header.grid.ny, header.times, need / 1073741824.0,
+                  s.max_memory_bytes / 1073741824.0);
+    throw InputError(buf);
+  }
+  const FlowField flow = read_flow(flow_path);
+  const DepartureWindow window =
+      resolve_window(s, flow.times, read_flow_window_start(flow_path), flow_path.string());
+  const PlanePoint c = place_to_plane(s.target.centre, flow.crs_wkt);
+  const TargetDisc target{c.x_m, c.y_m, s.target.radius_m};
+  check_target(flow, target, s.file.string());
+  Log::info("window " + format_iso8601(window.start) + " + " + format_duration(window.last_departure() - window.start) +
+            ", " + std::to_string(window.count) + " departures every " + format_duration(window.step_s) +
+            ", grid " + std::to_string(flow.grid.nx) + " x " + std::to_string(flow.grid.ny) + " at " +
+            std::to_string(static_cast<int>(flow.grid.dx_m)) + " m");
+
+  ValueArtefact out;
+  out.target = target;
+  out.crs_wkt = flow.crs_wkt;
+  out.settings = s.solver;
+  for (double speed : s.speeds()) {
+    char label[64];
+    std::snprintf(label, sizeof label, "solve %.2f m/s", speed);
+    Progress progress(label);
+    SolveReport rep;
+    out.by_speed.push_back(solve_value_function(flow, target, speed, window, s.solver,
+                                                [&](double f) { progress.update(f); }, &rep));
+    progress.finish();
+    std::size_t reachable = 0;
+    for (float v : out.by_speed.back().seconds) reachable += out.by_speed.back().reachable(v);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "speed %.2f m/s: %d internal steps of %.0f s, %.1f %% of space-time reachable",
+                  speed, rep.internal_steps, rep.internal_step_s,
+                  100.0 * reachable / out.by_speed.back().seconds.size());
+    Log::info(buf);
+  }
+  write_values(s.artefact("value.nc"), out, {"tideplan-solve", s.name, ""});
+  Log::info("wrote " + s.artefact("value.nc").string());
+}
+
+StageFiles files(const Scenario& s) { return {{s.artefact("flow.nc")}, {s.artefact("value.nc")}}; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_stage(argc, argv, {"tideplan-solve", "Value function V(t, x) of the scenario's target from flow.nc",
+                                nullptr, run, files});
+}

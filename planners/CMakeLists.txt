@@ -1,0 +1,13 @@
+# Decisions derived from value functions: trajectories, deployment maps, rendezvous.
+file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(PLANNER_SOURCES)
+  add_library(tideplan_planners STATIC ${PLANNER_SOURCES})
+else()
+  add_library(tideplan_planners INTERFACE)
+endif()
+target_include_directories(tideplan_planners INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(tideplan_planners INTERFACE tideplan_core)
+if(PLANNER_SOURCES)
+  target_include_directories(tideplan_planners PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(tideplan_planners PUBLIC tideplan_core)
+endif()

@@ -1,0 +1,25 @@
+# One Catch2 executable per tests/test_*.cpp, each test case registered with CTest.
+include(Catch)
+add_library(tideplan_catch_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/catch_main.cpp)
+target_link_libraries(tideplan_catch_main PUBLIC Catch2::Catch2)
+add_library(tideplan_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/fixtures.cpp)
+target_link_libraries(tideplan_test_support PUBLIC tideplan_io Catch2::Catch2)
+target_compile_definitions(tideplan_test_support PUBLIC
+  TIDEPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TIDEPLAN_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+target_include_directories(tideplan_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} $<TARGET_OBJECTS:tideplan_catch_main>)
+  target_link_libraries(${name} PRIVATE tideplan_test_support tideplan_planners Catch2::Catch2)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tideplan_test_support tideplan_planners)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endforeach()

@@ -1,0 +1,44 @@
+#pragma once
+// Shared helpers for tests: temporary folders, scenario files written from text, running
+// stage executables, and exact solutions of ../reference cases (docs/solver.md).
+#include <filesystem>
+#include <string>
+
+#include "core/flow_field.hpp"
+
+namespace tideplan::test {
+
+// A fresh empty folder under the build tree, removed at exit of the test process.
+std::filesystem::path temp_dir(const std::string& name);
+void write_text(const std::filesystem::path& path, const std::string& text);
+std::string read_text(const std::filesystem::path& path);
+
+struct StageRun {
+  int status = -1;
+  std::string output;  // stderr and stdout
+};
+// Runs bin/<stage> with arguments; captures output.
+StageRun run_stage_exe(const std::string& stage, const std::string& args);
+
+// A flow field with the same current (u, v)(t) everywhere, on an n x n grid of spacing h
+// from (0, 0), sampled at `times`.
+template <class Fn>
+FlowField uniform_flow(int nx, int ny, double h, const std::vector<double>& times, Fn current) {
+  FlowField f;
+  f.grid = {nx, ny, 0.0, 0.0, h, h};
+  f.times = times;
+  const std::size_t n = f.grid.size();
+  f.u_mps.resize(n * times.size());
+  f.v_mps.resize(n * times.size());
+  f.obstacle.assign(n * times.size(), 0);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const auto [u, v] = current(times[k]);
+    for (std::size_t p = 0; p < n; ++p) {
+      f.u_mps[k * n + p] = static_cast<float>(u);
+      f.v_mps[k * n + p] = static_cast<float>(v);
+    }
+  }
+  return f;
+}
+
+}  // namespace tideplan::test

@@ -1,0 +1,27 @@
+#include <catch2/catch.hpp>
+
+#include "core/clock.hpp"
+
+using namespace tideplan;
+
+TEST_CASE("ISO 8601 UTC times parse to seconds since 1970 and back") {
+  REQUIRE(parse_iso8601("1970-01-01T00:00:00Z").value() == 0.0);
+  REQUIRE(parse_iso8601("2018-09-13T23:27Z").value() == 1536881220.0);
+  REQUIRE(parse_iso8601("2018-09-14T01:27:00+02:00").value() == 1536881220.0);
+  REQUIRE(parse_iso8601("2000-02-29").value() == 951782400.0);
+  REQUIRE_FALSE(parse_iso8601("2018-13-01T00:00Z"));
+  REQUIRE_FALSE(parse_iso8601("yesterday"));
+  REQUIRE(format_iso8601(1536881220.0) == "2018-09-13T23:27Z");
+  REQUIRE(format_iso8601(1536881225.0) == "2018-09-13T23:27:05Z");
+}
+
+TEST_CASE("durations such as 12h, 10min, 90s") {
+  REQUIRE(parse_duration_s("12h").value() == 43200.0);
+  REQUIRE(parse_duration_s("10min").value() == 600.0);
+  REQUIRE(parse_duration_s("90s").value() == 90.0);
+  REQUIRE(parse_duration_s("1h30min").value() == 5400.0);
+  REQUIRE(parse_duration_s("2d").value() == 172800.0);
+  REQUIRE_FALSE(parse_duration_s("12"));
+  REQUIRE_FALSE(parse_duration_s("-5min"));
+  REQUIRE_FALSE(parse_duration_s("10 minutes"));
+}
