@@ -1,0 +1,112 @@
+#include "planners/departure_choice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tideplan {
+
+DepartureChoice::DepartureChoice(std::vector<UtcSeconds> layers, const std::vector<DepartureInterval>& allowed)
+    : layers_(std::move(layers)) {
+  if (layers_.empty()) return;
+  std::vector<DepartureInterval> wanted = allowed;
+  if (wanted.empty()) wanted.push_back({layers_.front(), layers_.back()});
+  std::sort(wanted.begin(), wanted.end());
+  constexpr double tol = 1e-6;
+  for (const auto& [a, b] : wanted) {
+    Span s{std::max(a, layers_.front()), std::min(b, layers_.back()), 0, -1};
+    if (s.from > s.to + tol) continue;
+    s.first = static_cast<int>(std::lower_bound(layers_.begin(), layers_.end(), s.from - tol) - layers_.begin());
+    s.last = static_cast<int>(std::upper_bound(layers_.begin(), layers_.end(), s.to + tol) - layers_.begin()) - 1;
+    spans_.push_back(s);
+  }
+}
+
+void DepartureChoice::samples(const Span& s, const float* values, std::size_t stride, double limit_s,
+                              std::vector<Sample>& out) const {
+  out.clear();
+  constexpr double tol = 1e-6;
+  auto at_layer = [&](int k) { return static_cast<double>(values[static_cast<std::size_t>(k) * stride]); };
+  auto between = [&](UtcSeconds t) {  // interpolated end of the span; NaN when unusable
+    const int k1 = static_cast<int>(std::upper_bound(layers_.begin(), layers_.end(), t) - layers_.begin());
+    const int k0 = k1 - 1;
+    const double a = at_layer(k0), b = at_layer(k1);
+    if (!(a < limit_s && b < limit_s)) return std::numeric_limits<double>::quiet_NaN();
+    const double w = (t - layers_[k0]) / (layers_[k1] - layers_[k0]);
+    return (1 - w) * a + w * b;
+  };
+  const bool from_is_layer = s.first <= s.last && std::fabs(layers_[s.first] - s.from) <= tol;
+  const bool to_is_layer = s.first <= s.last && std::fabs(layers_[s.last] - s.to) <= tol;
+  if (!from_is_layer) {
+    const double v = between(s.from);
+    if (!std::isnan(v)) out.push_back({s.from, v, -1});
+  }
+  for (int k = s.first; k <= s.last; ++k) {
+    const double v = at_layer(k);
+    if (v < limit_s) out.push_back({layers_[k], v, k});
+  }
+  if (!to_is_layer && s.to > s.from + tol) {
+    const double v = between(s.to);
+    if (!std::isnan(v)) out.push_back({s.to, v, -1});
+  }
+}
+
+BestDeparture DepartureChoice::best(const float* values, std::size_t stride, double limit_s) const {
+  BestDeparture best;
+  const Span* best_span = nullptr;
+  int best_layer = -1;
+  std::vector<Sample> ss;
+  for (const Span& s : spans_) {
+    samples(s, values, stride, limit_s, ss);
+    for (const Sample& a : ss)
+      if (!best.found || a.v < best.value_s) {  // strict: the earliest of equal minima
+        best = {true, a.t, a.v};
+        best_span = &s;
+        best_layer = a.layer;
+      }
+  }
+  // Between layers: the vertex of the parabola through the minimum and its neighbours, when
+  // both are usable layers of the same span (it lies within half a step of the minimum).
+  if (best.found && best_layer > best_span->first && best_layer < best_span->last) {
+    const double vm = values[static_cast<std::size_t>(best_layer - 1) * stride];
+    const double vp = values[static_cast<std::size_t>(best_layer + 1) * stride];
+    if (vm < limit_s && vp < limit_s) {
+      const double b = 0.5 * (vp - vm), c = 0.5 * (vm - 2 * best.value_s + vp);
+      if (c > 0) {
+        const double delta = std::clamp(-b / (2 * c), -0.5, 0.5);
+        const double h = delta < 0 ? layers_[best_layer] - layers_[best_layer - 1]
+                                   : layers_[best_layer + 1] - layers_[best_layer];
+        best.time = layers_[best_layer] + delta * h;
+        best.value_s = best.value_s + b * delta + c * delta * delta;
+      }
+    }
+  }
+  return best;
+}
+
+MatchedDeparture DepartureChoice::matching(const float* values, std::size_t stride, double limit_s,
+                                           UtcSeconds wanted) const {
+  MatchedDeparture closest;
+  std::vector<Sample> ss;
+  for (const Span& s : spans_) {
+    samples(s, values, stride, limit_s, ss);
+    for (std::size_t k = 0; k < ss.size(); ++k) {
+      const double d = ss[k].t + ss[k].v - wanted;
+      if (d == 0) return {true, ss[k].t, 0.0};
+      // A root inside the piece to the next sample, when both are neighbouring layers (or
+      // span ends) with nothing unusable between them.
+      if (k + 1 < ss.size()) {
+        const bool adjacent = ss[k].layer < 0 || ss[k + 1].layer < 0 || ss[k + 1].layer == ss[k].layer + 1;
+        const double d1 = ss[k + 1].t + ss[k + 1].v - wanted;
+        if (adjacent && d * d1 < 0) {
+          const double f = d / (d - d1);
+          return {true, ss[k].t + f * (ss[k + 1].t - ss[k].t), 0.0};
+        }
+      }
+      if (!closest.found || std::fabs(d) < std::fabs(closest.residual_s)) closest = {true, ss[k].t, d};
+    }
+  }
+  return closest;
+}
+
+}  // namespace tideplan

@@ -1,0 +1,62 @@
+#pragma once
+// Choosing a departure time for one place from its value function's departure layers, within
+// the allowed departure intervals, refined between layers (docs/planners.md):
+// - best: t* = argmin V(t), the discrete minimum refined by the vertex of the parabola
+//   through it and its two neighbouring layers;
+// - matching: the departure whose arrival t + V(t) equals a wanted arrival, with t + V(t)
+//   linear between layers; the earliest such time, or, when no departure matches, the one
+//   with the least mismatch (the earliest of equals).
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "core/clock.hpp"
+
+namespace tideplan {
+
+using DepartureInterval = std::pair<UtcSeconds, UtcSeconds>;
+
+struct BestDeparture {
+  bool found = false;
+  UtcSeconds time = 0;
+  double value_s = 0;  // V at that time
+};
+
+struct MatchedDeparture {
+  bool found = false;
+  UtcSeconds time = 0;
+  double residual_s = 0;  // (t + V(t)) - wanted arrival: > 0 arrives late, 0 where matched
+};
+
+class DepartureChoice {
+ public:
+  // `layers`: the value function's departure times (increasing). `allowed` empty: all of
+  // them; otherwise each interval is clipped to the layers' span (intervals outside it drop).
+  DepartureChoice(std::vector<UtcSeconds> layers, const std::vector<DepartureInterval>& allowed);
+
+  bool empty() const { return spans_.empty(); }
+  const std::vector<UtcSeconds>& layers() const { return layers_; }
+  // values[k * stride] is V at layer k; a value is usable when < limit_s.
+  BestDeparture best(const float* values, std::size_t stride, double limit_s) const;
+  MatchedDeparture matching(const float* values, std::size_t stride, double limit_s,
+                            UtcSeconds wanted_arrival) const;
+
+ private:
+  struct Span {
+    UtcSeconds from, to;
+    int first, last;  // layers within [from, to]; first > last when none
+  };
+  struct Sample {
+    UtcSeconds t;
+    double v;
+    int layer;  // -1 for an interval end between layers
+  };
+  // The samples of one span in time order: its ends (interpolated between layers when they
+  // fall between them) and the layers inside; unusable ones skipped.
+  void samples(const Span& s, const float* values, std::size_t stride, double limit_s,
+               std::vector<Sample>& out) const;
+  std::vector<UtcSeconds> layers_;
+  std::vector<Span> spans_;
+};
+
+}  // namespace tideplan

@@ -1,0 +1,45 @@
+#pragma once
+// Deployment maps (docs/planners.md): for every cell the best departure time t*(x) within the
+// allowed departures, the least time to target V(t*, x), the arrival time t* + V and the
+// velocity gain s / (r V) - 1 of the optimal path from (t*(x), x) (s its length over ground:
+// negative where the current opposes the vehicle).
+#include <cstddef>
+#include <vector>
+
+#include "core/target.hpp"
+#include "planners/current_sampler.hpp"
+#include "planners/departure_choice.hpp"
+#include "planners/value_sampler.hpp"
+
+namespace tideplan {
+
+struct DeploymentMaps {
+  PlaneGrid grid;
+  // [y][x]; NaN where the target cannot be reached from the cell in the allowed departures.
+  std::vector<double> deploy_time;     // t*(x), UTC seconds
+  std::vector<float> time_to_target_s;  // V(t*(x), x)
+  std::vector<double> arrival_time;    // t* + V
+  std::vector<float> velocity_gain;    // s / (r V) - 1; NaN also inside the target and where the path was lost
+  std::vector<float> path_length_m;    // s
+  std::size_t reachable_cells = 0, paths_lost = 0;
+  double gain_seconds = 0;  // wall time of the gain map
+};
+
+struct DeploymentOptions {
+  std::vector<DepartureInterval> allowed;  // empty: the whole window
+  bool velocity_gain = true;
+  // Step of the gain map's path integration over ground; 0 = one grid cell.
+  double gain_step_length_m = 0;
+  int threads = 0;  // 0 = OpenMP default
+};
+
+DeploymentMaps deployment_maps(const ValueSampler& value, const CurrentSampler& current,
+                               const TargetDisc& target, const DeploymentOptions& options);
+
+// The velocity gain part alone, from given departure times and values (NaN departure = skip).
+void velocity_gain_map(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                       const std::vector<double>& departure, const std::vector<float>& time_to_target_s,
+                       double step_length_m, int threads, std::vector<float>& gain,
+                       std::vector<float>& path_length_m, std::size_t& lost);
+
+}  // namespace tideplan

@@ -1,0 +1,162 @@
+#include "planners/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/value_solver.hpp"
+
+namespace tideplan {
+
+const char* to_string(TrajectoryStatus s) {
+  switch (s) {
+    case TrajectoryStatus::reached: return "reached";
+    case TrajectoryStatus::unreachable: return "unreachable";
+    case TrajectoryStatus::lost: return "lost";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int kFallbackHeadings = 48;
+
+struct State {
+  double x, y;
+};
+
+struct Integrator {
+  const ValueSampler& value;
+  const CurrentSampler& current;
+  const TargetDisc& target;
+  double r;
+
+  // Velocity over ground and the heading used; false where V gives no direction.
+  bool velocity(UtcSeconds t, double x, double y, double& vx, double& vy, double& ex, double& ey) const {
+    double u, v;
+    if (!current.current(t, x, y, u, v)) return false;
+    if (!value.descent(t, x, y, ex, ey)) return false;
+    vx = u + r * ex;
+    vy = v + r * ey;
+    return true;
+  }
+
+  // The solver's step: the heading whose clear leg leads to the least V(t + dt).
+  bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v,
+                                State& next, double& ex, double& ey) const {
+    double best = INFINITY;
+    for (int k = 0; k < kFallbackHeadings; ++k) {
+      const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
+      const double hx = std::cos(a), hy = std::sin(a);
+      const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
+      if (!current.leg_is_clear(t, x, y, xf, yf)) continue;
+      const auto later = value.value(t + dt, xf, yf);
+      if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
+    }
+    return best < INFINITY;
+  }
+};
+
+double heading_deg(double ex, double ey) {
+  double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
+  return d < 0 ? d + 360.0 : d;
+}
+
+}  // namespace
+
+Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
+                              const TargetDisc& target, UtcSeconds t0, double x0, double y0,
+                              const TrajectoryOptions& options) {
+  Trajectory tr;
+  tr.departure = t0;
+  const ValueFunction& vf = value.value_function();
+  const double r = vf.speed_mps;
+  const double L = options.step_length_m > 0 ? options.step_length_m
+                                             : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
+  auto record = [&](UtcSeconds t, double x, double y, double ex, double ey, double sog) {
+    if (options.record_points) tr.points.push_back({t, x, y, heading_deg(ex, ey), sog, tr.path_length_m});
+  };
+
+  if (target.contains(x0, y0)) {
+    tr.status = TrajectoryStatus::reached;
+    tr.arrival = t0;
+    tr.expected_time_s = 0;
+    record(t0, x0, y0, 0, 1, 0);
+    return tr;
+  }
+  const auto V0 = value.value(t0, x0, y0);
+  if (!V0) return tr;  // unreachable: no path
+  tr.expected_time_s = *V0;
+  tr.status = TrajectoryStatus::lost;
+  const UtcSeconds t_limit = t0 + 1.5 * *V0 + 3600.0;
+
+  const Integrator in{value, current, target, r};
+  double x = x0, y = y0;
+  UtcSeconds t = t0;
+  bool first = true;
+  while (t < t_limit) {
+    double u, v;
+    if (!current.current(t, x, y, u, v)) return tr;
+    const double dt = L / (r + std::hypot(u, v));
+
+    // Reaching the disc within this step: exact for the local current, as in the solver.
+    const double dcx = target.x_m - x, dcy = target.y_m - y;
+    const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);
+    if (T <= dt) {
+      const double ax = x + u * T, ay = y + v * T;
+      const double toward = std::hypot(target.x_m - ax, target.y_m - ay);
+      double ex = toward > 0 ? (target.x_m - ax) / toward : 1, ey = toward > 0 ? (target.y_m - ay) / toward : 0;
+      const double xf = ax + r * T * ex, yf = ay + r * T * ey;
+      if (current.leg_is_clear(t, x, y, xf, yf)) {
+        if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));
+        tr.path_length_m += std::hypot(xf - x, yf - y);
+        tr.arrival = t + T;
+        tr.status = TrajectoryStatus::reached;
+        record(t + T, xf, yf, ex, ey, std::hypot(u + r * ex, v + r * ey));
+        return tr;
+      }
+    }
+
+    double k1x, k1y, k2x, k2y, k3x, k3y, k4x, k4y, ex, ey, ux, uy;
+    State next{};
+    bool ok = in.velocity(t, x, y, k1x, k1y, ex, ey) &&
+              in.velocity(t + 0.5 * dt, x + 0.5 * dt * k1x, y + 0.5 * dt * k1y, k2x, k2y, ux, uy) &&
+              in.velocity(t + 0.5 * dt, x + 0.5 * dt * k2x, y + 0.5 * dt * k2y, k3x, k3y, ux, uy) &&
+              in.velocity(t + dt, x + dt * k3x, y + dt * k3y, k4x, k4y, ux, uy);
+    if (ok) {
+      next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
+      ok = current.leg_is_clear(t, x, y, next.x, next.y) && current.leg_is_clear(t + dt, x, y, next.x, next.y);
+    }
+    if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
+    if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));
+    first = false;
+
+    // Crossing into the disc during the step: where the segment meets the circle.
+    const double sx = next.x - x, sy = next.y - y, seg = std::hypot(sx, sy);
+    if (target.contains(next.x, next.y)) {
+      const double a = sx * sx + sy * sy, b = 2 * (sx * (x - target.x_m) + sy * (y - target.y_m));
+      const double c = dcx * dcx + dcy * dcy - target.radius_m * target.radius_m;
+      const double disc = std::max(0.0, b * b - 4 * a * c);
+      const double f = a > 0 ? std::clamp((-b - std::sqrt(disc)) / (2 * a), 0.0, 1.0) : 0.0;
+      tr.path_length_m += f * seg;
+      tr.arrival = t + f * dt;
+      tr.status = TrajectoryStatus::reached;
+      record(tr.arrival, x + f * sx, y + f * sy, ex, ey, seg / dt);
+      return tr;
+    }
+    tr.path_length_m += seg;
+    t += dt;
+    x = next.x;
+    y = next.y;
+    if (options.record_points) {
+      double u1, v1, e1x, e1y;
+      if (current.current(t, x, y, u1, v1) && value.descent(t, x, y, e1x, e1y))
+        record(t, x, y, e1x, e1y, std::hypot(u1 + r * e1x, v1 + r * e1y));
+      else
+        record(t, x, y, ex, ey, seg / dt);
+    }
+  }
+  return tr;
+}
+
+}  // namespace tideplan

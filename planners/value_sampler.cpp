@@ -1,0 +1,120 @@
+#include "planners/value_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tideplan {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// One axis of the node gradient; lo/hi are the neighbours' values (NaN when absent).
+float axis_slope(float lo, float c, float hi, double h) {
+  const bool has_lo = !std::isnan(lo), has_hi = !std::isnan(hi);
+  if (has_lo && has_hi) {
+    if ((lo <= c && c <= hi) || (hi <= c && c <= lo)) return static_cast<float>((hi - lo) / (2 * h));
+    // A ridge or a trough along this axis: the upwind side is the lower neighbour.
+    if (lo < c || hi < c) return lo <= hi ? static_cast<float>((c - lo) / h) : static_cast<float>((hi - c) / h);
+    return 0.0f;  // a local minimum along the axis
+  }
+  if (has_lo) return static_cast<float>((c - lo) / h);
+  if (has_hi) return static_cast<float>((hi - c) / h);
+  return 0.0f;
+}
+
+}  // namespace
+
+ValueSampler::ValueSampler(const ValueFunction& v) : v_(v) {
+  const PlaneGrid& g = v.grid;
+  const std::size_t n = g.size(), layers = v.departures.size();
+  gx_.assign(n * layers, kNaN);
+  gy_.assign(n * layers, kNaN);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < layers; ++k) {
+    const float* V = v.layer(k);
+    auto val = [&](int i, int j) {
+      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return kNaN;
+      const float a = V[g.index(i, j)];
+      return v.reachable(a) ? a : kNaN;
+    };
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const float c = val(i, j);
+        if (std::isnan(c)) continue;
+        const std::size_t p = k * n + g.index(i, j);
+        gx_[p] = axis_slope(val(i - 1, j), c, val(i + 1, j), g.dx_m);
+        gy_[p] = axis_slope(val(i, j - 1), c, val(i, j + 1), g.dy_m);
+      }
+  }
+}
+
+ValueSampler::Bracket ValueSampler::bracket(UtcSeconds t) const {
+  const auto& d = v_.departures;
+  if (d.size() == 1 || t <= d.front()) return {0, 0, 0.0};
+  if (t >= d.back()) return {d.size() - 1, d.size() - 1, 0.0};
+  const std::size_t k1 = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), t) - d.begin());
+  const std::size_t k0 = k1 - 1;
+  return {k0, k1, (t - d[k0]) / (d[k1] - d[k0])};
+}
+
+std::optional<double> ValueSampler::node_value(UtcSeconds t, std::size_t p) const {
+  const Bracket b = bracket(t);
+  const float a = v_.layer(b.k0)[p];
+  if (!v_.reachable(a)) return std::nullopt;
+  if (b.w1 == 0) return a;  // on a layer (or clamped): the next one does not matter
+  const float c = v_.layer(b.k1)[p];
+  if (!v_.reachable(c)) return std::nullopt;
+  return (1 - b.w1) * a + b.w1 * c;
+}
+
+std::optional<double> ValueSampler::value(UtcSeconds t, double x, double y) const {
+  const PlaneGrid& g = v_.grid;
+  const double fi = g.fi(x), fj = g.fj(y);
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return std::nullopt;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  const double a = fi - i0, b = fj - j0;
+  const std::size_t p = g.index(i0, j0), n = g.nx;
+  const std::size_t corner[4] = {p, p + 1, p + n, p + n + 1};
+  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  double sum = 0, wsum = 0;
+  for (int c = 0; c < 4; ++c) {
+    if (w[c] == 0) continue;
+    if (const auto v = node_value(t, corner[c])) {
+      sum += w[c] * *v;
+      wsum += w[c];
+    }
+  }
+  if (wsum < 0.5) return std::nullopt;
+  return sum / wsum;
+}
+
+bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double& ey) const {
+  const PlaneGrid& g = v_.grid;
+  const double fi = g.fi(x), fj = g.fj(y);
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return false;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  const double a = fi - i0, b = fj - j0;
+  const std::size_t p = g.index(i0, j0), n = g.nx, layer = g.size();
+  const std::size_t corner[4] = {p, p + 1, p + n, p + n + 1};
+  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  const Bracket br = bracket(t);
+  double sx = 0, sy = 0, wsum = 0;
+  for (int c = 0; c < 4; ++c) {
+    const std::size_t q0 = br.k0 * layer + corner[c], q1 = br.k1 * layer + corner[c];
+    const float x0 = gx_[q0], x1 = br.w1 == 0 ? x0 : gx_[q1];
+    if (std::isnan(x0) || std::isnan(x1)) continue;
+    const float y0 = gy_[q0], y1 = br.w1 == 0 ? y0 : gy_[q1];
+    sx += w[c] * ((1 - br.w1) * x0 + br.w1 * x1);
+    sy += w[c] * ((1 - br.w1) * y0 + br.w1 * y1);
+    wsum += w[c];
+  }
+  if (wsum <= 0) return false;
+  const double norm = std::hypot(sx, sy);
+  if (!(norm > 0)) return false;
+  ex = -sx / norm;
+  ey = -sy / norm;
+  return true;
+}
+
+}  // namespace tideplan
