@@ -25,8 +25,9 @@ class Projection {
   void to_geo(double x, double y, double& lon, double& lat) const;
   // In place: (lon, lat) arrays become (x, y).
   void to_plane(std::vector<double>& lon_x, std::vector<double>& lat_y) const;
-  // Angle (radians, counter-clockwise) from true east to grid east at a position: a vector
-  // given east/north is rotated by minus this to get grid x/y components.
+  // Angle (radians, counter-clockwise) from grid east (the x axis) to true east at a position,
+  // i.e. the direction of true east in the plane: a vector given east/north is rotated by
+  // plus this to get grid x/y components (pinned by tests/test_regrid_delft3d.cpp).
   double grid_rotation_rad(double lon, double lat) const;
 
  private:

@@ -1,0 +1,35 @@
+// Stage: model output (forecast.path, forecast.layout) -> forecast.nc. CF quantities on the
+// model's own grid, over the span the scenario's window needs.
+#include "io/forecast_files.hpp"
+#include "io/forecast_ingest.hpp"
+#include "io/log.hpp"
+#include "pipeline/stage/stage_main.hpp"
+
+using namespace tideplan;
+
+namespace {
+
+void run(const StageContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const ForecastArtefact a = ingest_forecast(s);
+  write_forecast(s.artefact("forecast.nc"), a, {"tideplan-ingest", s.name, ""});
+  Log::info("wrote " + s.artefact("forecast.nc").string());
+}
+
+StageFiles files(const Scenario& s) {
+  StageFiles io;
+  try {
+    io.inputs = expand_forecast_path(s.forecast.path);
+  } catch (const std::exception&) {
+    io.inputs.push_back(s.forecast.path);  // not there yet: the run says what is wrong
+  }
+  io.outputs.push_back(s.artefact("forecast.nc"));
+  return io;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_stage(argc, argv, {"tideplan-ingest", "Model forecast (Delft3D-FLOW, ROMS or CF NetCDF) -> forecast.nc",
+                                nullptr, run, files});
+}

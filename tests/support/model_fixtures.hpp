@@ -1,0 +1,208 @@
+#pragma once
+// Small model-output files of each layout, written in code for the ingest and regrid tests:
+// a curvilinear grid laid out in a projected plane (uniform or rotated), an analytic current
+// given in that plane, and the layout's own staggering, grid angles, masks and packing.
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "io/netcdf_file.hpp"
+#include "io/projection.hpp"
+
+namespace tideplan::test {
+
+struct PlaneVector {
+  double x = 0, y = 0;
+};
+
+// Centre (r, c) sits at origin + c h e_xi + r h e_eta in the plane of `crs`, e_xi at
+// `rotation_deg` from the plane's x axis.
+struct ModelGridSpec {
+  int rows = 24, cols = 30;
+  double spacing_m = 100, rotation_deg = 0;
+  double origin_x = 520000, origin_y = 4260000;  // EPSG:32629, near the Sado
+  std::string crs = "EPSG:32629";
+};
+
+struct ModelGeometry {
+  std::vector<double> x, y, lon, lat;
+  std::vector<double> alfa_rad;  // angle from true east to the xi axis, from the lon/lat of neighbours
+};
+
+inline PlaneVector grid_point(const ModelGridSpec& s, double r, double c) {
+  const double a = s.rotation_deg * M_PI / 180;
+  return {s.origin_x + s.spacing_m * (c * std::cos(a) - r * std::sin(a)),
+          s.origin_y + s.spacing_m * (c * std::sin(a) + r * std::cos(a))};
+}
+
+// The angle of true north in the plane at a point, from a step north (independent of
+// Projection::grid_rotation_rad, which steps east).
+inline double north_angle(const Projection& p, double lon, double lat) {
+  double x0, y0, x1, y1;
+  p.to_plane(lon, lat, x0, y0);
+  p.to_plane(lon, lat + 1e-5, x1, y1);
+  return std::atan2(y1 - y0, x1 - x0);
+}
+
+// East/north components of a vector given along the plane's axes, at a point.
+inline PlaneVector plane_to_east_north(const Projection& p, double x, double y, PlaneVector v) {
+  double lon, lat;
+  p.to_geo(x, y, lon, lat);
+  const double b = north_angle(p, lon, lat);
+  return {v.x * std::sin(b) - v.y * std::cos(b), v.x * std::cos(b) + v.y * std::sin(b)};
+}
+
+inline ModelGeometry model_geometry(const ModelGridSpec& s) {
+  const Projection p(s.crs);
+  ModelGeometry g;
+  const std::size_t n = std::size_t(s.rows) * s.cols;
+  g.x.resize(n), g.y.resize(n), g.lon.resize(n), g.lat.resize(n), g.alfa_rad.resize(n);
+  for (int r = 0; r < s.rows; ++r)
+    for (int c = 0; c < s.cols; ++c) {
+      const std::size_t k = std::size_t(r) * s.cols + c;
+      const PlaneVector q = grid_point(s, r, c);
+      g.x[k] = q.x, g.y[k] = q.y;
+      p.to_geo(q.x, q.y, g.lon[k], g.lat[k]);
+    }
+  // As a model computes it: the direction of the next centre along xi, on the sphere.
+  for (int r = 0; r < s.rows; ++r)
+    for (int c = 0; c < s.cols; ++c) {
+      const int c0 = c == 0 ? 0 : c - 1, c1 = c == s.cols - 1 ? c : c + 1;
+      const std::size_t a = std::size_t(r) * s.cols + c0, b = std::size_t(r) * s.cols + c1;
+      // Radii of curvature of the WGS 84 ellipsoid along the parallel and the meridian.
+      const double lat = 0.5 * (g.lat[a] + g.lat[b]) * M_PI / 180, e2 = 0.00669437999014;
+      const double w = 1 - e2 * std::sin(lat) * std::sin(lat);
+      const double de = (g.lon[b] - g.lon[a]) * std::cos(lat) / std::sqrt(w);
+      const double dn = (g.lat[b] - g.lat[a]) * (1 - e2) / (w * std::sqrt(w));
+      g.alfa_rad[std::size_t(r) * s.cols + c] = std::atan2(dn, de);
+    }
+  return g;
+}
+
+// The component of a plane vector along a model direction `alfa` (from true east), at a point.
+inline double along(const Projection& p, double x, double y, PlaneVector v, double alfa) {
+  const PlaneVector en = plane_to_east_north(p, x, y, v);
+  return en.x * std::cos(alfa) + en.y * std::sin(alfa);
+}
+
+using CurrentFn = std::function<PlaneVector(double t, double x, double y)>;
+
+struct ModelFixture {
+  ModelGridSpec grid;
+  std::vector<double> times_s;  // in `time_units`
+  std::string time_units = "seconds since 2018-09-10 00:00:00", calendar = "proleptic_gregorian";
+  double seconds_per_unit = 1;
+  CurrentFn current = [](double, double, double) { return PlaneVector{0.5, 0.2}; };
+  std::function<double(double t)> level = [](double) { return 0.0; };
+  std::function<double(int r, int c)> depth = [](int, int) { return 10.0; };
+  std::function<bool(int r, int c)> land = [](int, int) { return false; };
+  std::function<bool(double t, int r, int c)> dry = [](double, int, int) { return false; };
+  bool pack_currents = false;  // as short integers with scale_factor, add_offset, _FillValue
+  std::string comment = "test fixture";
+};
+
+inline void put_short_packed(NcFile& nc, const std::string& var, const std::vector<double>& v, bool pack) {
+  if (!pack) {
+    std::vector<float> f(v.begin(), v.end());
+    for (auto& x : f)
+      if (std::isnan(x)) x = NC_FILL_FLOAT;
+    nc.write(var, f.data());
+    return;
+  }
+  std::vector<short> s(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    s[k] = std::isnan(v[k]) ? short(-32768) : short(std::lround((v[k] - 0.5) / 1e-4));
+  nc.check(nc_put_var_short(nc.id(), nc.var(var), s.data()), "writing " + var);
+}
+
+inline void define_current(NcFile& nc, const std::string& var, const std::vector<std::string>& dims, bool pack) {
+  nc.define_var(var, pack ? NC_SHORT : NC_FLOAT, dims);
+  nc.put_att(var, "units", "m/s");
+  if (pack) {
+    nc.put_att(var, "scale_factor", 1e-4);
+    nc.put_att(var, "add_offset", 0.5);
+    const short fill = -32768;
+    nc.check(nc_put_att_short(nc.id(), nc.var(var), "_FillValue", NC_SHORT, 1, &fill), "fill");
+  }
+}
+
+// Delft3D-FLOW map layout as docs/formats.md and the team protocol describe it.
+inline void write_delft3d(const std::string& path, const ModelFixture& f) {
+  const ModelGridSpec& s = f.grid;
+  const ModelGeometry g = model_geometry(s);
+  const Projection p(s.crs);
+  const std::size_t N = s.rows, M = s.cols, T = f.times_s.size(), n = N * M;
+  std::vector<double> U(T * n, std::nan("")), V(T * n, std::nan(""));
+  std::vector<int> KFU(T * n, 0), KFV(T * n, 0), KCS(n);
+  std::vector<float> S1(T * n), DPS0(n), ALFAS(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    KCS[k] = f.land(int(k / M), int(k % M)) ? 0 : 1;
+    DPS0[k] = static_cast<float>(f.depth(int(k / M), int(k % M)));
+    ALFAS[k] = static_cast<float>(g.alfa_rad[k] * 180 / M_PI);
+  }
+  for (std::size_t t = 0; t < T; ++t) {
+    const double ts = f.times_s[t] * f.seconds_per_unit;
+    auto open = [&](int r, int c) { return r >= 0 && c >= 0 && r < s.rows && c < s.cols && !f.land(r, c) && !f.dry(ts, r, c); };
+    for (int r = 0; r < s.rows; ++r)
+      for (int c = 0; c < s.cols; ++c) {
+        const std::size_t k = t * n + std::size_t(r) * M + c, q = std::size_t(r) * M + c;
+        S1[k] = static_cast<float>(f.level(ts));
+        if (open(r, c) && open(r, c + 1)) {
+          const PlaneVector at = grid_point(s, r, c + 0.5);
+          U[k] = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q]);
+          KFU[k] = 1;
+        }
+        if (open(r, c) && open(r + 1, c)) {
+          const PlaneVector at = grid_point(s, r + 0.5, c);
+          V[k] = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q] + M_PI / 2);
+          KFV[k] = 1;
+        }
+      }
+  }
+  NcFile nc = NcFile::create(path);
+  nc.put_att("", "comment", f.comment);
+  nc.define_dim("time", T);
+  nc.define_dim("N", N);
+  nc.define_dim("M", M);
+  nc.define_dim("KMAXOUT_RESTR", 1);
+  nc.define_var("time", NC_DOUBLE, {"time"});
+  nc.put_att("time", "units", f.time_units);
+  nc.put_att("time", "calendar", f.calendar);
+  for (const char* v : {"XZ", "YZ"}) nc.define_var(v, NC_DOUBLE, {"N", "M"});
+  nc.put_att("XZ", "units", "degrees_east");
+  nc.put_att("YZ", "units", "degrees_north");
+  nc.define_var("XCOR", NC_DOUBLE, {"N", "M"});
+  nc.define_var("YCOR", NC_DOUBLE, {"N", "M"});
+  nc.define_var("ALFAS", NC_FLOAT, {"N", "M"});
+  nc.put_att("ALFAS", "units", "degrees");
+  nc.define_var("KCS", NC_INT, {"N", "M"});
+  define_current(nc, "U1", {"time", "KMAXOUT_RESTR", "N", "M"}, f.pack_currents);
+  define_current(nc, "V1", {"time", "KMAXOUT_RESTR", "N", "M"}, f.pack_currents);
+  nc.define_var("KFU", NC_INT, {"time", "N", "M"});
+  nc.define_var("KFV", NC_INT, {"time", "N", "M"});
+  nc.define_var("S1", NC_FLOAT, {"time", "N", "M"});
+  nc.define_var("DPS0", NC_FLOAT, {"N", "M"});
+  nc.end_definitions();
+  nc.write("time", f.times_s.data());
+  nc.write("XZ", g.lon.data());
+  nc.write("YZ", g.lat.data());
+  std::vector<double> xc(n), yc(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const PlaneVector q = grid_point(s, double(k / M) + 0.5, double(k % M) + 0.5);
+    p.to_geo(q.x, q.y, xc[k], yc[k]);
+  }
+  nc.write("XCOR", xc.data());
+  nc.write("YCOR", yc.data());
+  nc.write("ALFAS", ALFAS.data());
+  nc.write("KCS", KCS.data());
+  put_short_packed(nc, "U1", U, f.pack_currents);
+  put_short_packed(nc, "V1", V, f.pack_currents);
+  nc.write("KFU", KFU.data());
+  nc.write("KFV", KFV.data());
+  nc.write("S1", S1.data());
+  nc.write("DPS0", DPS0.data());
+  nc.close();
+}
+
+}  // namespace tideplan::test
