@@ -2,12 +2,14 @@
 
 #include "core/errors.hpp"
 #include "io/delft3d_reader.hpp"
+#include "io/roms_reader.hpp"
 
 namespace tideplan {
 
 std::unique_ptr<ForecastReader> open_forecast_file(const std::filesystem::path& file, const ForecastSpec& spec) {
   if (spec.layout == "delft3d") return open_delft3d(file, spec);
-  throw InputError("forecast.layout: '" + spec.layout + "' has no reader yet (expected delft3d)");
+  if (spec.layout == "roms") return open_roms(file, spec);
+  throw InputError("forecast.layout: '" + spec.layout + "' has no reader yet (expected delft3d or roms)");
 }
 
 }  // namespace tideplan

@@ -17,13 +17,7 @@ using namespace tideplan::test;
 
 namespace {
 
-const UtcSeconds kEpoch = 1536537600;  // 2018-09-10T00:00Z
-
-std::vector<double> every_10min(double hours) {
-  std::vector<double> t;
-  for (double s = 0; s <= hours * 3600 + 1e-6; s += 600) t.push_back(s);
-  return t;
-}
+const UtcSeconds kEpoch = kFixtureEpoch;
 
 // A linear current in the plane: bilinear interpolation and face averaging are exact for it,
 // and a staggering or rotation error shows.

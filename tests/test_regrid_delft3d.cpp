@@ -18,13 +18,7 @@ using namespace tideplan::test;
 
 namespace {
 
-const UtcSeconds kEpoch = 1536537600;  // 2018-09-10T00:00Z
-
-std::vector<double> every_10min(double hours) {
-  std::vector<double> t;
-  for (double s = 0; s <= hours * 3600 + 1e-6; s += 600) t.push_back(s);
-  return t;
-}
+const UtcSeconds kEpoch = kFixtureEpoch;
 
 PlaneVector linear_current(double t, double x, double y) {
   return {0.5 + 2e-4 * (x - 520000) + 1e-5 * t / 60, -0.3 + 1.5e-4 * (y - 4260000)};

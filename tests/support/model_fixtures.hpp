@@ -12,6 +12,15 @@
 
 namespace tideplan::test {
 
+// Fixture times are seconds since this instant, 2018-09-10T00:00Z.
+inline constexpr double kFixtureEpoch = 1536537600;
+
+inline std::vector<double> every_10min(double hours) {
+  std::vector<double> t;
+  for (double s = 0; s <= hours * 3600 + 1e-6; s += 600) t.push_back(s);
+  return t;
+}
+
 struct PlaneVector {
   double x = 0, y = 0;
 };
@@ -99,6 +108,7 @@ struct ModelFixture {
   std::function<bool(int r, int c)> land = [](int, int) { return false; };
   std::function<bool(double t, int r, int c)> dry = [](double, int, int) { return false; };
   bool pack_currents = false;  // as short integers with scale_factor, add_offset, _FillValue
+  int roms_layers = 1;         // ROMS s_rho layers; the current shrinks by half a layer at a time downwards
   std::string comment = "test fixture";
 };
 
@@ -202,6 +212,86 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
   nc.write("KFV", KFV.data());
   nc.write("S1", S1.data());
   nc.write("DPS0", DPS0.data());
+  nc.close();
+}
+
+// ROMS layout: rho points at the centres, u(eta_u, xi_u) between rho (j, i) and (j, i + 1),
+// v(eta_v, xi_v) between (j, i) and (j + 1, i), angle in radians, s_rho from the bottom up.
+inline void write_roms(const std::string& path, const ModelFixture& f) {
+  const ModelGridSpec& s = f.grid;
+  const ModelGeometry g = model_geometry(f.grid);
+  const Projection p(s.crs);
+  const std::size_t E = s.rows, X = s.cols, T = f.times_s.size(), K = f.roms_layers, n = E * X;
+  const std::size_t nu = E * (X - 1), nv = (E - 1) * X;
+  std::vector<double> U(T * K * nu), V(T * K * nv), mask_rho(n), mask_u(nu), mask_v(nv), h(n), angle(n);
+  std::vector<float> zeta(T * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    mask_rho[k] = f.land(int(k / X), int(k % X)) ? 0 : 1;
+    h[k] = f.depth(int(k / X), int(k % X));
+    angle[k] = g.alfa_rad[k];
+  }
+  for (std::size_t j = 0; j < E; ++j)
+    for (std::size_t i = 0; i + 1 < X; ++i) mask_u[j * (X - 1) + i] = mask_rho[j * X + i] * mask_rho[j * X + i + 1];
+  for (std::size_t j = 0; j + 1 < E; ++j)
+    for (std::size_t i = 0; i < X; ++i) mask_v[j * X + i] = mask_rho[j * X + i] * mask_rho[(j + 1) * X + i];
+  for (std::size_t t = 0; t < T; ++t) {
+    const double ts = f.times_s[t] * f.seconds_per_unit;
+    for (std::size_t k = 0; k < n; ++k) zeta[t * n + k] = static_cast<float>(f.level(ts));
+    for (std::size_t l = 0; l < K; ++l) {
+      const double factor = std::pow(0.5, double(K - 1 - l));  // l = K - 1 is the surface
+      for (std::size_t j = 0; j < E; ++j)
+        for (std::size_t i = 0; i + 1 < X; ++i) {
+          const PlaneVector at = grid_point(s, double(j), i + 0.5);
+          U[(t * K + l) * nu + j * (X - 1) + i] =
+              mask_u[j * (X - 1) + i] ? factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i]) : 1e37;
+        }
+      for (std::size_t j = 0; j + 1 < E; ++j)
+        for (std::size_t i = 0; i < X; ++i) {
+          const PlaneVector at = grid_point(s, j + 0.5, double(i));
+          V[(t * K + l) * nv + j * X + i] =
+              mask_v[j * X + i] ? factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i] + M_PI / 2) : 1e37;
+        }
+    }
+  }
+  NcFile nc = NcFile::create(path);
+  nc.put_att("", "comment", f.comment);
+  nc.define_dim("ocean_time", T);
+  nc.define_dim("s_rho", K);
+  nc.define_dim("eta_rho", E);
+  nc.define_dim("xi_rho", X);
+  nc.define_dim("eta_u", E);
+  nc.define_dim("xi_u", X - 1);
+  nc.define_dim("eta_v", E - 1);
+  nc.define_dim("xi_v", X);
+  nc.define_var("ocean_time", NC_DOUBLE, {"ocean_time"});
+  nc.put_att("ocean_time", "units", f.time_units);
+  nc.put_att("ocean_time", "calendar", f.calendar);
+  nc.define_var("lon_rho", NC_DOUBLE, {"eta_rho", "xi_rho"});
+  nc.put_att("lon_rho", "units", "degree_east");
+  nc.define_var("lat_rho", NC_DOUBLE, {"eta_rho", "xi_rho"});
+  nc.put_att("lat_rho", "units", "degree_north");
+  nc.define_var("angle", NC_DOUBLE, {"eta_rho", "xi_rho"});
+  nc.put_att("angle", "units", "radians");
+  for (const char* m : {"mask_rho", "h"}) nc.define_var(m, NC_DOUBLE, {"eta_rho", "xi_rho"});
+  nc.define_var("mask_u", NC_DOUBLE, {"eta_u", "xi_u"});
+  nc.define_var("mask_v", NC_DOUBLE, {"eta_v", "xi_v"});
+  nc.define_var("zeta", NC_FLOAT, {"ocean_time", "eta_rho", "xi_rho"});
+  nc.define_var("u", NC_DOUBLE, {"ocean_time", "s_rho", "eta_u", "xi_u"});
+  nc.put_att("u", "_FillValue", 1e37);
+  nc.define_var("v", NC_DOUBLE, {"ocean_time", "s_rho", "eta_v", "xi_v"});
+  nc.put_att("v", "_FillValue", 1e37);
+  nc.end_definitions();
+  nc.write("ocean_time", f.times_s.data());
+  nc.write("lon_rho", g.lon.data());
+  nc.write("lat_rho", g.lat.data());
+  nc.write("angle", angle.data());
+  nc.write("mask_rho", mask_rho.data());
+  nc.write("h", h.data());
+  nc.write("mask_u", mask_u.data());
+  nc.write("mask_v", mask_v.data());
+  nc.write("zeta", zeta.data());
+  nc.write("u", U.data());
+  nc.write("v", V.data());
   nc.close();
 }
 

@@ -1,0 +1,137 @@
+// ROMS files through ingest and regrid: u/v on the C-grid's u- and v-points along a rotated
+// grid, angle in radians (sign pinned), masks, s-layers, and the current on the Cartesian grid.
+#include <catch2/catch.hpp>
+
+#include <netcdf.h>
+
+#include <cmath>
+
+#include "io/forecast_ingest.hpp"
+#include "io/forecast_regrid.hpp"
+#include "io/scenario.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/model_fixtures.hpp"
+#include "tests/support/scenario_text.hpp"
+
+using namespace tideplan;
+using namespace tideplan::test;
+
+namespace {
+
+PlaneVector linear_current(double t, double x, double y) {
+  return {-0.4 + 2e-4 * (x - 520000) + 1e-5 * t / 60, 0.6 - 1.5e-4 * (y - 4260000)};
+}
+
+Scenario roms_scenario(const std::filesystem::path& dir, const ModelFixture& f, const std::string& layer = "surface") {
+  write_roms((dir / "roms.nc").string(), f);
+  const ModelGeometry g = model_geometry(f.grid);
+  ScenarioText st;
+  st.forecast = (dir / "roms.nc").string();
+  st.layout = "roms";
+  st.work_dir = (dir / "out").string();
+  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
+  st.lon_min = g.lon[mid] - 0.005, st.lon_max = g.lon[mid] + 0.005;
+  st.lat_min = g.lat[mid] - 0.004, st.lat_max = g.lat[mid] + 0.004;
+  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
+  st.extra = "forecast:\n  current_layer: " + layer + "\n";
+  // The forecast section is already written: put current_layer into it instead.
+  std::string yaml = st.yaml();
+  yaml = yaml.substr(0, yaml.size() - st.extra.size());
+  yaml.insert(yaml.find("  layout: roms\n") + 15, "  current_layer: " + layer + "\n");
+  write_text(dir / "s.yaml", yaml);
+  return load_scenario(dir / "s.yaml");
+}
+
+double interior_error(const ModelFixture& f, const ModelForecast& m, double scale = 1) {
+  const ModelGeometry g = model_geometry(f.grid);
+  const Projection p(f.grid.crs);
+  double worst = 0;
+  for (std::size_t k = 0; k < m.times.size(); ++k)
+    for (int r = 1; r + 1 < m.grid.rows; ++r)
+      for (int c = 1; c + 1 < m.grid.cols; ++c) {
+        const std::size_t q = m.grid.index(r, c), i = k * m.grid.size() + q;
+        if (!m.state.wet[i]) continue;
+        PlaneVector want = plane_to_east_north(p, g.x[q], g.y[q], f.current(m.times[k] - kFixtureEpoch, g.x[q], g.y[q]));
+        worst = std::max({worst, std::fabs(m.state.east_mps[i] - scale * want.x), std::fabs(m.state.north_mps[i] - scale * want.y)});
+      }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("ROMS: a linear current on a 30-degree-rotated C-grid comes back east/north and on the Cartesian grid") {
+  const auto dir = temp_dir("roms-rot");
+  ModelFixture f;
+  f.grid.rotation_deg = 30;
+  f.times_s = every_10min(3);
+  f.current = linear_current;
+  const Scenario s = roms_scenario(dir, f);
+  const ForecastArtefact a = ingest_forecast(s);
+  REQUIRE(a.forecast.times.size() == 13);
+  REQUIRE(interior_error(f, a.forecast) < 1e-4);
+  const FlowField flow = regrid_forecast(s, a.forecast);
+  double worst = 0;
+  std::size_t checked = 0;
+  for (std::size_t k = 0; k < flow.times.size(); ++k)
+    for (int j = 0; j < flow.grid.ny; ++j)
+      for (int i = 0; i < flow.grid.nx; ++i) {
+        const std::size_t p = flow.at(k, i, j);
+        if (flow.obstacle[p]) continue;
+        const PlaneVector want = linear_current(flow.times[k] - kFixtureEpoch, flow.grid.x(i), flow.grid.y(j));
+        worst = std::max({worst, std::fabs(flow.u_mps[p] - want.x), std::fabs(flow.v_mps[p] - want.y)});
+        ++checked;
+      }
+  INFO("worst " << worst);
+  REQUIRE(checked > 1000);
+  REQUIRE(worst < 1e-3);
+}
+
+TEST_CASE("ROMS angle is radians from true east to xi, counter-clockwise (sign pinned)") {
+  const auto dir = temp_dir("roms-angle");
+  ModelFixture f;
+  f.grid.rows = 5, f.grid.cols = 5;
+  f.times_s = every_10min(3);
+  const Scenario s = roms_scenario(dir, f);
+  int id, v;
+  REQUIRE(nc_open((dir / "roms.nc").c_str(), NC_WRITE, &id) == NC_NOERR);
+  std::vector<double> angle(25, M_PI / 2), u(19 * 20, 1.0), w(19 * 20, 0.0);
+  REQUIRE(nc_inq_varid(id, "angle", &v) == NC_NOERR);
+  REQUIRE(nc_put_var_double(id, v, angle.data()) == NC_NOERR);
+  REQUIRE(nc_inq_varid(id, "u", &v) == NC_NOERR);
+  REQUIRE(nc_put_var_double(id, v, u.data()) == NC_NOERR);
+  REQUIRE(nc_inq_varid(id, "v", &v) == NC_NOERR);
+  REQUIRE(nc_put_var_double(id, v, w.data()) == NC_NOERR);
+  REQUIRE(nc_close(id) == NC_NOERR);
+  const ForecastArtefact a = ingest_forecast(s);
+  for (std::size_t p = 0; p < a.forecast.state.wet.size(); ++p) {
+    REQUIRE(a.forecast.state.east_mps[p] == Approx(0).margin(1e-9));
+    REQUIRE(a.forecast.state.north_mps[p] == Approx(1).margin(1e-9));
+  }
+}
+
+TEST_CASE("ROMS s-layers: surface is the last s_rho, depth_average weighs the layers") {
+  ModelFixture f;
+  f.times_s = every_10min(3);
+  f.roms_layers = 3;  // factors 0.25, 0.5, 1 from the bottom up; equal layers without s_w
+  const auto d1 = temp_dir("roms-surface");
+  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d1, f, "surface")).forecast) < 1e-4);
+  const auto d2 = temp_dir("roms-average");
+  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d2, f, "depth_average")).forecast, 1.75 / 3) < 1e-4);
+  // 5 m below the surface of a 10 m column of three equal layers: the middle layer's centre.
+  const auto d3 = temp_dir("roms-depth");
+  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d3, f, "5m")).forecast, 0.5) < 1e-4);
+}
+
+TEST_CASE("ROMS land (mask_rho) is neither wet nor given a current") {
+  const auto dir = temp_dir("roms-land");
+  ModelFixture f;
+  f.times_s = every_10min(3);
+  f.land = [](int r, int c) { return r >= 8 && r < 12 && c >= 10 && c < 14; };
+  const ForecastArtefact a = ingest_forecast(roms_scenario(dir, f));
+  const ModelForecast& m = a.forecast;
+  REQUIRE_FALSE(m.grid.in_domain[m.grid.index(9, 11)]);
+  REQUIRE_FALSE(m.state.wet[m.grid.index(9, 11)]);
+  REQUIRE(m.state.east_mps[m.grid.index(9, 11)] == 0);
+  REQUIRE(m.state.wet[m.grid.index(9, 9)]);
+  REQUIRE(interior_error(f, m) < 0.03);  // one-sided next to land, exact elsewhere
+}
