@@ -53,7 +53,7 @@ std::optional<UtcSeconds> parse_iso8601(const std::string& text) {
          offset_s;
 }
 
-std::string format_iso8601(UtcSeconds t) {
+std::string format_iso8601(UtcSeconds t, bool with_seconds) {
   const double rounded = std::round(t);
   const long days = static_cast<long>(std::floor(rounded / 86400.0));
   long secs = static_cast<long>(rounded - days * 86400.0);
@@ -62,7 +62,7 @@ std::string format_iso8601(UtcSeconds t) {
   civil_from_days(days, y, mo, d);
   const long h = secs / 3600, mi = (secs % 3600) / 60, s = secs % 60;
   char buf[96];  // room for any long, which keeps -Wformat-truncation quiet
-  if (s == 0)
+  if (s == 0 && !with_seconds)
     std::snprintf(buf, sizeof buf, "%04ld-%02u-%02uT%02ld:%02ldZ", y, mo, d, h, mi);
   else
     std::snprintf(buf, sizeof buf, "%04ld-%02u-%02uT%02ld:%02ld:%02ldZ", y, mo, d, h, mi, s);

@@ -15,8 +15,9 @@ long days_from_civil(long year, unsigned month, unsigned day);
 // A zone offset other than UTC is converted. Returns nullopt when the text is not such a time.
 std::optional<UtcSeconds> parse_iso8601(const std::string& text);
 
-// "2018-09-13T23:27:00Z" (seconds shown only when not zero, fractions rounded to 1 s).
-std::string format_iso8601(UtcSeconds t);
+// "2018-09-13T23:27Z" (seconds shown only when not zero, or always with `with_seconds`;
+// fractions rounded to 1 s).
+std::string format_iso8601(UtcSeconds t, bool with_seconds = false);
 
 // "12h", "10min", "90s", "1.5h", "2d", "1h30min". Returns nullopt when malformed or negative.
 std::optional<double> parse_duration_s(const std::string& text);

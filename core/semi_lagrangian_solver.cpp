@@ -14,6 +14,7 @@
 
 #include "core/errors.hpp"
 #include "core/grid_masks.hpp"
+#include "core/reach_extension.hpp"
 #include "core/value_solver.hpp"
 
 namespace tideplan {
@@ -25,7 +26,7 @@ constexpr int kCoarseHeadings = 16;
 // What one backward step from t + dt to t reads.
 struct Step {
   const PlaneGrid& g;
-  const float* later;  // V(t + dt, .); +inf where unreachable or obstacle
+  const float* later;  // V(t + dt, .) capped at the time left; +inf on obstacles
   const float* u0;     // current at t
   const float* v0;
   const float* uh;  // current at t + dt/2
@@ -36,6 +37,8 @@ struct Step {
   double dt, r;
   TargetDisc target;
   double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
+  double cap;             // time left until the horizon (+inf with hold_last)
+  double tolerance;       // values within this of `cap` mean "not reachable in time"
 };
 
 // A heading as a unit vector: rotations by fixed angles need no trigonometry.
@@ -76,9 +79,9 @@ inline bool sample_current(const Step& s, double x, double y, double& u, double&
   return true;
 }
 
-// Bilinear interpolation over the reachable corners only, renormalised, so that values of
-// water next to land are not polluted by M; a point closer to unreachable corners than to
-// reachable ones (weight < 1/2) is itself unreachable.
+// Bilinear interpolation over the water corners only, renormalised, so that values of water
+// next to land are not polluted by obstacles; a point closer to obstacle corners than to
+// water ones (weight < 1/2) is itself in the obstacle.
 inline float sample_later(const Step& s, double x, double y) {
   std::size_t p;
   double a, b;
@@ -163,9 +166,16 @@ const Heading* coarse_headings() {
 // heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
 float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
   const std::size_t p = s.g.index(i, j);
-  if (s.obstacle[p] || !s.may_reach[p]) return kInvalid;
+  if (s.obstacle[p]) return kInvalid;
+  // Waiting out the horizon "costs" the time left: V is capped there, which keeps it
+  // continuous across the edge of the reachable set (an infinite value would make that
+  // edge stall where it meets the grid's staircase).
+  if (!s.may_reach[p]) {
+    heading_x = std::numeric_limits<float>::quiet_NaN();
+    return static_cast<float>(s.cap);
+  }
   const double x = s.g.x(i), y = s.g.y(j);
-  double best = kInvalid;
+  double best = s.cap;
 
   // Arrival within this step: exact for a current uniform over the step's reach.
   const double dcx = s.target.x_m - x, dcy = s.target.y_m - y;
@@ -202,11 +212,14 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
   if (descent_heading(s, i, j, descent) &&
       !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
     consider(descent);
-  if (s.near_obstacle[p] || g0 == kInvalid)
+  // A node with no heading yet has just come within reach (or is still outside): its
+  // neighbourhood mixes reachable values with capped or extended ones, and the local
+  // gradient cannot be trusted.
+  if (s.near_obstacle[p] || !has_previous || g0 == kInvalid)
     for (int k = 0; k < kCoarseHeadings; ++k) consider(coarse_headings()[k]);
 
   if (g0 < kInvalid) {
-    double delta = g0 == kInvalid ? 0.2 : kDelta;
+    double delta = kDelta;
     for (int level = 0; level < 3; ++level) {
       const double c = std::cos(delta), sn = std::sin(delta);
       float gm = value_after_heading(s, p, x, y, h0.rotated(c, -sn));
@@ -237,9 +250,9 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
       if (slides == 0 && std::fabs(shift) <= 0.5) break;
       delta *= 0.25;
     }
-    heading_x = static_cast<float>(h0.ex);
-    heading_y = static_cast<float>(h0.ey);
     best = std::min(best, s.dt + double(g0));
+    heading_x = best < s.cap - s.tolerance ? static_cast<float>(h0.ex) : std::numeric_limits<float>::quiet_NaN();
+    heading_y = static_cast<float>(h0.ey);
   }
   return static_cast<float>(best);
 }
@@ -324,10 +337,15 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
       target_value[p] = static_cast<float>((d - target.radius_m) / r);
     }
 
-  auto publish = [&](int k, const std::vector<float>& v) {
+  const bool capped = settings.terminal == TerminalCondition::unreachable && flow.times.size() > 1;
+  auto cap_at = [&](UtcSeconds t) { return capped ? window.horizon_end - t : double(kInvalid); };
+  // Float rounding of values of order 1e4 s is ~1e-3 s; anything this close to the time left
+  // is "cannot make it".
+  const double tolerance = 0.5;
+  auto publish = [&](int k, const std::vector<float>& v, double cap) {
     float* dst = out.layer(k);
     for (std::size_t p = 0; p < n; ++p)
-      dst[p] = in_target[p] ? 0.0f : (v[p] < kInvalid ? v[p] : static_cast<float>(M));
+      dst[p] = in_target[p] ? 0.0f : (v[p] < cap - tolerance ? v[p] : static_cast<float>(M));
   };
 
   std::vector<float> u0, v0, uh, vh;
@@ -350,7 +368,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     // A single forecast time: the current never changes, V is the steady solution.
     SteadyReport sr;
     const std::vector<float> v = steady_at(flow.first_time(), sr);
-    for (int k = 0; k < window.count; ++k) publish(k, v);
+    for (int k = 0; k < window.count; ++k) publish(k, v, kInvalid);
     rep.steady_sweeps = sr.sweeps;
     if (report) *report = rep;
     if (progress) progress(1.0);
@@ -363,7 +381,9 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     later = steady_at(window.horizon_end, sr);
     rep.steady_sweeps = sr.sweeps;
   } else {
-    for (std::size_t p = 0; p < n; ++p) later[p] = in_target[p] ? target_value[p] : kInvalid;
+    flow.obstacles_at(window.horizon_end, obstacle);
+    for (std::size_t p = 0; p < n; ++p)
+      later[p] = in_target[p] ? target_value[p] : obstacle[p] ? kInvalid : 0.0f;
   }
 
   const double vmax = flow.max_speed_mps();
@@ -379,7 +399,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   int next_departure = window.count - 1;
   auto publish_if_departure = [&](UtcSeconds t, const std::vector<float>& v) {
     while (next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6) {
-      publish(next_departure, v);
+      publish(next_departure, v, cap_at(t));
       --next_departure;
     }
   };
@@ -395,12 +415,15 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     const int reach_cells =
         2 + static_cast<int>(std::ceil((r + vmax) * dt / std::min(g.dx_m, g.dy_m)));
     dilate_mask(g, obstacle.data(), reach_cells, near_obstacle);
+    const double later_cap = cap_at(t1);
 #pragma omp parallel for num_threads(threads)
-    for (std::size_t p = 0; p < n; ++p) reachable[p] = later[p] < kInvalid;
+    for (std::size_t p = 0; p < n; ++p) reachable[p] = later[p] < later_cap - tolerance;
     dilate_mask(g, reachable.data(), reach_cells, may_reach);
+    if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
 
     const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), obstacle.data(),
-                 near_obstacle.data(), may_reach.data(), dt, r, target, 1 / g.dx_m, 1 / g.dy_m};
+                 near_obstacle.data(), may_reach.data(), dt, r, target, 1 / g.dx_m, 1 / g.dy_m,
+                 cap_at(t), tolerance};
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
@@ -413,6 +436,57 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   }
   if (report) *report = rep;
   return out;
+}
+
+}  // namespace tideplan
+
+namespace tideplan {
+
+// Gauss-Seidel sweeps of the same semi-Lagrangian update on a steady problem: V(x) =
+// min over headings of [tau + V(foot)], in place, in the 4 alternating orderings. Started
+// from the first-order fast-sweeping solution, it converges in a few sweeps to the long-step
+// scheme's answer, whose interpolation error is spread over steps of several cells.
+int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const std::uint8_t* obstacle,
+                                  const TargetDisc& target, double r, double step_length_m, double tolerance_s,
+                                  int max_sweeps, std::vector<float>& V) {
+  const std::size_t n = g.size();
+  double vmax = 0;
+  for (std::size_t p = 0; p < n; ++p)
+    if (!obstacle[p]) vmax = std::max(vmax, std::hypot(double(u[p]), double(v[p])));
+  const double tau = step_length_m / (r + vmax);
+  std::vector<std::uint8_t> near_obstacle, may_reach(n, 1);
+  const int reach_cells = 2 + static_cast<int>(std::ceil((r + vmax) * tau / std::min(g.dx_m, g.dy_m)));
+  dilate_mask(g, obstacle, reach_cells, near_obstacle);
+  std::vector<float> hx(n, std::numeric_limits<float>::quiet_NaN()), hy(n, 0.0f);
+  std::vector<std::uint8_t> in_target(n);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
+  const Step s{g, V.data(), u, v, u, v, obstacle, near_obstacle.data(), may_reach.data(), tau, r, target,
+               1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0};
+  const int orders[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+  double cycle_change = 0;
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    const int si = orders[sweep % 4][0], sj = orders[sweep % 4][1];
+    double change = 0;
+    for (int jj = 0; jj < g.ny; ++jj) {
+      const int j = sj > 0 ? jj : g.ny - 1 - jj;
+      for (int ii = 0; ii < g.nx; ++ii) {
+        const int i = si > 0 ? ii : g.nx - 1 - ii;
+        const std::size_t p = g.index(i, j);
+        if (in_target[p] || obstacle[p]) continue;
+        // Values only ever decrease, as in fast sweeping: the iteration is monotone and
+        // cannot cycle between two headings of nearly equal cost.
+        const float updated = update_node(s, i, j, hx[p], hy[p]);
+        if (updated < V[p]) {
+          change = std::max(change, double(V[p]) - updated);
+          V[p] = updated;
+        }
+      }
+    }
+    cycle_change = sweep % 4 == 0 ? change : std::max(cycle_change, change);
+    if (sweep % 4 == 3 && cycle_change <= tolerance_s) return sweep + 1;
+  }
+  return max_sweeps;
 }
 
 }  // namespace tideplan

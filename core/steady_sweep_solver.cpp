@@ -128,10 +128,24 @@ std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const 
       break;
     }
   }
-  if (report) *report = rep;
+  // Second phase: the first-order answer seeds sweeps of the long-step semi-Lagrangian
+  // update, which removes most of the first-order error (docs/solver.md).
   std::vector<float> out(n);
-  for (std::size_t p = 0; p < n; ++p)
-    out[p] = V[p] < kInf ? static_cast<float>(V[p]) : static_cast<float>(unreachable_s);
+  for (std::size_t p = 0; p < n; ++p) {
+    const bool inside = target.contains(g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)));
+    out[p] = V[p] < kInf ? static_cast<float>(inside ? 0.0 : V[p]) : std::numeric_limits<float>::infinity();
+    if (inside) out[p] = static_cast<float>((target.distance_to_centre(g.x(int(p % g.nx)), g.y(int(p / g.nx))) - target.radius_m) / r);
+  }
+  // Headings are re-optimised at every update, which leaves changes of order 1e-2 s that
+  // no tolerance below that would ever see settle.
+  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, obstacle, target, r, settings.max_step_length_m,
+                                              std::max(settings.steady_tolerance_s, 0.05),
+                                              settings.steady_max_sweeps, out);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!std::isfinite(out[p])) out[p] = static_cast<float>(unreachable_s);
+    else if (out[p] < 0) out[p] = 0;
+  }
+  if (report) *report = rep;
   return out;
 }
 

@@ -46,6 +46,13 @@ std::vector<float> solve_steady_value(const PlaneGrid& grid, const float* u_mps,
                                       double speed_mps, double unreachable_s,
                                       const SolverSettings& settings, SteadyReport* report = nullptr);
 
+// Gauss-Seidel sweeps of the semi-Lagrangian update on a steady problem, in place, from a
+// first guess V (+inf on obstacles and unreachable cells, minus the time to the edge inside
+// the target). Returns the number of sweeps.
+int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const std::uint8_t* obstacle,
+                                  const TargetDisc& target, double r, double step_length_m, double tolerance_s,
+                                  int max_sweeps, std::vector<float>& V);
+
 // Unreachable value M for a window when the settings leave it automatic.
 double unreachable_value_for(const DepartureWindow& window, const SolverSettings& settings);
 

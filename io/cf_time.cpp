@@ -36,7 +36,8 @@ CfTimeUnits parse_cf_time_units(const std::string& units, const std::string& cal
                   d[6].matched ? static_cast<int>(std::stod(d[6])) : 0);
     std::string zone = d[7];
     if (zone == "UTC" || zone == "utc" || zone == "GMT") zone = "Z";
-    date = std::string(buf) + zone;
+    date.assign(buf);
+    date.append(zone);  // (operator+ here trips a GCC 12 -Wrestrict false positive)
   }
   const auto epoch = parse_iso8601(date);
   if (!epoch) throw InputError(context + ": reference date in time units '" + units + "' not understood");

@@ -32,7 +32,7 @@ bool Log::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 void Log::write(LogLevel level, const std::string& message) {
   if (level < g_level) return;
   std::lock_guard<std::mutex> lock(g_mutex);
-  const std::string stamp = format_iso8601(static_cast<double>(std::time(nullptr)));
+  const std::string stamp = format_iso8601(static_cast<double>(std::time(nullptr)), true);
   std::fprintf(stderr, "%s %s %s: %s\n", stamp.c_str(), level_name(level), g_stage.c_str(),
                message.c_str());
   std::fflush(stderr);

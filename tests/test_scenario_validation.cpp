@@ -1,0 +1,96 @@
+// Scenario files: defaults merged under the scenario, strict keys, errors naming file, line,
+// key path and what was expected.
+#include <catch2/catch.hpp>
+
+#include "core/errors.hpp"
+#include "io/scenario.hpp"
+#include "tests/support/fixtures.hpp"
+
+using namespace tideplan;
+using namespace tideplan::test;
+
+namespace {
+std::string error_of(const std::string& yaml) {
+  const auto dir = temp_dir("scenario-validation");
+  write_text(dir / "s.yaml", yaml);
+  try {
+    load_scenario(dir / "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kTarget = "target: {x_m: 5000, y_m: 5000}\n";
+}  // namespace
+
+TEST_CASE("a scenario only says what differs from the defaults") {
+  const auto dir = temp_dir("scenario-merge");
+  write_text(dir / "bay.yaml", kTarget + "vehicle:\n  speed_mps: 1.5\nwindow:\n  start: 2018-09-13T23:27Z\n  duration: 6h\n");
+  const Scenario s = load_scenario(dir / "bay.yaml");
+  CHECK(s.name == "bay");
+  CHECK(s.work_dir == std::filesystem::path("out/bay"));
+  CHECK(s.vehicle.speed_mps == 1.5);
+  CHECK(s.vehicle.min_depth_m == 0.0);         // from the defaults
+  CHECK(s.window.departure_step_s == 600.0);   // default 10min
+  CHECK(s.window.duration_s == 21600.0);
+  CHECK(s.window.start_kind == WindowSpec::Start::explicit_time);
+  CHECK(s.window.start == 1536881220.0);
+  CHECK(s.target.radius_m == 100.0);
+  CHECK(*s.target.centre.x_m == 5000.0);
+  CHECK(s.speeds() == std::vector<double>{1.5});
+}
+
+TEST_CASE("unknown keys are errors, with the file, line and key path") {
+  const std::string e = error_of(kTarget + "vehicle:\n  sped_mps: 1.0\n");
+  CHECK_THAT(e, Catch::Contains("s.yaml:3"));
+  CHECK_THAT(e, Catch::Contains("unknown key 'vehicle.sped_mps'"));
+  CHECK_THAT(e, Catch::Contains("speed_mps"));  // what was expected
+  CHECK_THAT(error_of(kTarget + "vehical: {}\n"), Catch::Contains("unknown key 'vehical'"));
+}
+
+TEST_CASE("wrong types and values name the key and what was expected") {
+  std::string e = error_of(kTarget + "vehicle:\n  speed_mps: fast\n");
+  CHECK_THAT(e, Catch::Contains("s.yaml:3"));
+  CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps'"));
+  CHECK_THAT(e, Catch::Contains("expected a number"));
+  e = error_of(kTarget + "vehicle:\n  speed_mps: 0\n");
+  CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps': expected a positive number, got '0'"));
+  e = error_of(kTarget + "window:\n  duration: 12 hours\n");
+  CHECK_THAT(e, Catch::Contains("'window.duration': expected a duration such as 12h"));
+  e = error_of(kTarget + "window:\n  start: 2018-09-33\n");
+  CHECK_THAT(e, Catch::Contains("'window.start'"));
+  e = error_of(kTarget + "solver:\n  terminal: forever\n");
+  CHECK_THAT(e, Catch::Contains("'solver.terminal': expected one of unreachable | hold_last"));
+  e = error_of(kTarget + "vehicle: 1.0\n");
+  CHECK_THAT(e, Catch::Contains("'vehicle': expected a mapping"));
+  e = error_of("target: {lon: -8.8}\n");
+  CHECK_THAT(e, Catch::Contains("'target.lat'"));
+  e = error_of("vehicle: {speed_mps: 1}\n");
+  CHECK_THAT(e, Catch::Contains("'target.lon': expected a position"));
+}
+
+TEST_CASE("malformed YAML is one line naming the file and line") {
+  const std::string e = error_of("vehicle: {speed_mps: 1\n");
+  CHECK_THAT(e, Catch::Contains("s.yaml:"));
+  CHECK_THAT(e, Catch::Contains("malformed YAML"));
+  CHECK(e.find('\n') == std::string::npos);
+}
+
+TEST_CASE("rendezvous plans: unknown keys inside list items are caught too, speeds are collected") {
+  const std::string plan =
+      "rendezvous:\n"
+      "  - name: meet\n"
+      "    leader: {x_m: 1000, y_m: 1000, departure: 2018-09-14T00:00Z}\n"
+      "    band: 15min\n"
+      "    followers:\n"
+      "      - {name: auv-2, speed_mps: 1.5, departure: free}\n";
+  const auto dir = temp_dir("scenario-rendezvous");
+  write_text(dir / "r.yaml", kTarget + plan);
+  const Scenario s = load_scenario(dir / "r.yaml");
+  REQUIRE(s.rendezvous.size() == 1);
+  CHECK(s.rendezvous[0].band_s == 900.0);
+  CHECK(s.rendezvous[0].followers[0].free_departure);
+  CHECK(s.speeds() == std::vector<double>{1.0, 1.5});
+  const std::string e = error_of(kTarget + plan + "      - name: auv-3\n        colour: red\n");
+  CHECK_THAT(e, Catch::Contains("unknown key"));
+}

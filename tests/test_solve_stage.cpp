@@ -1,0 +1,158 @@
+// tideplan-solve end to end: flow.nc in, value.nc out, and every kind of bad input refused
+// with exit status 2, a clear message and no artefact.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/value_solver.hpp"
+#include "io/flow_artefact.hpp"
+#include "io/netcdf_file.hpp"
+#include "io/value_artefact.hpp"
+#include "tests/support/exact_solutions.hpp"
+#include "tests/support/fixtures.hpp"
+
+using namespace tideplan;
+using namespace tideplan::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const double kStart = 1536881220.0;  // 2018-09-13T23:27Z
+
+FlowField small_flow() {
+  std::vector<double> times;
+  for (int k = 0; k <= 12; ++k) times.push_back(kStart + k * 600.0);
+  FlowField f = uniform_flow(41, 31, 100, times, [](double) { return std::pair{0.3, 0.1}; });
+  f.grid.x0_m = 500000;
+  f.grid.y0_m = 4250000;
+  // An island west of the target, present at every time.
+  for (std::size_t k = 0; k < times.size(); ++k)
+    for (int j = 12; j <= 18; ++j)
+      for (int i = 10; i <= 12; ++i) f.obstacle[f.at(k, i, j)] = 1;
+  return f;
+}
+
+struct Case {
+  fs::path dir, scenario;
+};
+
+Case make_case(const std::string& name, const std::string& extra_yaml, bool write_flow_file = true) {
+  Case c;
+  c.dir = temp_dir("solve-" + name);
+  c.scenario = c.dir / "s.yaml";
+  write_text(c.scenario, "work_dir: " + c.dir.string() +
+                             "\ntarget: {x_m: 503000, y_m: 4251500, radius_m: 100}\n"
+                             "window: {start: 2018-09-13T23:27Z, duration: 1h, departure_step: 10min, arrival_margin: 1h}\n" +
+                             extra_yaml);
+  if (write_flow_file) write_flow(c.dir / "flow.nc", small_flow(), {"test", "s", ""});
+  return c;
+}
+
+void expect_refused(const Case& c, const std::string& message) {
+  const StageRun r = run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string());
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains(message));
+  CHECK_FALSE(fs::exists(c.dir / "value.nc"));
+}
+
+}  // namespace
+
+TEST_CASE("tideplan-solve writes value.nc that matches the in-process solver") {
+  const Case c = make_case("ok", "");
+  const StageRun r = run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("INFO  solve:"));
+  const ValueArtefact a = read_values(c.dir / "value.nc");
+  REQUIRE(a.by_speed.size() == 1);
+  const ValueFunction& V = a.by_speed[0];
+  CHECK(V.departures.size() == 7);
+  CHECK(V.departures.front() == kStart);
+  CHECK(a.target.x_m == 503000);
+  const ValueFunction direct = solve_value_function(small_flow(), a.target, 1.0,
+                                                    DepartureWindow::from_duration(kStart, 3600, 600, 3600), SolverSettings{});
+  CHECK(V.seconds == direct.seconds);
+  // Away from the island, the uniform-current formula holds.
+  CHECK(V.at(0, 35, 5) == Approx(exact_uniform_steady(503500, 4250500, 503000, 4251500, 100, 1.0, 0.3, 0.1)).epsilon(0.02));
+  CHECK(V.at(0, 11, 15) == Approx(V.unreachable_s));  // on the island
+  const NcFile nc = NcFile::open(c.dir / "value.nc");
+  CHECK(nc.text_att("", "Conventions").value() == "CF-1.8");
+  CHECK(nc.text_att("value_function", "units").value() == "s");
+}
+
+TEST_CASE("--help and --version exit 0, unknown flags exit 2") {
+  CHECK(run_stage_exe("tideplan-solve", "--help").status == 0);
+  const StageRun v = run_stage_exe("tideplan-solve", "--version");
+  CHECK(v.status == 0);
+  CHECK_THAT(v.output, Catch::Contains("tideplan-solve 0."));
+  CHECK(run_stage_exe("tideplan-solve", "--scenari x.yaml").status == 2);
+  CHECK(run_stage_exe("tideplan-solve", "").status == 2);
+}
+
+TEST_CASE("bad configuration is refused with exit status 2") {
+  expect_refused(make_case("unknown-key", "vehicle: {sped_mps: 1}\n"), "unknown key 'vehicle.sped_mps'");
+  expect_refused(make_case("wrong-type", "vehicle: {speed_mps: quick}\n"), "'vehicle.speed_mps': expected a number");
+  expect_refused(make_case("zero-speed", "vehicle: {speed_mps: 0}\n"), "expected a positive number");
+  expect_refused(make_case("too-big", "solver: {max_memory_gib: 0.00001}\n"), "solver.max_memory_gib");
+}
+
+TEST_CASE("bad targets are refused") {
+  Case c = make_case("target-outside", "");
+  write_text(c.scenario, read_text(c.scenario) + "\n");
+  {
+    const Case o = make_case("target-out", "");
+    write_text(o.scenario, "work_dir: " + o.dir.string() +
+                               "\ntarget: {x_m: 900000, y_m: 4251500}\nwindow: {start: 2018-09-13T23:27Z, duration: 1h}\n");
+    expect_refused(o, "lies outside the grid");
+  }
+  {
+    const Case o = make_case("target-on-land", "");
+    write_text(o.scenario, "work_dir: " + o.dir.string() +
+                               "\ntarget: {x_m: 501100, y_m: 4251500}\nwindow: {start: 2018-09-13T23:27Z, duration: 1h}\n");
+    expect_refused(o, "lies on an obstacle");
+  }
+}
+
+TEST_CASE("bad flow.nc is refused") {
+  expect_refused(make_case("missing-flow", "", false), "flow.nc: file not found");
+  {
+    const Case c = make_case("malformed-flow", "", false);
+    write_text(c.dir / "flow.nc", "this is not NetCDF\n");
+    expect_refused(c, "not a readable NetCDF file");
+  }
+  {
+    const Case c = make_case("missing-variable", "", false);
+    NcFile nc = NcFile::create(c.dir / "flow.nc");
+    nc.define_dim("time", 1);
+    nc.define_dim("y", 2);
+    nc.define_dim("x", 2);
+    nc.define_var("u", NC_FLOAT, {"time", "y", "x"});
+    nc.close();
+    expect_refused(c, "missing variable 'v'");
+  }
+  {
+    const Case c = make_case("nan-current", "", false);
+    FlowField f = small_flow();
+    f.u_mps[f.at(3, 30, 20)] = std::nanf("");
+    write_flow(c.dir / "flow.nc", f, {"test", "s", ""});
+    expect_refused(c, "variable 'u' is not a finite current");
+  }
+  {
+    const Case c = make_case("window-outside", "window: {start: 2018-09-15T00:00Z}\n");
+    expect_refused(c, "outside the forecast, which covers 2018-09-13T23:27Z to 2018-09-14T01:27Z");
+  }
+}
+
+TEST_CASE("a failed run leaves the last good value.nc untouched") {
+  const Case c = make_case("keep-last", "");
+  REQUIRE(run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string()).status == 0);
+  const auto before = fs::last_write_time(c.dir / "value.nc");
+  const auto size = fs::file_size(c.dir / "value.nc");
+  write_text(c.dir / "flow.nc", "corrupt\n");
+  CHECK(run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string()).status == 2);
+  CHECK(fs::last_write_time(c.dir / "value.nc") == before);
+  CHECK(fs::file_size(c.dir / "value.nc") == size);
+  for (const auto& e : fs::directory_iterator(c.dir)) CHECK(e.path().filename().string().rfind(".tmp-", 0) != 0);
+}
