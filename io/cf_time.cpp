@@ -34,10 +34,9 @@ CfTimeUnits parse_cf_time_units(const std::string& units, const std::string& cal
     std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", std::stoi(d[1]), std::stoi(d[2]),
                   std::stoi(d[3]), d[4].matched ? std::stoi(d[4]) : 0, d[5].matched ? std::stoi(d[5]) : 0,
                   d[6].matched ? static_cast<int>(std::stod(d[6])) : 0);
-    std::string zone = d[7];
-    if (zone == "UTC" || zone == "utc" || zone == "GMT") zone = "Z";
-    date.assign(buf);
-    date.append(zone);  // (operator+ here trips a GCC 12 -Wrestrict false positive)
+    const std::string zone = d[7];
+    const bool utc = zone == "UTC" || zone == "utc" || zone == "GMT";
+    date = std::string(buf) + (utc ? std::string("Z") : zone);
   }
   const auto epoch = parse_iso8601(date);
   if (!epoch) throw InputError(context + ": reference date in time units '" + units + "' not understood");
