@@ -16,6 +16,7 @@ forecast:
     duration: 12d
     step: 10min
     resolution_m: 100
+    land_mask: ""        # land/water raster (lon/lat, 1 = land) giving the model's shoreline
 
 area:
   crs: auto               # "EPSG:32629", a WKT string, or auto (UTM zone of the area)

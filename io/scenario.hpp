@@ -34,6 +34,7 @@ struct ForecastSpec {
     bool enabled = false;
     UtcSeconds start = 0;
     double duration_s = 0, step_s = 600, resolution_m = 100;
+    std::filesystem::path land_mask;  // GDAL raster, lon/lat, nonzero = land
   } synthetic;
 };
 
