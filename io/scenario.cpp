@@ -65,6 +65,7 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
   syn.step_s = f.duration_s("forecast.synthetic.step");
   syn.resolution_m = f.positive("forecast.synthetic.resolution_m");
   if (!(syn.step_s > 0)) f.fail("forecast.synthetic.step", "a positive duration");
+  if (syn.enabled && s.forecast.path.empty()) s.forecast.path = (s.work_dir / kSyntheticForecastFile).string();
   syn.land_mask = f.file_path("forecast.synthetic.land_mask");
   if (syn.enabled && !fs::exists(syn.land_mask))
     f.fail("forecast.synthetic.land_mask", "an existing land mask raster (not found: " + syn.land_mask.string() + ")");

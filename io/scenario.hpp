@@ -25,6 +25,10 @@ struct Place {
   std::string key;  // where it came from, for messages ("target")
 };
 
+// Where tideplan-synth-forecast writes, under work_dir; forecast.path when that is left empty
+// with forecast.synthetic.enabled (a --work-dir override then needs --forecast too).
+inline constexpr const char* kSyntheticForecastFile = "synthetic/sado-map.nc";
+
 struct ForecastSpec {
   std::string path;  // file or glob; may be replaced by --forecast or FORECAST
   std::string layout;

@@ -19,7 +19,7 @@ namespace {
 const UtcSeconds kProductStart = *parse_iso8601("2018-09-10T00:00Z");
 constexpr double kProductSpanS = 12 * 86400.0;
 
-std::filesystem::path output_path(const Scenario& s) { return s.artefact("synthetic/sado-map.nc"); }
+std::filesystem::path output_path(const Scenario& s) { return s.artefact(kSyntheticForecastFile); }
 
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;

@@ -1,8 +1,7 @@
 # A small, fast variant of scenarios/sado.yaml for the test suite: a 300 m grid and a 3 h
 # window on the same synthetic forecast (generated into out/sado-small).
 forecast:
-  layout: delft3d
-  path: ../out/sado-small/synthetic/sado-map.nc
+  layout: delft3d         # forecast.path left empty: the generated <work_dir>/synthetic/sado-map.nc
   synthetic:
     enabled: true
     start: "2018-09-13T20:00Z"
