@@ -24,13 +24,6 @@ PlaneVector linear_current(double t, double x, double y) {
   return {0.5 + 2e-4 * (x - 520000) + 1e-5 * t / 60, -0.3 + 1.5e-4 * (y - 4260000)};
 }
 
-// Model (row, col) coordinates of a plane point.
-void model_coordinates(const ModelGridSpec& s, double x, double y, double& r, double& c) {
-  const double a = s.rotation_deg * M_PI / 180, dx = x - s.origin_x, dy = y - s.origin_y;
-  c = (dx * std::cos(a) + dy * std::sin(a)) / s.spacing_m;
-  r = (-dx * std::sin(a) + dy * std::cos(a)) / s.spacing_m;
-}
-
 struct Run {
   Scenario scenario;
   FlowField flow;

@@ -45,6 +45,13 @@ inline PlaneVector grid_point(const ModelGridSpec& s, double r, double c) {
           s.origin_y + s.spacing_m * (c * std::sin(a) + r * std::cos(a))};
 }
 
+// Model (row, col) coordinates of a plane point: the inverse of grid_point.
+inline void model_coordinates(const ModelGridSpec& s, double x, double y, double& r, double& c) {
+  const double a = s.rotation_deg * M_PI / 180, dx = x - s.origin_x, dy = y - s.origin_y;
+  c = (dx * std::cos(a) + dy * std::sin(a)) / s.spacing_m;
+  r = (-dx * std::sin(a) + dy * std::cos(a)) / s.spacing_m;
+}
+
 // The angle of true north in the plane at a point, from a step north (independent of
 // Projection::grid_rotation_rad, which steps east).
 inline double north_angle(const Projection& p, double lon, double lat) {
@@ -60,6 +67,12 @@ inline PlaneVector plane_to_east_north(const Projection& p, double x, double y, 
   p.to_geo(x, y, lon, lat);
   const double b = north_angle(p, lon, lat);
   return {v.x * std::sin(b) - v.y * std::cos(b), v.x * std::cos(b) + v.y * std::sin(b)};
+}
+
+// The plane components of a vector given east/north, at a point.
+inline PlaneVector east_north_to_plane(const Projection& p, double lon, double lat, PlaneVector en) {
+  const double b = north_angle(p, lon, lat);
+  return {en.x * std::sin(b) + en.y * std::cos(b), -en.x * std::cos(b) + en.y * std::sin(b)};
 }
 
 inline ModelGeometry model_geometry(const ModelGridSpec& s) {
@@ -292,6 +305,104 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   nc.write("zeta", zeta.data());
   nc.write("u", U.data());
   nc.write("v", V.data());
+  nc.close();
+}
+
+// CF layout on the fixture's curvilinear grid: 2-D lon/lat named by the `coordinates`
+// attribute, eastward/northward currents at the centres (or grid-relative x/y currents with
+// an angle in degrees), land as fill values, optionally packed.
+struct CfOptions {
+  bool grid_relative = false;
+  std::vector<double> depths_m;  // a depth axis (positive down); the current shrinks by 1/(1 + depth/10)
+};
+
+inline void write_cf(const std::string& path, const ModelFixture& f, const CfOptions& o = {}) {
+  const ModelGridSpec& s = f.grid;
+  const ModelGeometry g = model_geometry(f.grid);
+  const Projection p(s.crs);
+  const std::size_t Y = s.rows, X = s.cols, T = f.times_s.size(), n = X * Y;
+  const std::size_t K = o.depths_m.empty() ? 1 : o.depths_m.size();
+  std::vector<double> U(T * K * n, std::nan("")), V(T * K * n, std::nan("")), level(T * n, std::nan(""));
+  std::vector<double> angle(n), depth(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    angle[q] = g.alfa_rad[q] * 180 / M_PI;
+    depth[q] = f.land(int(q / X), int(q % X)) ? std::nan("") : f.depth(int(q / X), int(q % X));
+  }
+  for (std::size_t t = 0; t < T; ++t) {
+    const double ts = f.times_s[t] * f.seconds_per_unit;
+    for (std::size_t q = 0; q < n; ++q) {
+      const int r = int(q / X), c = int(q % X);
+      if (f.land(r, c) || f.dry(ts, r, c)) continue;
+      level[t * n + q] = f.level(ts);
+      const PlaneVector cur = f.current(ts, g.x[q], g.y[q]);
+      for (std::size_t k = 0; k < K; ++k) {
+        const double factor = o.depths_m.empty() ? 1.0 : 1.0 / (1.0 + o.depths_m[k] / 10);
+        const PlaneVector scaled{factor * cur.x, factor * cur.y};
+        const std::size_t i = (t * K + k) * n + q;
+        if (o.grid_relative) {
+          U[i] = along(p, g.x[q], g.y[q], scaled, g.alfa_rad[q]);
+          V[i] = along(p, g.x[q], g.y[q], scaled, g.alfa_rad[q] + M_PI / 2);
+        } else {
+          const PlaneVector en = plane_to_east_north(p, g.x[q], g.y[q], scaled);
+          U[i] = en.x, V[i] = en.y;
+        }
+      }
+    }
+  }
+  NcFile nc = NcFile::create(path);
+  nc.put_att("", "Conventions", "CF-1.8");
+  nc.put_att("", "comment", f.comment);
+  nc.define_dim("time", T);
+  if (K > 1) nc.define_dim("depth", K);
+  nc.define_dim("y", Y);
+  nc.define_dim("x", X);
+  nc.define_var("time", NC_DOUBLE, {"time"});
+  nc.put_att("time", "units", f.time_units);
+  nc.put_att("time", "calendar", f.calendar);
+  nc.put_att("time", "standard_name", "time");
+  if (K > 1) {
+    nc.define_var("depth", NC_DOUBLE, {"depth"});
+    nc.put_att("depth", "positive", "down");
+    nc.put_att("depth", "units", "m");
+  }
+  nc.define_var("nav_lon", NC_DOUBLE, {"y", "x"});
+  nc.put_att("nav_lon", "standard_name", "longitude");
+  nc.put_att("nav_lon", "units", "degrees_east");
+  nc.define_var("nav_lat", NC_DOUBLE, {"y", "x"});
+  nc.put_att("nav_lat", "standard_name", "latitude");
+  nc.put_att("nav_lat", "units", "degrees_north");
+  const std::vector<std::string> dims = K > 1 ? std::vector<std::string>{"time", "depth", "y", "x"}
+                                              : std::vector<std::string>{"time", "y", "x"};
+  define_current(nc, "uo", dims, f.pack_currents);
+  define_current(nc, "vo", dims, f.pack_currents);
+  nc.put_att("uo", "standard_name", o.grid_relative ? "sea_water_x_velocity" : "eastward_sea_water_velocity");
+  nc.put_att("vo", "standard_name", o.grid_relative ? "sea_water_y_velocity" : "northward_sea_water_velocity");
+  nc.put_att("uo", "coordinates", "nav_lon nav_lat");
+  nc.put_att("vo", "coordinates", "nav_lon nav_lat");
+  if (o.grid_relative) {
+    nc.define_var("grid_angle", NC_DOUBLE, {"y", "x"});
+    nc.put_att("grid_angle", "long_name", "angle from true east to the grid x axis");
+    nc.put_att("grid_angle", "units", "degrees");
+  }
+  nc.define_var("zos", NC_FLOAT, {"time", "y", "x"});
+  nc.put_att("zos", "standard_name", "sea_surface_height");
+  nc.define_var("deptho", NC_FLOAT, {"y", "x"});
+  nc.put_att("deptho", "standard_name", "sea_floor_depth_below_geoid");
+  nc.end_definitions();
+  nc.write("time", f.times_s.data());
+  if (K > 1) nc.write("depth", o.depths_m.data());
+  nc.write("nav_lon", g.lon.data());
+  nc.write("nav_lat", g.lat.data());
+  put_short_packed(nc, "uo", U, f.pack_currents);
+  put_short_packed(nc, "vo", V, f.pack_currents);
+  if (o.grid_relative) nc.write("grid_angle", angle.data());
+  std::vector<float> lf(level.begin(), level.end()), df(depth.begin(), depth.end());
+  for (auto& x : lf)
+    if (std::isnan(x)) x = NC_FILL_FLOAT;
+  for (auto& x : df)
+    if (std::isnan(x)) x = NC_FILL_FLOAT;
+  nc.write("zos", lf.data());
+  nc.write("deptho", df.data());
   nc.close();
 }
 
