@@ -39,6 +39,7 @@ struct Step {
   double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
   double cap;             // time left until the horizon (+inf with hold_last)
   double tolerance;       // values within this of `cap` mean "not reachable in time"
+  int step = 0;           // index of the step, to stagger periodic work over the grid
 };
 
 // A heading as a unit vector: rotations by fixed angles need no trigonometry.
@@ -107,16 +108,20 @@ inline bool leg_is_clear(const Step& s, double x0, double y0, double x1, double 
   const int n = 1 + static_cast<int>(len / (0.5 * std::min(s.g.dx_m, s.g.dy_m)));
   for (int k = 1; k <= n; ++k) {
     const double f = static_cast<double>(k) / n;
-    const int i = static_cast<int>(std::lround(s.g.fi(x0 + f * (x1 - x0))));
-    const int j = static_cast<int>(std::lround(s.g.fj(y0 + f * (y1 - y0))));
-    if (i < 0 || j < 0 || i >= s.g.nx || j >= s.g.ny) return false;
+    const double fi = (x0 + f * (x1 - x0) - s.g.x0_m) * s.inv_dx + 0.5;
+    const double fj = (y0 + f * (y1 - y0) - s.g.y0_m) * s.inv_dy + 0.5;
+    if (!(fi >= 0 && fj >= 0)) return false;
+    const int i = static_cast<int>(fi), j = static_cast<int>(fj);  // nearest node
+    if (i >= s.g.nx || j >= s.g.ny) return false;
     if (s.obstacle[s.g.index(i, j)]) return false;
   }
   return true;
 }
 
-// V(t + dt) at the foot point reached by holding heading `theta` for one step from node p.
-inline float value_after_heading(const Step& s, std::size_t p, double x, double y, Heading h) {
+// V(t + dt) at the foot point reached by holding heading `h` for one step from node p;
+// with `check_legs`, +inf when the step's legs cross an obstacle.
+inline float value_after_heading(const Step& s, std::size_t p, double x, double y, Heading h,
+                                 bool check_legs) {
   const double ex = h.ex, ey = h.ey;
   const double xm = x + 0.5 * s.dt * (s.u0[p] + s.r * ex);
   const double ym = y + 0.5 * s.dt * (s.v0[p] + s.r * ey);
@@ -124,8 +129,7 @@ inline float value_after_heading(const Step& s, std::size_t p, double x, double 
   if (!sample_current(s, xm, ym, um, vm)) return kInvalid;
   const double xf = x + s.dt * (um + s.r * ex);
   const double yf = y + s.dt * (vm + s.r * ey);
-  if (s.near_obstacle[p] && !(leg_is_clear(s, x, y, xm, ym) && leg_is_clear(s, xm, ym, xf, yf)))
-    return kInvalid;
+  if (check_legs && !(leg_is_clear(s, x, y, xm, ym) && leg_is_clear(s, xm, ym, xf, yf))) return kInvalid;
   return sample_later(s, xf, yf);
 }
 
@@ -163,6 +167,73 @@ const Heading* coarse_headings() {
   return table.data();
 }
 
+struct HeadingSearch {
+  float value = kInvalid;  // V(t + dt) at the foot point of the best heading
+  Heading heading{1, 0};
+};
+
+// The heading minimising V(t + dt, foot): the previous step's heading and the local descent
+// direction are tried (and 16 headings where `scan`, or where neither is known), then a
+// parabola through three headings refines the best.
+HeadingSearch search_heading(const Step& s, int i, int j, double x, double y, Heading previous,
+                             bool has_previous, bool check_legs, bool scan) {
+  const std::size_t p = s.g.index(i, j);
+  float g0 = kInvalid;
+  Heading h0{1, 0};
+  auto value = [&](Heading h) { return value_after_heading(s, p, x, y, h, check_legs); };
+  auto consider = [&](Heading h) {
+    const float v = value(h);
+    if (v < g0) g0 = v, h0 = h;
+  };
+  if (has_previous) consider(previous);
+  Heading descent;
+  // The refinement below explores +-kDelta around the start, so a descent direction
+  // within that of the previous heading adds nothing.
+  constexpr double kDelta = 0.15;
+  if (descent_heading(s, i, j, descent) &&
+      !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
+    consider(descent);
+  // A node with no heading yet has just come within reach (or is still outside): its
+  // neighbourhood mixes reachable values with capped or extended ones, and the local
+  // gradient cannot be trusted.
+  if (scan || !has_previous || g0 == kInvalid)
+    for (int k = 0; k < kCoarseHeadings; ++k) consider(coarse_headings()[k]);
+  if (g0 == kInvalid) return {};
+
+  double delta = kDelta;
+  for (int level = 0; level < 3; ++level) {
+    const double c = std::cos(delta), sn = std::sin(delta);
+    float gm = value(h0.rotated(c, -sn));
+    float gp = value(h0.rotated(c, sn));
+    int slides = 0;
+    while ((gm < g0 || gp < g0) && slides < 8) {
+      if (gm < gp) {
+        gp = g0, g0 = gm, h0 = h0.rotated(c, -sn);
+        gm = value(h0.rotated(c, -sn));
+      } else {
+        gm = g0, g0 = gp, h0 = h0.rotated(c, sn);
+        gp = value(h0.rotated(c, sn));
+      }
+      ++slides;
+    }
+    double shift = 1;
+    const double curvature = double(gm) - 2.0 * g0 + gp;
+    if (gm < kInvalid && gp < kInvalid && curvature > 0) {
+      shift = std::clamp(0.5 * (double(gm) - gp) / curvature, -1.0, 1.0);
+      if (std::fabs(shift) > 1e-3) {
+        const Heading h1 = h0.rotated_small(shift * delta);
+        const float g1 = value(h1);
+        if (g1 < g0) g0 = g1, h0 = h1;
+      }
+    }
+    // A parabola through headings this close to the optimum leaves an error of order
+    // delta^2 times the offset: one level is enough when no sliding was needed.
+    if (slides == 0 && std::fabs(shift) <= 0.5) break;
+    delta *= 0.25;
+  }
+  return {g0, h0};
+}
+
 // heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
 float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
   const std::size_t p = s.g.index(i, j);
@@ -193,66 +264,23 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
     }
   }
 
-  // Best heading for a full step: start from the last step's heading and the descent
-  // direction (a coarse scan where neither is known or land is near), then refine by a
-  // parabola through three headings.
-  float g0 = kInvalid;
-  Heading h0{1, 0};
-  auto consider = [&](Heading h) {
-    const float v = value_after_heading(s, p, x, y, h);
-    if (v < g0) g0 = v, h0 = h;
-  };
+  // Best heading for a full step. Near land, headings are first searched as if the legs
+  // were clear, and the winner checked: when it does not cross land it is also the best
+  // heading that does not, and the costly leg checks are paid once instead of per heading.
   const bool has_previous = std::isfinite(heading_x);
   const Heading previous{heading_x, heading_y};
-  if (has_previous) consider(previous);
-  Heading descent;
-  // The refinement below explores +-kDelta around the start, so a descent direction
-  // within that of the previous heading adds nothing.
-  constexpr double kDelta = 0.15;
-  if (descent_heading(s, i, j, descent) &&
-      !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
-    consider(descent);
-  // A node with no heading yet has just come within reach (or is still outside): its
-  // neighbourhood mixes reachable values with capped or extended ones, and the local
-  // gradient cannot be trusted.
-  if (s.near_obstacle[p] || !has_previous || g0 == kInvalid)
-    for (int k = 0; k < kCoarseHeadings; ++k) consider(coarse_headings()[k]);
-
-  if (g0 < kInvalid) {
-    double delta = kDelta;
-    for (int level = 0; level < 3; ++level) {
-      const double c = std::cos(delta), sn = std::sin(delta);
-      float gm = value_after_heading(s, p, x, y, h0.rotated(c, -sn));
-      float gp = value_after_heading(s, p, x, y, h0.rotated(c, sn));
-      int slides = 0;
-      while ((gm < g0 || gp < g0) && slides < 8) {
-        if (gm < gp) {
-          gp = g0, g0 = gm, h0 = h0.rotated(c, -sn);
-          gm = value_after_heading(s, p, x, y, h0.rotated(c, -sn));
-        } else {
-          gm = g0, g0 = gp, h0 = h0.rotated(c, sn);
-          gp = value_after_heading(s, p, x, y, h0.rotated(c, sn));
-        }
-        ++slides;
-      }
-      double shift = 1;
-      const double curvature = double(gm) - 2.0 * g0 + gp;
-      if (gm < kInvalid && gp < kInvalid && curvature > 0) {
-        shift = std::clamp(0.5 * (double(gm) - gp) / curvature, -1.0, 1.0);
-        if (std::fabs(shift) > 1e-3) {
-          const Heading h1 = h0.rotated_small(shift * delta);
-          const float g1 = value_after_heading(s, p, x, y, h1);
-          if (g1 < g0) g0 = g1, h0 = h1;
-        }
-      }
-      // A parabola through headings this close to the optimum leaves an error of order
-      // delta^2 times the offset: one level is enough when no sliding was needed.
-      if (slides == 0 && std::fabs(shift) <= 0.5) break;
-      delta *= 0.25;
-    }
-    best = std::min(best, s.dt + double(g0));
-    heading_x = best < s.cap - s.tolerance ? static_cast<float>(h0.ex) : std::numeric_limits<float>::quiet_NaN();
-    heading_y = static_cast<float>(h0.ey);
+  const bool near = s.near_obstacle[p];
+  // Where land is near, optimal paths may switch sides of an island: a coarse scan every
+  // few steps (staggered over the grid) lets a node find the other side.
+  const bool periodic_scan = near && (s.step + i + j) % 8 == 0;
+  HeadingSearch found = search_heading(s, i, j, x, y, previous, has_previous, false, periodic_scan);
+  if (near && found.value < kInvalid && value_after_heading(s, p, x, y, found.heading, true) == kInvalid)
+    found = search_heading(s, i, j, x, y, previous, has_previous, true, true);
+  if (found.value < kInvalid) {
+    best = std::min(best, s.dt + double(found.value));
+    heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
+                                           : std::numeric_limits<float>::quiet_NaN();
+    heading_y = static_cast<float>(found.heading.ey);
   }
   return static_cast<float>(best);
 }
@@ -423,7 +451,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
 
     const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), obstacle.data(),
                  near_obstacle.data(), may_reach.data(), dt, r, target, 1 / g.dx_m, 1 / g.dy_m,
-                 cap_at(t), tolerance};
+                 cap_at(t), tolerance, k};
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
@@ -462,7 +490,7 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
   const Step s{g, V.data(), u, v, u, v, obstacle, near_obstacle.data(), may_reach.data(), tau, r, target,
-               1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0};
+               1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0};
   const int orders[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
   double cycle_change = 0;
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
