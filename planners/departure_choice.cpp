@@ -22,6 +22,11 @@ DepartureChoice::DepartureChoice(std::vector<UtcSeconds> layers, const std::vect
   }
 }
 
+bool DepartureChoice::usable(const float* values, std::size_t stride, double limit_s, int k) const {
+  auto reachable = [&](int m) { return values[static_cast<std::size_t>(m) * stride] < limit_s; };
+  return reachable(k) && (k + 1 == static_cast<int>(layers_.size()) || reachable(k + 1));
+}
+
 void DepartureChoice::samples(const Span& s, const float* values, std::size_t stride, double limit_s,
                               std::vector<Sample>& out) const {
   out.clear();
@@ -31,7 +36,8 @@ void DepartureChoice::samples(const Span& s, const float* values, std::size_t st
     const int k1 = static_cast<int>(std::upper_bound(layers_.begin(), layers_.end(), t) - layers_.begin());
     const int k0 = k1 - 1;
     const double a = at_layer(k0), b = at_layer(k1);
-    if (!(a < limit_s && b < limit_s)) return std::numeric_limits<double>::quiet_NaN();
+    if (!(usable(values, stride, limit_s, k0) && usable(values, stride, limit_s, k1)))
+      return std::numeric_limits<double>::quiet_NaN();
     const double w = (t - layers_[k0]) / (layers_[k1] - layers_[k0]);
     return (1 - w) * a + w * b;
   };
@@ -42,8 +48,7 @@ void DepartureChoice::samples(const Span& s, const float* values, std::size_t st
     if (!std::isnan(v)) out.push_back({s.from, v, -1});
   }
   for (int k = s.first; k <= s.last; ++k) {
-    const double v = at_layer(k);
-    if (v < limit_s) out.push_back({layers_[k], v, k});
+    if (usable(values, stride, limit_s, k)) out.push_back({layers_[k], at_layer(k), k});
   }
   if (!to_is_layer && s.to > s.from + tol) {
     const double v = between(s.to);
@@ -70,7 +75,7 @@ BestDeparture DepartureChoice::best(const float* values, std::size_t stride, dou
   if (best.found && best_layer > best_span->first && best_layer < best_span->last) {
     const double vm = values[static_cast<std::size_t>(best_layer - 1) * stride];
     const double vp = values[static_cast<std::size_t>(best_layer + 1) * stride];
-    if (vm < limit_s && vp < limit_s) {
+    if (usable(values, stride, limit_s, best_layer - 1) && usable(values, stride, limit_s, best_layer + 1)) {
       const double b = 0.5 * (vp - vm), c = 0.5 * (vm - 2 * best.value_s + vp);
       if (c > 0) {
         const double delta = std::clamp(-b / (2 * c), -0.5, 0.5);

@@ -6,6 +6,7 @@
 // - matching: the departure whose arrival t + V(t) equals a wanted arrival, with t + V(t)
 //   linear between layers; the earliest such time, or, when no departure matches, the one
 //   with the least mismatch (the earliest of equals).
+// A layer counts only when the next layer is reachable too (see usable()).
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -51,6 +52,11 @@ class DepartureChoice {
     double v;
     int layer;  // -1 for an interval end between layers
   };
+  // A layer is used when V is reachable there and at the next layer (or it is the last): at
+  // the front where the horizon cuts reachability off, the solver's V is biased low (its
+  // interpolation sees only the reachable, nearer side), so the last reachable layer before
+  // an unreachable one is left out (docs/planners.md).
+  bool usable(const float* values, std::size_t stride, double limit_s, int k) const;
   // The samples of one span in time order: its ends (interpolated between layers when they
   // fall between them) and the layers inside; unusable ones skipped.
   void samples(const Span& s, const float* values, std::size_t stride, double limit_s,

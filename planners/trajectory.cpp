@@ -50,7 +50,7 @@ struct Integrator {
       const double hx = std::cos(a), hy = std::sin(a);
       const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
       if (!current.leg_is_clear(t, x, y, xf, yf)) continue;
-      const auto later = value.value(t + dt, xf, yf);
+      const auto later = value.value_near_front(t + dt, xf, yf);
       if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
     }
     return best < INFINITY;

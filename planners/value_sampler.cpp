@@ -68,7 +68,13 @@ std::optional<double> ValueSampler::node_value(UtcSeconds t, std::size_t p) cons
   return (1 - b.w1) * a + b.w1 * c;
 }
 
-std::optional<double> ValueSampler::value(UtcSeconds t, double x, double y) const {
+std::optional<double> ValueSampler::value(UtcSeconds t, double x, double y) const { return sample(t, x, y, false); }
+
+std::optional<double> ValueSampler::value_near_front(UtcSeconds t, double x, double y) const {
+  return sample(t, x, y, true);
+}
+
+std::optional<double> ValueSampler::sample(UtcSeconds t, double x, double y, bool lend) const {
   const PlaneGrid& g = v_.grid;
   const double fi = g.fi(x), fj = g.fj(y);
   if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return std::nullopt;
@@ -80,7 +86,14 @@ std::optional<double> ValueSampler::value(UtcSeconds t, double x, double y) cons
   double sum = 0, wsum = 0;
   for (int c = 0; c < 4; ++c) {
     if (w[c] == 0) continue;
-    if (const auto v = node_value(t, corner[c])) {
+    auto v = node_value(t, corner[c]);
+    if (!v && lend) {
+      const Bracket br = bracket(t);
+      const float a = v_.layer(br.k0)[corner[c]], b = v_.layer(br.k1)[corner[c]];
+      if (v_.reachable(a)) v = a;
+      else if (v_.reachable(b)) v = b;
+    }
+    if (v) {
       sum += w[c] * *v;
       wsum += w[c];
     }
@@ -98,16 +111,32 @@ bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double&
   const std::size_t p = g.index(i0, j0), n = g.nx, layer = g.size();
   const std::size_t corner[4] = {p, p + 1, p + n, p + n + 1};
   const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-  const Bracket br = bracket(t);
+  Bracket br = bracket(t);
   double sx = 0, sy = 0, wsum = 0;
+  // A path running behind V's schedule can find no reachable corner (or a flat V) at its
+  // time: it then takes the direction of the latest earlier layer that gives one (up to
+  // kLookBack layers).
+  constexpr int kLookBack = 6;
+  for (int back = 0; back <= kLookBack && !(wsum > 0 && std::hypot(sx, sy) > 0); ++back) {
+    if (back > 0) {
+      if (br.k0 == 0) break;
+      br = {br.k0 - 1, br.k0 - 1, 0.0};
+      sx = sy = wsum = 0;
+    }
   for (int c = 0; c < 4; ++c) {
     const std::size_t q0 = br.k0 * layer + corner[c], q1 = br.k1 * layer + corner[c];
-    const float x0 = gx_[q0], x1 = br.w1 == 0 ? x0 : gx_[q1];
-    if (std::isnan(x0) || std::isnan(x1)) continue;
-    const float y0 = gy_[q0], y1 = br.w1 == 0 ? y0 : gy_[q1];
+    // A corner reachable in only one of the two layers (the front where the horizon cuts
+    // reachability off) lends that layer's gradient: paths near their arrival deadline
+    // still need a direction there.
+    float x0 = gx_[q0], x1 = br.w1 == 0 ? x0 : gx_[q1];
+    float y0 = gy_[q0], y1 = br.w1 == 0 ? y0 : gy_[q1];
+    if (std::isnan(x0)) x0 = x1, y0 = y1;
+    if (std::isnan(x1)) x1 = x0, y1 = y0;
+    if (std::isnan(x0)) continue;
     sx += w[c] * ((1 - br.w1) * x0 + br.w1 * x1);
     sy += w[c] * ((1 - br.w1) * y0 + br.w1 * y1);
     wsum += w[c];
+  }
   }
   if (wsum <= 0) return false;
   const double norm = std::hypot(sx, sy);

@@ -19,6 +19,10 @@ class ValueSampler {
   // V at (t, x) in seconds; nullopt where the target cannot be reached (a point counts as
   // unreachable when the reachable corners of its cell weigh less than half).
   std::optional<double> value(UtcSeconds t, double x, double y) const;
+  // As value(), but a corner reachable in only one of the two bracketing layers (the front
+  // where the horizon cuts reachability off) lends that layer's value: for paths close to
+  // their arrival deadline.
+  std::optional<double> value_near_front(UtcSeconds t, double x, double y) const;
   // V at node p and time t, linear between the two bracketing layers; nullopt when either is
   // unreachable.
   std::optional<double> node_value(UtcSeconds t, std::size_t p) const;
@@ -32,6 +36,7 @@ class ValueSampler {
   Bracket bracket(UtcSeconds t) const;
 
  private:
+  std::optional<double> sample(UtcSeconds t, double x, double y, bool lend) const;
   const ValueFunction& v_;
   // Node gradients per layer (NaN where V is unreachable): central differences where V is
   // monotone along the axis, otherwise one-sided towards the lower reachable neighbour, so
