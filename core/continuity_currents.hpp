@@ -18,7 +18,9 @@
 namespace tideplan {
 
 struct ContinuitySettings {
-  double dry_depth_m = 0.1;           // Delft3D's DRYFLC: shallower cells are dry
+  // Shallower cells are dry (Delft3D's DRYFLC). Dry cells take no part in continuity, so the
+  // water filling the first centimetres of a flooding flat is not accounted for: keep it small.
+  double dry_depth_m = 0.05;
   double river_discharge_m3s = 20;
   double alongshore_speed_mps = 0.2;  // outside the mouth at spring flood
   double alongshore_mouth_clear_m = 2500, alongshore_ramp_m = 3000;

@@ -9,8 +9,8 @@ SadoGeography sado_geography() {
   // Setubal and the south channel along Troia, shallowing upstream to the river.
   g.channels = {
       // The bar channel from the bay through the mouth, deepest on the Outao side.
-      {{-8.985, 38.4520, 16, 700}, {-8.955, 38.4700, 24, 450}, {-8.930, 38.4840, 32, 300},
-       {-8.922, 38.4940, 34, 230}, {-8.915, 38.5005, 30, 260}},
+      {{-8.975, 38.4580, 12, 600}, {-8.955, 38.4700, 20, 450}, {-8.930, 38.4840, 30, 320},
+       {-8.922, 38.4940, 34, 260}, {-8.915, 38.5005, 30, 280}},
       // North channel (Canal Norte) along the Setubal waterfront.
       {{-8.915, 38.5005, 28, 330}, {-8.897, 38.5085, 20, 300}, {-8.877, 38.5095, 15, 260},
        {-8.862, 38.5035, 12, 220}, {-8.850, 38.4960, 9, 150}, {-8.842, 38.4935, 6, 120}},

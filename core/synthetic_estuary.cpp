@@ -15,7 +15,7 @@ double cross(std::complex<double> a, std::complex<double> b) { return a.real() *
 
 // Depth a channel adds at p: the polyline's nearest point sets the axis depth and width.
 double channel_depth_m(const Channel& ch, std::complex<double> p) {
-  double best_d2 = std::numeric_limits<double>::infinity(), depth = 0;
+  double best_d2 = std::numeric_limits<double>::infinity(), depth = -1e9;
   for (std::size_t s = 0; s + 1 < ch.size(); ++s) {
     const std::complex<double> a = ch[s].at, ab = ch[s + 1].at - a;
     const double len2 = std::norm(ab);
@@ -25,7 +25,9 @@ double channel_depth_m(const Channel& ch, std::complex<double> p) {
       best_d2 = d2;
       const double w = ch[s].half_width_m + f * (ch[s + 1].half_width_m - ch[s].half_width_m);
       const double axis = ch[s].depth_m + f * (ch[s + 1].depth_m - ch[s].depth_m);
-      depth = axis * std::exp(-d2 / (w * w));
+      // Cut the Gaussian at 2.5 half-widths (0.2 % of the axis depth), so that its tail does
+      // not lift flats far from any channel to mean sea level.
+      depth = d2 < 6.25 * w * w ? axis * std::exp(-d2 / (w * w)) : -1e9;
     }
   }
   return depth;
@@ -40,7 +42,8 @@ bool segments_cross(std::complex<double> p, std::complex<double> q, std::complex
 }
 
 EstuaryCells build_estuary(const CurvilinearGrid& g, const std::vector<std::uint8_t>& land,
-                           const std::vector<std::uint8_t>& modelled, const EstuaryLayout& layout) {
+                           const std::vector<std::uint8_t>& modelled, const EstuaryLayout& layout,
+                           const std::vector<double>& shore_distance_m) {
   const int M = g.m_count(), N = g.n_count();
   const std::size_t n_cells = g.size();
   EstuaryCells e;
@@ -144,7 +147,8 @@ EstuaryCells build_estuary(const CurvilinearGrid& g, const std::vector<std::uint
     for (int m = 0; m < M; ++m) {
       const std::size_t k = g.index(m, n);
       if (!e.active(k)) continue;
-      const double dist = std::isfinite(e.land_distance_m[k]) ? e.land_distance_m[k] : 1e5;
+      const double by_water = std::isfinite(e.land_distance_m[k]) ? e.land_distance_m[k] : 1e5;
+      const double dist = shore_distance_m.empty() ? by_water : std::min(shore_distance_m[k], by_water);
       double depth;
       if (e.inside[k])
         depth = layout.flat_shore_depth_m + (layout.bank_depth_m - layout.flat_shore_depth_m) *

@@ -43,8 +43,11 @@ struct EstuaryCells {
 
 // `land` and `modelled` per cell (modelled = 0: outside the model's box, neither land nor sea).
 // Throws std::invalid_argument when the mouth segment does not separate the estuary from the sea.
+// `shore_distance_m` per cell, when given, sets the base depth (a smooth distance to the
+// real shoreline); otherwise the distance by water between cell centres does.
 EstuaryCells build_estuary(const CurvilinearGrid& grid, const std::vector<std::uint8_t>& land,
-                           const std::vector<std::uint8_t>& modelled, const EstuaryLayout& layout);
+                           const std::vector<std::uint8_t>& modelled, const EstuaryLayout& layout,
+                           const std::vector<double>& shore_distance_m = {});
 
 // Whether the straight path between two points crosses segment a-b.
 bool segments_cross(std::complex<double> p, std::complex<double> q, std::complex<double> a, std::complex<double> b);

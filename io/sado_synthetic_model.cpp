@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "io/land_mask_raster.hpp"
 #include "io/projection.hpp"
+#include "io/shoreline_distance.hpp"
 
 namespace tideplan {
 
@@ -93,7 +94,15 @@ SadoSyntheticModel build_sado_model(const std::filesystem::path& land_mask_path,
     for (const GeoVertex& v : ch) c.push_back({plane(v.lon_deg, v.lat_deg), v.depth_m, v.half_width_m});
     layout.channels.push_back(c);
   }
-  model.cells = build_estuary(grid, land, modelled, layout);
+  // The distance to the real shoreline (20 m cells) shapes the flats and shelf smoothly.
+  const ShorelineDistance shore(land_mask_path, kSadoModelCrs, x0 - 2000, y0 - 2000, x1 + 2000, y1 + 2000, 20);
+  std::vector<double> shore_distance(cells);
+  for (int n = 0; n < N; ++n)
+    for (int m = 0; m < M; ++m) {
+      const auto z = grid.centre(m, n);
+      shore_distance[grid.index(m, n)] = shore.at(z.real(), z.imag());
+    }
+  model.cells = build_estuary(grid, land, modelled, layout, shore_distance);
   mg.kcs.resize(cells);
   mg.dps0_m.resize(cells);
   double spacing = 0;
