@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/fast_sweeping.hpp"
 #include "core/grid_masks.hpp"
 #include "core/reach_extension.hpp"
 #include "core/value_solver.hpp"
@@ -491,30 +492,17 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
     for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
   const Step s{g, V.data(), u, v, u, v, obstacle, near_obstacle.data(), may_reach.data(), tau, r, target,
                1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0};
-  const int orders[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
-  double cycle_change = 0;
-  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
-    const int si = orders[sweep % 4][0], sj = orders[sweep % 4][1];
-    double change = 0;
-    for (int jj = 0; jj < g.ny; ++jj) {
-      const int j = sj > 0 ? jj : g.ny - 1 - jj;
-      for (int ii = 0; ii < g.nx; ++ii) {
-        const int i = si > 0 ? ii : g.nx - 1 - ii;
-        const std::size_t p = g.index(i, j);
-        if (in_target[p] || obstacle[p]) continue;
-        // Values only ever decrease, as in fast sweeping: the iteration is monotone and
-        // cannot cycle between two headings of nearly equal cost.
-        const float updated = update_node(s, i, j, hx[p], hy[p]);
-        if (updated < V[p]) {
-          change = std::max(change, double(V[p]) - updated);
-          V[p] = updated;
-        }
-      }
-    }
-    cycle_change = sweep % 4 == 0 ? change : std::max(cycle_change, change);
-    if (sweep % 4 == 3 && cycle_change <= tolerance_s) return sweep + 1;
-  }
-  return max_sweeps;
+  // Values only ever decrease, as in fast sweeping: the iteration is monotone and cannot
+  // cycle between two headings of nearly equal cost.
+  return sweep_until_converged(g, tolerance_s, max_sweeps, [&](int i, int j) {
+           const std::size_t p = g.index(i, j);
+           if (in_target[p] || obstacle[p]) return 0.0;
+           const float updated = update_node(s, i, j, hx[p], hy[p]);
+           if (!(updated < V[p])) return 0.0;
+           const double change = double(V[p]) - updated;
+           V[p] = updated;
+           return change;
+         }).sweeps;
 }
 
 }  // namespace tideplan

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/fast_sweeping.hpp"
 #include "core/value_solver.hpp"
 
 namespace tideplan {
@@ -105,29 +106,13 @@ std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const 
     return change;
   };
 
+  const SweepResult first = sweep_until_converged(g, settings.steady_tolerance_s, settings.steady_max_sweeps,
+                                                  [&](int i, int j) { return fixed[g.index(i, j)] ? 0.0 : local_update(i, j); });
   SteadyReport rep;
-  const int orders[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
-  double cycle_change = 0;
-  for (int sweep = 0; sweep < settings.steady_max_sweeps; ++sweep) {
-    const int si = orders[sweep % 4][0], sj = orders[sweep % 4][1];
-    double max_change = 0;
-    for (int jj = 0; jj < g.ny; ++jj) {
-      const int j = sj > 0 ? jj : g.ny - 1 - jj;
-      for (int ii = 0; ii < g.nx; ++ii) {
-        const int i = si > 0 ? ii : g.nx - 1 - ii;
-        if (fixed[g.index(i, j)]) continue;
-        max_change = std::max(max_change, local_update(i, j));
-      }
-    }
-    rep.sweeps = sweep + 1;
-    rep.last_change_s = max_change;
-    // Converged when a full cycle of the 4 orderings has changed nothing beyond tolerance.
-    cycle_change = sweep % 4 == 0 ? max_change : std::max(cycle_change, max_change);
-    if (sweep % 4 == 3 && cycle_change <= settings.steady_tolerance_s) {
-      rep.converged = true;
-      break;
-    }
-  }
+  rep.sweeps = first.sweeps;
+  rep.last_change_s = first.last_change;
+  rep.converged = first.converged;
+
   // Second phase: the first-order answer seeds sweeps of the long-step semi-Lagrangian
   // update, which removes most of the first-order error (docs/solver.md).
   std::vector<float> out(n);
