@@ -27,8 +27,9 @@ build: bootstrap $(BUILD)/CMakeCache.txt
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Every tests/bench/bench_*.cpp; each prints a table and one JSON line per measurement.
 bench: build
-	@$(BIN)/bench_tide_uniform
+	@for b in $(BIN)/bench_*; do echo "== $$(basename $$b)"; $$b || exit 1; done
 
 clean:
 	rm -rf $(BUILD) out
