@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numbers>
 
 #include "core/value_solver.hpp"
@@ -43,16 +44,19 @@ int main() {
   const ValueSampler value(V);
   const CurrentSampler current(flow);
   DeploymentOptions opt;
+  // CPU time too: on a shared machine the wall time says more about the neighbours.
+  const std::clock_t c0 = std::clock();
   const DeploymentMaps m = deployment_maps(value, current, target, opt);
+  const double cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   double gain_sum = 0;
   std::size_t gains = 0, negative = 0;
   for (float g : m.velocity_gain)
     if (std::isfinite(g)) gain_sum += g, ++gains, negative += g < 0;
   std::printf(
       "{\"bench\": \"gain_map\", \"cells\": %zu, \"reachable_cells\": %zu, \"paths_lost\": %zu, "
-      "\"threads\": %d, \"gain_map_s\": %.3f, \"us_per_path\": %.1f, \"mean_gain\": %.4f, "
+      "\"threads\": %d, \"gain_map_s\": %.3f, \"maps_cpu_s\": %.3f, \"us_per_path\": %.1f, \"mean_gain\": %.4f, "
       "\"negative_gain_cells\": %zu, \"solve_s\": %.2f, \"departures\": %d}\n",
-      cells, m.reachable_cells, m.paths_lost, omp_get_max_threads(), m.gain_seconds,
+      cells, m.reachable_cells, m.paths_lost, omp_get_max_threads(), m.gain_seconds, cpu_s,
       1e6 * m.gain_seconds / std::max<std::size_t>(1, m.reachable_cells), gains ? gain_sum / gains : 0.0,
       negative, solve_s, window.count);
   return 0;
