@@ -41,6 +41,14 @@ struct Integrator {
     return true;
   }
 
+  // A leg may not cross an obstacle node; but where the water under the vehicle has just
+  // become an obstacle (a flat drying as the tide falls while the path runs a little behind
+  // V's schedule), it may leave: then only its end must be clear.
+  bool clear(UtcSeconds t, double x, double y, double xf, double yf) const {
+    if (current.blocked(t, x, y)) return !current.blocked(t, xf, yf);
+    return current.leg_is_clear(t, x, y, xf, yf);
+  }
+
   // The solver's step: the heading whose clear leg leads to the least V(t + dt).
   bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v,
                                 State& next, double& ex, double& ey) const {
@@ -49,7 +57,7 @@ struct Integrator {
       const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
       const double hx = std::cos(a), hy = std::sin(a);
       const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
-      if (!current.leg_is_clear(t, x, y, xf, yf)) continue;
+      if (!clear(t, x, y, xf, yf)) continue;
       const auto later = value.value_near_front(t + dt, xf, yf);
       if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
     }
@@ -125,7 +133,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
               in.velocity(t + dt, x + dt * k3x, y + dt * k3y, k4x, k4y, ux, uy);
     if (ok) {
       next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
-      ok = current.leg_is_clear(t, x, y, next.x, next.y) && current.leg_is_clear(t + dt, x, y, next.x, next.y);
+      ok = in.clear(t, x, y, next.x, next.y) && in.clear(t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
     if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));

@@ -41,3 +41,24 @@ window:
   duration: 12h
   departure_step: 10min
   arrival_margin: 6h
+
+# Rendezvous examples (docs/planners.md). The window starts at the low water of about
+# 2018-09-13T23:27Z, so both leaders leave inside it.
+deployment:
+  isochrone_departures: ["2018-09-14T00:30Z", "2018-09-14T03:00Z"]
+
+rendezvous:
+  # Same departure time: a second LAUV leaves with the leader from the bay north-west of it;
+  # the band shows every start from which it arrives within 15 min of the leader.
+  - name: same-time
+    leader: {lon: -8.930, lat: 38.470, departure: "2018-09-14T00:30Z"}
+    band: 15min
+    followers:
+      - {name: lauv-2, departure: same, start: {lon: -8.945, lat: 38.483}}
+  # Free departure time: a slower vehicle (0.7 m/s) leaves Setubal at t_r so as to arrive
+  # with the leader; t_r and its residual are mapped for every start.
+  - name: free-time
+    leader: {lon: -8.930, lat: 38.470, departure: "2018-09-14T03:00Z"}
+    band: 15min
+    followers:
+      - {name: slow-auv, speed_mps: 0.7, departure: free, start: {lon: -8.880, lat: 38.500}}
