@@ -1,6 +1,7 @@
 #include "io/forecast_ingest.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -50,14 +51,14 @@ UtcSeconds low_tide_start(const Scenario& s, const ForecastSeries& series) {
                      std::to_string(static_cast<int>(distance_m)) + " m away (expected a station inside the model)");
   const std::vector<UtcSeconds>& t = series.times();
   const UtcSeconds end = w.low_tide_after + kLowWaterSearch_s;
-  if (w.low_tide_after < t.front() || end > t.back())
-    throw InputError(s.file.string() + ": key 'window.low_tide_after': a low water is searched from " +
-                     format_iso8601(w.low_tide_after) + " to " + format_iso8601(end) +
-                     ", but the forecast covers " + series.covered_text());
+  if (w.low_tide_after < t.front() || w.low_tide_after >= t.back())
+    throw InputError(s.file.string() + ": key 'window.low_tide_after': " + format_iso8601(w.low_tide_after) +
+                     " is outside the forecast, which covers " + series.covered_text());
   const auto low = first_low_water(t, series.water_level_series(cell), w.low_tide_after);
   if (!low || low->time > end)
     throw InputError(s.file.string() + ": key 'window.start': no low water at the " + std::string(where) +
-                     " between " + format_iso8601(w.low_tide_after) + " and " + format_iso8601(end));
+                     " between " + format_iso8601(w.low_tide_after) + " and " +
+                     format_iso8601(std::min(end, t.back())) + " (the forecast covers " + series.covered_text() + ")");
   char msg[400];
   std::snprintf(msg, sizeof msg,
                 "window.start: low_tide: first low water after %s at the %s: %s, level %.3f m "
