@@ -9,17 +9,27 @@ namespace tideplan {
 void regrid_time(const RegridPlan& plan, const float* east, const float* north, const std::uint8_t* wet,
                  const float* level, const float* bed_depth, float* u, float* v, std::uint8_t* obstacle) {
   const auto& W = plan.interpolation->weights;
-  const Eigen::Index cells = W.cols(), nodes = W.rows();
+  const Eigen::Index nodes = W.rows();
   const bool depth_rule = plan.rules.min_depth_m > 0 && bed_depth;
-  Eigen::Matrix<float, Eigen::Dynamic, 4> x(cells, 4);
-  for (Eigen::Index p = 0; p < cells; ++p) {
-    const float w = wet[p] ? 1.0f : 0.0f;
-    x(p, 0) = w;
-    x(p, 1) = w * east[p];
-    x(p, 2) = w * north[p];
-    x(p, 3) = depth_rule && wet[p] ? bed_depth[p] + (level ? level[p] : 0.0f) : 0.0f;
+  // y = W x for the four fields at once, row by row of the compressed matrix: serial, since
+  // callers run time steps in parallel.
+  const int* outer = W.outerIndexPtr();
+  const int* inner = W.innerIndexPtr();
+  const float* weight = W.valuePtr();
+  Eigen::Matrix<float, Eigen::Dynamic, 4> y(nodes, 4);
+  for (Eigen::Index n = 0; n < nodes; ++n) {
+    float a = 0, b = 0, c = 0, d = 0;
+    for (int e = outer[n]; e < outer[n + 1]; ++e) {
+      const int p = inner[e];
+      if (!wet[p]) continue;
+      const float w = weight[e];
+      a += w;
+      b += w * east[p];
+      c += w * north[p];
+      if (depth_rule) d += w * (bed_depth[p] + (level ? level[p] : 0.0f));
+    }
+    y(n, 0) = a, y(n, 1) = b, y(n, 2) = c, y(n, 3) = d;
   }
-  const Eigen::Matrix<float, Eigen::Dynamic, 4> y = W * x;
   for (Eigen::Index n = 0; n < nodes; ++n) {
     u[n] = v[n] = 0;
     obstacle[n] = plan.fixed_obstacle.empty() ? 0 : plan.fixed_obstacle[n];

@@ -74,8 +74,38 @@ std::vector<double> read_cf_doubles(const NcFile& file, const std::string& varia
 std::vector<float> read_cf_floats(const NcFile& file, const std::string& variable,
                                   const std::vector<std::size_t>& start,
                                   const std::vector<std::size_t>& count) {
-  const std::vector<double> d = read_cf_doubles(file, variable, start, count);
-  return std::vector<float>(d.begin(), d.end());
+  // Read as float directly (half the memory traffic of doubles); markers are compared after
+  // the same conversion, so a fill value still matches exactly.
+  const int var = file.var(variable);
+  nc_type type;
+  file.check(nc_inq_vartype(file.id(), var, &type), "type of '" + variable + "'", true);
+  if (type == NC_DOUBLE || type == NC_INT64 || type == NC_UINT64) {  // may not fit a float
+    const std::vector<double> d = read_cf_doubles(file, variable, start, count);
+    return std::vector<float>(d.begin(), d.end());
+  }
+  const CfPacking packing = read_cf_packing(file, variable);
+  std::size_t n = 1;
+  for (auto c : start.empty() ? file.var_shape(variable) : count) n *= c;
+  std::vector<float> out(n);
+  if (start.empty())
+    file.check(nc_get_var_float(file.id(), var, out.data()), "reading '" + variable + "'", true);
+  else
+    file.check(nc_get_vara_float(file.id(), var, start.data(), count.data(), out.data()),
+               "reading '" + variable + "'", true);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const bool has_fill = packing.fill_value.has_value();
+  const float fill = has_fill ? static_cast<float>(*packing.fill_value) : 0.0f;
+  std::vector<float> missing;
+  for (double m : packing.missing_values) missing.push_back(static_cast<float>(m));
+  const float lo = static_cast<float>(packing.valid_min), hi = static_cast<float>(packing.valid_max);
+  const bool scaled = packing.scale_factor != 1 || packing.add_offset != 0;
+  for (float& v : out) {
+    bool bad = (has_fill && v == fill) || v < lo || v > hi;
+    for (float m : missing) bad = bad || v == m;
+    if (bad) v = nan;
+    else if (scaled) v = static_cast<float>(v * packing.scale_factor + packing.add_offset);
+  }
+  return out;
 }
 
 }  // namespace tideplan

@@ -74,53 +74,62 @@ class Delft3dReader final : public ForecastReader {
     out.north_mps.resize(base + count * n);
     out.water_level_m.resize(base + count * n);
     out.wet.resize(base + count * n);
-    std::vector<double> w(K);
+    // Times in parallel; an error inside is carried out of the parallel region.
+    std::string error;
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < count; ++k) {
-      const UtcSeconds t = times_[first + k];
-      const float* kfu = &KFU[k * n];
-      const float* kfv = &KFV[k * n];
-      const float* s1 = &S1[k * n];
-      auto face_open = [](float flag) { return flag == 1.0f; };
-      // Layer weights per cell, then the chosen layer's velocity on each face.
-      auto face = [&](const std::vector<float>& F, const float* flags, int r, int c, const char* var) {
-        FaceVelocity f;
-        if (r < 0 || c < 0 || r >= grid_.rows || c >= grid_.cols) return f;
-        const std::size_t p = grid_.index(r, c);
-        if (!face_open(flags[p])) return f;
-        f.wet = true;
-        double value = 0;
-        const double depth = grid_.bed_depth_m.empty() ? 0 : grid_.bed_depth_m[p] + s1[p];
-        layer_weights(layer_, fractions_.data(), static_cast<int>(K), depth, w.data());
-        for (std::size_t l = 0; l < K; ++l) {
-          if (w[l] == 0) continue;
-          const float x = F[(k * K + l) * n + p];
-          if (!std::isfinite(x))
-            file_.fail("variable '" + names_[var] + "' holds no value (fill or NaN) at a wet " +
-                       (var[0] == 'u' ? "u" : "v") + "-point (" + names_[var[0] == 'u' ? "wet_u" : "wet_v"] +
-                       " = 1): " + cell_text(t, r, c, "n", "m") + ", layer " + std::to_string(l));
-          value += w[l] * x;
-        }
-        f.value = static_cast<float>(value);
-        return f;
-      };
-      for (int r = 0; r < grid_.rows; ++r)
-        for (int c = 0; c < grid_.cols; ++c) {
-          const std::size_t p = grid_.index(r, c), q = base + k * n + p;
-          out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
-          out.wet[q] = 0;
-          if (!grid_.in_domain[p]) continue;
-          float u = 0, v = 0;
-          const bool wu = centre_velocity(face(U, kfu, r, c - 1, "u"), face(U, kfu, r, c, "u"), u);
-          const bool wv = centre_velocity(face(V, kfv, r - 1, c, "v"), face(V, kfv, r, c, "v"), v);
-          if (!wu && !wv) continue;  // all four faces closed: a dry cell
-          if (!std::isfinite(s1[p]))
-            file_.fail("variable '" + names_["water_level"] + "' holds no value (fill or NaN) at a wet cell: " +
-                       cell_text(t, r, c, "n", "m"));
-          grid_to_east_north(alfas_[p] * kDegree, u, v, out.east_mps[q], out.north_mps[q]);
-          out.water_level_m[q] = s1[p];
-          out.wet[q] = 1;
-        }
+      try {
+        std::vector<double> w(K);
+        const UtcSeconds t = times_[first + k];
+        const float* kfu = &KFU[k * n];
+        const float* kfv = &KFV[k * n];
+        const float* s1 = &S1[k * n];
+        auto face_open = [](float flag) { return flag == 1.0f; };
+        // Layer weights per cell, then the chosen layer's velocity on each face.
+        auto face = [&](const std::vector<float>& F, const float* flags, int r, int c, const char* var) {
+          FaceVelocity f;
+          if (r < 0 || c < 0 || r >= grid_.rows || c >= grid_.cols) return f;
+          const std::size_t p = grid_.index(r, c);
+          if (!face_open(flags[p])) return f;
+          f.wet = true;
+          double value = 0;
+          const double depth = grid_.bed_depth_m.empty() ? 0 : grid_.bed_depth_m[p] + s1[p];
+          layer_weights(layer_, fractions_.data(), static_cast<int>(K), depth, w.data());
+          for (std::size_t l = 0; l < K; ++l) {
+            if (w[l] == 0) continue;
+            const float x = F[(k * K + l) * n + p];
+            if (!std::isfinite(x))
+              file_.fail("variable '" + names_[var] + "' holds no value (fill or NaN) at a wet " +
+                         (var[0] == 'u' ? "u" : "v") + "-point (" + names_[var[0] == 'u' ? "wet_u" : "wet_v"] +
+                         " = 1): " + cell_text(t, r, c, "n", "m") + ", layer " + std::to_string(l));
+            value += w[l] * x;
+          }
+          f.value = static_cast<float>(value);
+          return f;
+        };
+        for (int r = 0; r < grid_.rows; ++r)
+          for (int c = 0; c < grid_.cols; ++c) {
+            const std::size_t p = grid_.index(r, c), q = base + k * n + p;
+            out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
+            out.wet[q] = 0;
+            if (!grid_.in_domain[p]) continue;
+            float u = 0, v = 0;
+            const bool wu = centre_velocity(face(U, kfu, r, c - 1, "u"), face(U, kfu, r, c, "u"), u);
+            const bool wv = centre_velocity(face(V, kfv, r - 1, c, "v"), face(V, kfv, r, c, "v"), v);
+            if (!wu && !wv) continue;  // all four faces closed: a dry cell
+            if (!std::isfinite(s1[p]))
+              file_.fail("variable '" + names_["water_level"] + "' holds no value (fill or NaN) at a wet cell: " +
+                         cell_text(t, r, c, "n", "m"));
+            grid_to_east_north(alfas_[p] * kDegree, u, v, out.east_mps[q], out.north_mps[q]);
+            out.water_level_m[q] = s1[p];
+            out.wet[q] = 1;
+          }
+      } catch (const InputError& e) {
+#pragma omp critical(delft3d_error)
+        if (error.empty()) error = e.what();
+      }
     }
+    if (!error.empty()) throw InputError(error);
   }
 
  private:

@@ -39,6 +39,8 @@ void write_forecast(const fs::path& path, const ForecastArtefact& a, const Prove
   AtomicOutput out(path);
   {
     NcFile nc = NcFile::create(out.temporary());
+    int previous_mode;
+    nc.check(nc_set_fill(nc.id(), NC_NOFILL, &previous_mode), "fill mode");  // every value is written
     Provenance p = prov;
     if (p.title.empty()) p.title = "tideplan model forecast on the model grid (CF quantities)";
     write_global_attributes(nc, p);

@@ -68,17 +68,17 @@ FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
   plan.rules = {s.obstacles.model_land, s.obstacles.outside_model, s.vehicle.min_depth_m};
   plan.east_cos.resize(g.size());
   plan.east_sin.resize(g.size());
-  std::size_t in_model = 0;
+  std::vector<double> lon(g.size()), lat(g.size());
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const std::size_t n = g.index(i, j);
-      in_model += interp.inside[n];
-      double lon, lat;
-      proj.to_geo(g.x(i), g.y(j), lon, lat);
-      const double a = proj.grid_rotation_rad(lon, lat);
-      plan.east_cos[n] = static_cast<float>(std::cos(a));
-      plan.east_sin[n] = static_cast<float>(std::sin(a));
-    }
+    for (int i = 0; i < g.nx; ++i) lon[g.index(i, j)] = g.x(i), lat[g.index(i, j)] = g.y(j);
+  proj.to_geo(lon, lat);
+  const std::vector<double> east = proj.grid_rotations_rad(lon, lat);
+  std::size_t in_model = 0;
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    in_model += interp.inside[n];
+    plan.east_cos[n] = static_cast<float>(std::cos(east[n]));
+    plan.east_sin[n] = static_cast<float>(std::sin(east[n]));
+  }
   if (in_model == 0)
     throw InputError(s.file.string() + ": key 'area': the operational area lies outside the model domain, which covers " +
                      extent_text(extent) + " (forecast " + (f.sources.empty() ? std::string("") : f.sources.front()) + ")");
@@ -104,11 +104,14 @@ FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
   flow.obstacle.resize(n * nt);
   const bool has_level = !f.state.water_level_m.empty();
   Progress progress("regrid");
+  std::size_t done = 0;
+#pragma omp parallel for schedule(dynamic)
   for (std::size_t k = 0; k < nt; ++k) {
     regrid_time(plan, &f.state.east_mps[k * m], &f.state.north_mps[k * m], &f.state.wet[k * m],
                 has_level ? &f.state.water_level_m[k * m] : nullptr, has_depth ? f.grid.bed_depth_m.data() : nullptr,
                 &flow.u_mps[k * n], &flow.v_mps[k * n], &flow.obstacle[k * n]);
-    progress.update(double(k + 1) / nt);
+#pragma omp critical(regrid_progress)
+    progress.update(double(++done) / nt);
   }
   progress.finish();
   return flow;

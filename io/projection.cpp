@@ -52,6 +52,22 @@ void Projection::to_plane(std::vector<double>& lon_x, std::vector<double>& lat_y
     throw std::runtime_error("projection of lon/lat arrays failed");
 }
 
+void Projection::to_geo(std::vector<double>& x_lon, std::vector<double>& y_lat) const {
+  if (x_lon.empty()) return;
+  if (!inverse_->Transform(x_lon.size(), x_lon.data(), y_lat.data()))
+    throw std::runtime_error("inverse projection of x/y arrays failed");
+}
+
+std::vector<double> Projection::grid_rotations_rad(const std::vector<double>& lon, const std::vector<double>& lat) const {
+  std::vector<double> x0(lon), y0(lat), x1(lon), y1(lat);
+  for (double& l : x1) l += 1e-5;  // as grid_rotation_rad: the image of a short step east
+  to_plane(x0, y0);
+  to_plane(x1, y1);
+  std::vector<double> out(lon.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = std::atan2(y1[k] - y0[k], x1[k] - x0[k]);
+  return out;
+}
+
 double Projection::grid_rotation_rad(double lon, double lat) const {
   // The image of a short step east, 1e-5 degrees, in the plane.
   double x0, y0, x1, y1;
