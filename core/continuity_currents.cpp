@@ -35,11 +35,13 @@ ContinuityCurrents::ContinuityCurrents(const CurvilinearGrid& grid, const Estuar
       if (!cells.active(k)) continue;
       if (m + 1 < M && cells.active(grid.index(m + 1, n))) {
         const std::size_t b = grid.index(m + 1, n);
-        faces_.push_back({k, b, grid.u_face_length_m(m, n) / grid.u_centre_distance_m(m, n), true});
+        const double length = grid.u_face_length_m(m, n);
+        faces_.push_back({k, b, length / grid.u_centre_distance_m(m, n), length, true});
       }
       if (n + 1 < N && cells.active(grid.index(m, n + 1))) {
         const std::size_t b = grid.index(m, n + 1);
-        faces_.push_back({k, b, grid.v_face_length_m(m, n) / grid.v_centre_distance_m(m, n), false});
+        const double length = grid.v_face_length_m(m, n);
+        faces_.push_back({k, b, length / grid.v_centre_distance_m(m, n), length, false});
       }
     }
   // The river enters each river cell through a face on the model's outer edge.
@@ -181,11 +183,11 @@ void ContinuityCurrents::step(double level_m, double rate_mps, double alongshore
     const double q = -f.geometry * transmissivity(f, level_m) * (rate_mps * dphi + dpsi) + stream_scale * stream;
     if (f.u) {
       out.u_transport_m3s[f.a] = q;
-      out.u_mps[f.a] = static_cast<float>(q / (u_face_depth_m(m, n, level_m) * grid_.u_face_length_m(m, n)));
+      out.u_mps[f.a] = static_cast<float>(q / (u_face_depth_m(m, n, level_m) * f.length_m));
       out.u_wet[f.a] = 1;
     } else {
       out.v_transport_m3s[f.a] = q;
-      out.v_mps[f.a] = static_cast<float>(q / (v_face_depth_m(m, n, level_m) * grid_.v_face_length_m(m, n)));
+      out.v_mps[f.a] = static_cast<float>(q / (v_face_depth_m(m, n, level_m) * f.length_m));
       out.v_wet[f.a] = 1;
     }
   }

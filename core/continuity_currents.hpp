@@ -50,6 +50,7 @@ class ContinuityCurrents {
   struct Face {
     std::size_t a, b;  // cells; b on the +xi/+eta side
     double geometry;  // face length / centre distance
+    double length_m;
     bool u;                    // u-face of a (else v-face)
   };
   void update_wet_set(double level_m);

@@ -5,7 +5,7 @@ forecast:
   synthetic:
     enabled: true
     start: "2018-09-13T20:00Z"
-    duration: 10h
+    duration: 13h           # the ingest searches 13 h after low_tide_after for the low water
     step: 10min
     resolution_m: 100
     land_mask: sado/land_mask_1arcsec.tif

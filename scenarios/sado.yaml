@@ -5,8 +5,8 @@ forecast:
   layout: delft3d         # forecast.path left empty: the generated <work_dir>/synthetic/sado-map.nc
   synthetic:
     enabled: true
-    start: "2018-09-13T12:00Z"   # only what the window below needs, to keep the run fast
-    duration: 36h
+    start: "2018-09-13T19:00Z"   # only what the window (and its low-water search) needs
+    duration: 24h
     step: 10min
     resolution_m: 100
     land_mask: sado/land_mask_1arcsec.tif

@@ -1,0 +1,36 @@
+// scenarios/sado-small.yaml end to end: the synthetic forecast, ingest, regrid, solve (and
+// derive when built) into a temporary work_dir; the window starts at the low water found at
+// Setubal, within 10 minutes of 2018-09-13T23:27Z.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/clock.hpp"
+#include "io/flow_artefact.hpp"
+#include "tests/support/fixtures.hpp"
+
+using namespace tideplan;
+
+TEST_CASE("sado-small runs end to end on the synthetic forecast in under a minute") {
+  const auto work = test::temp_dir("sado-small");
+  const std::string scenario = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado-small.yaml";
+  const std::string common = "--scenario " + scenario + " --work-dir " + work.string();
+  const auto start = std::chrono::steady_clock::now();
+  for (const std::string stage : {"synth-forecast", "ingest", "regrid", "solve", "derive"}) {
+    if (!std::filesystem::exists(std::string(TIDEPLAN_BIN_DIR) + "/tideplan-" + stage)) continue;
+    // forecast.path follows work_dir only as loaded from the file, so name the generated file.
+    const std::string extra = stage == "ingest" ? " --forecast " + (work / "synthetic" / "sado-map.nc").string() : "";
+    const auto run = test::run_stage_exe("tideplan-" + stage, common + extra);
+    INFO(stage << ": " << run.output);
+    REQUIRE(run.status == 0);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO("chain took " << seconds << " s");
+  CHECK(seconds < 60);
+  REQUIRE(std::filesystem::exists(work / "value.nc"));
+  const auto window_start = read_flow_window_start(work / "flow.nc");
+  REQUIRE(window_start.has_value());
+  INFO("window starts " << format_iso8601(*window_start));
+  REQUIRE(std::fabs(*window_start - *parse_iso8601("2018-09-13T23:27Z")) <= 600);
+}
