@@ -1,4 +1,4 @@
-# tideplan: `make scenario=NAME` runs a scenario's stage chain, `make test` the test suite.
+# tideplan: `make scenario=NAME [FORECAST=FILES]` runs a scenario's stage chain, `make test` the test suite.
 # Both install missing Debian packages first (scripts/bootstrap) and build.
 
 BUILD    ?= build
@@ -34,6 +34,11 @@ bench: build
 clean:
 	rm -rf $(BUILD) out
 
-# The stage chain of a scenario; each stage reruns only when its inputs changed.
+# The stage chain of a scenario; each stage reruns only when its inputs changed, and the
+# products are published as a set only when all stages succeeded (docs/operations.md).
+# FORECAST=/data/latest/*.nc replaces the scenario's forecast.path (the stages expand the glob).
+ifdef FORECAST
+export FORECAST
+endif
 scenario-run: build
 	@scripts/run-scenario $(scenario)

@@ -42,6 +42,8 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
     if (!forecast.empty()) ctx.scenario.forecast.path = forecast;
     if (print_io) {
       const StageFiles io = stage.files ? stage.files(ctx.scenario) : StageFiles{};
+      // "work" tells scripts/run-scenario which folder to lock and stage (docs/operations.md).
+      std::printf("work %s\n", ctx.scenario.work_dir.c_str());
       std::printf("in %s\nin %s\n", ctx.scenario.file.c_str(), ScenarioFile::default_defaults_path().c_str());
       for (const auto& f : io.inputs) std::printf("in %s\n", f.c_str());
       for (const auto& f : io.outputs) std::printf("out %s\n", f.c_str());
