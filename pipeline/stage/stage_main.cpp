@@ -36,7 +36,14 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
   if (verbose) Log::set_level(LogLevel::debug);
   try {
     StageContext ctx{load_scenario(scenario_file)};
-    if (!work_dir.empty()) ctx.scenario.work_dir = work_dir;
+    if (!work_dir.empty()) {
+      // The generated synthetic forecast lives in the work folder, so it moves with it
+      // (scripts/run-scenario runs every stage in a staging folder).
+      Scenario& s = ctx.scenario;
+      if (s.forecast.synthetic.enabled && s.forecast.path == (s.work_dir / kSyntheticForecastFile).string())
+        s.forecast.path = (std::filesystem::path(work_dir) / kSyntheticForecastFile).string();
+      s.work_dir = work_dir;
+    }
     if (forecast.empty())
       if (const char* env = std::getenv("FORECAST")) forecast = env;
     if (!forecast.empty()) ctx.scenario.forecast.path = forecast;
