@@ -1,0 +1,25 @@
+#pragma once
+// A QGIS layer style (.qml) beside a GeoTIFF, so that the map opens with a colour ramp suited
+// to it instead of QGIS's grey stretch.
+#include <filesystem>
+#include <string>
+
+namespace tideplan {
+
+enum class ColourRamp {
+  sequential,  // viridis: times, durations
+  diverging,   // blue-white-red around zero: velocity gain, arrival mismatch
+  mask,        // two classes: 0 transparent, 1 highlighted (rendezvous bands)
+};
+
+struct RasterStyle {
+  ColourRamp ramp = ColourRamp::sequential;
+  double min = 0, max = 1;  // the ramp's ends (diverging: symmetric about 0 is usual)
+  std::string units;        // shown in the legend labels
+  int band = 1;
+};
+
+// Atomically. The style of `tif` is written as tif with the extension .qml.
+void write_qgis_style(const std::filesystem::path& tif, const RasterStyle& style);
+
+}  // namespace tideplan

@@ -1,0 +1,314 @@
+"""PNG quicklooks of a scenario's exported products, in the manner of the reference study's
+figures: value-function contours at a departure time with an optimal path, t*, time to target,
+velocity gain, same-time and eps rendezvous sets, t_r and the rendezvous trajectories. Reads
+only the exported GeoTIFFs, tideplan.gpkg and export.json (Debian's python3-gdal and
+matplotlib: run with /usr/bin/python3). Usage: make_figures.py WORK_DIR"""
+import datetime
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle, PathPatch  # noqa: E402
+from matplotlib.path import Path  # noqa: E402
+from osgeo import gdal, ogr  # noqa: E402
+
+gdal.UseExceptions()
+ogr.UseExceptions()
+
+LAND = "#d9c8a9"
+
+
+class Raster:
+    def __init__(self, path, band=1):
+        ds = gdal.Open(path)
+        self.path = path
+        self.meta = ds.GetMetadata()
+        b = ds.GetRasterBand(band)
+        self.data = b.ReadAsArray().astype(float)  # rows north to south
+        self.units = b.GetUnitType()
+        self.description = b.GetDescription()
+        self.count = ds.RasterCount
+        gt = ds.GetGeoTransform()
+        nx, ny = ds.RasterXSize, ds.RasterYSize
+        # Extent in km: left, right, bottom, top.
+        self.extent = [gt[0] / 1e3, (gt[0] + nx * gt[1]) / 1e3, (gt[3] + ny * gt[5]) / 1e3, gt[3] / 1e3]
+        self.x = (gt[0] + (np.arange(nx) + 0.5) * gt[1]) / 1e3
+        self.y = (gt[3] + (np.arange(ny) + 0.5) * gt[5]) / 1e3
+
+    def band(self, path, k):
+        return gdal.Open(path).GetRasterBand(k)
+
+
+def utc(iso):
+    return datetime.datetime.strptime(iso.replace("Z", ""), "%Y-%m-%dT%H:%M" if iso.count(":") == 1 else "%Y-%m-%dT%H:%M:%S")
+
+
+def hhmm(origin_iso, hours):
+    t = utc(origin_iso) + datetime.timedelta(hours=float(hours))
+    return t.strftime("%d %H:%M")
+
+
+def layer_features(gpkg, name, where=None):
+    ds = ogr.Open(gpkg)
+    lyr = ds.GetLayerByName(name)
+    if lyr is None:
+        return []
+    if where:
+        lyr.SetAttributeFilter(where)
+    out = []
+    for f in lyr:
+        g = f.GetGeometryRef()
+        out.append(({k: f.GetField(k) for k in f.keys()}, g.Clone() if g else None))
+    return out
+
+
+def rings(geom):
+    """Every ring of a (multi)polygon as an (n, 2) array in km."""
+    out = []
+    if geom is None:
+        return out
+    gtype = ogr.GT_Flatten(geom.GetGeometryType())
+    if gtype == ogr.wkbPolygon:
+        for k in range(geom.GetGeometryCount()):
+            out.append(np.array(geom.GetGeometryRef(k).GetPoints())[:, :2] / 1e3)
+    elif gtype in (ogr.wkbMultiPolygon, ogr.wkbGeometryCollection):
+        for k in range(geom.GetGeometryCount()):
+            out += rings(geom.GetGeometryRef(k))
+    return out
+
+
+def lines(geom):
+    out = []
+    if geom is None:
+        return out
+    gtype = ogr.GT_Flatten(geom.GetGeometryType())
+    if gtype == ogr.wkbLineString:
+        pts = geom.GetPoints()
+        if pts:
+            out.append(np.array(pts)[:, :2] / 1e3)
+    else:
+        for k in range(geom.GetGeometryCount()):
+            out += lines(geom.GetGeometryRef(k))
+    return out
+
+
+def draw_polygons(ax, geoms, **kw):
+    verts, codes = [], []
+    for g in geoms:
+        for r in rings(g):
+            if len(r) < 3:
+                continue
+            verts += list(r)
+            codes += [Path.MOVETO] + [Path.LINETO] * (len(r) - 2) + [Path.CLOSEPOLY]
+    if verts:
+        ax.add_patch(PathPatch(Path(verts, codes), **kw))
+
+
+class Figures:
+    def __init__(self, work):
+        self.work = work
+        self.gpkg = os.path.join(work, "tideplan.gpkg")
+        with open(os.path.join(work, "export.json")) as f:
+            self.summary = json.load(f)
+        self.out = os.path.join(work, "figures")
+        os.makedirs(self.out, exist_ok=True)
+        self.land = [g for _, g in layer_features(self.gpkg, "land")]
+        self.target = self.summary["target"]
+        self.name = self.summary["scenario"]
+        self.written = []
+
+    def axes(self, r, title):
+        fig, ax = plt.subplots(figsize=(8.5, 6.2), dpi=110)
+        ax.set_facecolor("#f4f4f4")
+        ax.set_xlim(r.extent[0], r.extent[1])
+        ax.set_ylim(r.extent[2], r.extent[3])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (km, %s)" % self.crs_name(r))
+        ax.set_ylabel("y (km)")
+        ax.set_title(title, fontsize=10)
+        return fig, ax
+
+    def crs_name(self, r):
+        srs = gdal.Open(r.path).GetSpatialRef()
+        return srs.GetName() if srs else "projected"
+
+    def finish(self, fig, ax, file, legend=True):
+        draw_polygons(ax, self.land, facecolor=LAND, edgecolor="#8a7a5a", linewidth=0.4, zorder=3)
+        t = self.target
+        ax.add_patch(Circle((t["x_m"] / 1e3, t["y_m"] / 1e3), max(t["radius_m"] / 1e3, 0.05), facecolor="none",
+                            edgecolor="red", linewidth=1.5, zorder=6))
+        ax.plot(t["x_m"] / 1e3, t["y_m"] / 1e3, "r+", markersize=10, zorder=6, label="target")
+        if legend:
+            ax.legend(loc="lower left", fontsize=7, framealpha=0.85)
+        fig.text(0.01, 0.005, "tideplan %s, scenario %s, times UTC" % (
+            self.summary["provenance"].get("TIDEPLAN_VERSION", ""), self.name), fontsize=6, color="#555")
+        fig.tight_layout()
+        path = os.path.join(self.out, file)
+        tmp = os.path.join(self.out, ".tmp-%d-%s" % (os.getpid(), file))
+        fig.savefig(tmp, format="png")
+        plt.close(fig)
+        os.replace(tmp, path)
+        self.written.append(file)
+
+    def path_of(self, name):
+        for attrs, g in layer_features(self.gpkg, "trajectories"):
+            if attrs["name"] == name:
+                return attrs, lines(g)
+        return None, []
+
+    def value_contours(self):
+        best = self.summary.get("best_deployment")
+        ds = gdal.Open(os.path.join(self.work, "value.tif"))
+        band = 1
+        if best:  # the departure layer nearest the best deployment's departure
+            times = [utc(ds.GetRasterBand(k).GetDescription()) for k in range(1, ds.RasterCount + 1)]
+            want = utc(best["departure"])
+            band = 1 + int(np.argmin([abs((t - want).total_seconds()) for t in times]))
+        r = Raster(os.path.join(self.work, "value.tif"), band)
+        hours = r.data / 3600.0
+        fig, ax = self.axes(r, "Value function V(t, x) at departure %s UTC: least time to the target (h)" % r.description)
+        finite = hours[np.isfinite(hours)]
+        if finite.size:
+            step = nice_step(finite.max())
+            levels = np.arange(0, finite.max() + step, step)
+            cs = ax.contourf(r.x, r.y, hours, levels=levels, cmap="viridis", zorder=1)
+            ax.contour(r.x, r.y, hours, levels=levels, colors="k", linewidths=0.4, zorder=2)
+            fig.colorbar(cs, ax=ax, label="time to target (h)", shrink=0.85)
+        attrs, segs = self.path_of("deployment/" + self.summary["vehicle"]["name"])
+        for k, s in enumerate(segs):
+            ax.plot(s[:, 0], s[:, 1], color="white", linewidth=2.2, zorder=5)
+            ax.plot(s[:, 0], s[:, 1], color="#d62728", linewidth=1.2, zorder=5,
+                    label="optimal path from %s" % attrs["departure_iso"] if k == 0 else None)
+            ax.plot(s[0, 0], s[0, 1], "o", color="#d62728", zorder=6)
+        self.finish(fig, ax, "value_contours.png")
+
+    def scalar_map(self, tif, file, title, cmap, label, symmetric=False, hours_since=False, scale=1.0):
+        path = os.path.join(self.work, tif)
+        if not os.path.exists(path):
+            return
+        r = Raster(path)
+        data = np.ma.masked_invalid(r.data * scale)
+        if data.count() == 0:
+            return
+        fig, ax = self.axes(r, title)
+        vmin, vmax = float(data.min()), float(data.max())
+        if symmetric:
+            m = max(abs(vmin), abs(vmax), 1e-6)
+            vmin, vmax = -m, m
+        im = ax.imshow(data, extent=r.extent, origin="upper", cmap=cmap, vmin=vmin, vmax=vmax, zorder=1,
+                       interpolation="nearest")
+        cb = fig.colorbar(im, ax=ax, label=label, shrink=0.85)
+        if hours_since:
+            origin = r.meta["TIME_ORIGIN"]
+            cb.set_ticks(cb.get_ticks()[(cb.get_ticks() >= vmin) & (cb.get_ticks() <= vmax)])
+            cb.set_ticklabels([hhmm(origin, h) for h in cb.get_ticks()])
+        best = self.summary.get("best_deployment")
+        if best and tif in ("deploy_time.tif", "time_to_target.tif", "velocity_gain.tif"):
+            p = best["position"]
+            ax.plot(p["x_m"] / 1e3, p["y_m"] / 1e3, "*", color="white", markeredgecolor="k", markersize=13, zorder=7,
+                    label="best deployment %s" % best["departure"])
+        self.finish(fig, ax, file)
+
+    def rendezvous(self):
+        for r in self.summary["rendezvous"]:
+            stem = safe(r["plan"]) + "_" + safe(r["follower"])
+            band_tif = os.path.join(self.work, stem + "_band.tif")
+            if not os.path.exists(band_tif):
+                continue
+            mismatch = Raster(band_tif, 2)
+            fig, ax = self.axes(mismatch, "Rendezvous %s / %s: leader leaves %s, arrives %s UTC\n"
+                                "same-time set (black) and band |mismatch| <= %.0f min (red)" % (
+                                    r["plan"], r["follower"], r["leader_departure"], r["leader_arrival"],
+                                    r["band_s"] / 60))
+            m = np.ma.masked_invalid(mismatch.data / 60.0)
+            if m.count():
+                lim = max(abs(float(m.min())), abs(float(m.max())), 1e-6)
+                im = ax.imshow(m, extent=mismatch.extent, origin="upper", cmap="RdBu_r", vmin=-lim, vmax=lim, zorder=1)
+                fig.colorbar(im, ax=ax, label="arrival mismatch Vf(t1, x) - V1 (min), > 0 late", shrink=0.85)
+            bands = [g for a, g in layer_features(self.gpkg, "rendezvous_bands")
+                     if a["plan"] == r["plan"] and a["follower"] == r["follower"]]
+            draw_polygons(ax, bands, facecolor="#e41a1c55", edgecolor="#e41a1c", linewidth=0.8, zorder=4)
+            for a, g in layer_features(self.gpkg, "rendezvous_level_sets"):
+                if a["plan"] == r["plan"] and a["follower"] == r["follower"]:
+                    for s in lines(g):
+                        ax.plot(s[:, 0], s[:, 1], "k-", linewidth=1.4, zorder=5)
+            self.draw_plan_paths(ax, r["plan"])
+            self.finish(fig, ax, "rendezvous_%s.png" % stem)
+
+            tr = Raster(os.path.join(self.work, stem + "_tr.tif"), 1)
+            data = np.ma.masked_invalid(tr.data)
+            if data.count():
+                fig, ax = self.axes(tr, "Rendezvous %s / %s: free departure t_r to arrive with the leader at %s UTC" % (
+                    r["plan"], r["follower"], r["leader_arrival"]))
+                im = ax.imshow(data, extent=tr.extent, origin="upper", cmap="plasma", zorder=1)
+                cb = fig.colorbar(im, ax=ax, label="t_r (UTC, day hh:mm)", shrink=0.85)
+                ticks = [t for t in cb.get_ticks() if data.min() <= t <= data.max()]
+                cb.set_ticks(ticks)
+                cb.set_ticklabels([hhmm(tr.meta["TIME_ORIGIN"], t) for t in ticks])
+                self.draw_plan_paths(ax, r["plan"])
+                self.finish(fig, ax, "tr_%s.png" % stem)
+
+    def draw_plan_paths(self, ax, plan):
+        colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b"]
+        k = 0
+        for a, g in layer_features(self.gpkg, "trajectories"):
+            if a["plan"] != plan:
+                continue
+            label = "%s (%s, leaves %s" % (a["vehicle"], a["role"], a["departure_iso"])
+            label += ", arrives %s)" % a["arrival_iso"] if a.get("arrival_iso") else ")"
+            for n, s in enumerate(lines(g)):
+                ax.plot(s[:, 0], s[:, 1], color=colours[k % len(colours)], linewidth=1.6, zorder=6,
+                        label=label if n == 0 else None)
+                ax.plot(s[0, 0], s[0, 1], "o", color=colours[k % len(colours)], zorder=6)
+            k += 1
+
+    def trajectories(self):
+        plans = sorted({r["plan"] for r in self.summary["rendezvous"]})
+        if not plans:
+            return
+        r = Raster(os.path.join(self.work, "time_to_target.tif"))
+        fig, ax = self.axes(r, "Rendezvous trajectories (%s)" % ", ".join(plans))
+        ax.imshow(np.ma.masked_invalid(r.data), extent=r.extent, origin="upper", cmap="Greys", alpha=0.35, zorder=1)
+        for p in plans:
+            self.draw_plan_paths(ax, p)
+        self.finish(fig, ax, "rendezvous_trajectories.png")
+
+
+def safe(name):
+    return "".join(c if c.isalnum() or c in "-_." else "-" for c in name)
+
+
+def nice_step(vmax_h):
+    for s in (0.25, 0.5, 1, 2, 3, 6, 12, 24):
+        if vmax_h / s <= 14:
+            return s
+    return 48
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    f = Figures(sys.argv[1])
+    f.value_contours()
+    f.scalar_map("deploy_time.tif", "deploy_time.png", "Best departure time t*(x) (UTC)", "viridis",
+                 "t* (UTC, day hh:mm)", hours_since=True)
+    f.scalar_map("time_to_target.tif", "time_to_target.png", "Time to target V(t*(x), x) when leaving at t*", "viridis",
+                 "time to target (h)", scale=1 / 3600.0)
+    f.scalar_map("arrival_time.tif", "arrival_time.png", "Arrival time t* + V (UTC)", "viridis",
+                 "arrival (UTC, day hh:mm)", hours_since=True)
+    f.scalar_map("velocity_gain.tif", "velocity_gain.png", "Velocity gain s / (r V) - 1 of the optimal path from t*",
+                 "RdBu_r", "velocity gain (1; > 0 the current helps)", symmetric=True)
+    f.rendezvous()
+    f.trajectories()
+    print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

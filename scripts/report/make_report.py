@@ -1,0 +1,154 @@
+"""report.html: one self-contained page (figures embedded as base64, no external links) an
+operator opens offline: the recommendation (best deployment), the rendezvous plans, the
+figures, provenance and stage timings. Reads export.json, run.json and figures/*.png of a
+staging or output folder. Usage: make_report.py WORK_DIR"""
+import base64
+import datetime
+import html
+import json
+import os
+import sys
+
+FIGURE_ORDER = ["value_contours", "deploy_time", "time_to_target", "arrival_time", "velocity_gain"]
+
+
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def esc(v):
+    return html.escape("" if v is None else str(v))
+
+
+def duration(s):
+    if s is None:
+        return "-"
+    s = float(s)
+    return "%dh %02dmin" % (s // 3600, round(s % 3600 / 60)) if s >= 3600 else "%.0f min" % (s / 60)
+
+
+def table(rows, head):
+    out = ["<table><tr>" + "".join("<th>%s</th>" % esc(h) for h in head) + "</tr>"]
+    for r in rows:
+        out.append("<tr>" + "".join("<td>%s</td>" % esc(c) for c in r) + "</tr>")
+    return "\n".join(out + ["</table>"])
+
+
+def position(p):
+    return "%.5f N, %.5f E (x %.0f m, y %.0f m)" % (p["lat"], p["lon"], p["x_m"], p["y_m"]) if p else "-"
+
+
+def figures(work):
+    folder = os.path.join(work, "figures")
+    if not os.path.isdir(folder):
+        return []
+    names = sorted(n for n in os.listdir(folder) if n.endswith(".png") and not n.startswith("."))
+    names.sort(key=lambda n: (FIGURE_ORDER.index(n[:-4]) if n[:-4] in FIGURE_ORDER else len(FIGURE_ORDER), n))
+    out = []
+    for n in names:
+        with open(os.path.join(folder, n), "rb") as f:
+            out.append((n, base64.b64encode(f.read()).decode("ascii")))
+    return out
+
+
+def report(work):
+    ex = load(os.path.join(work, "export.json")) or {}
+    run = load(os.path.join(work, "run.json")) or {}
+    prov = ex.get("provenance", {})
+    best = ex.get("best_deployment")
+    parts = []
+    parts.append("<h1>tideplan: %s</h1>" % esc(ex.get("scenario")))
+    parts.append("<p class=meta>Window %s to %s (last departure), horizon %s UTC. Vehicle %s at %s m/s. "
+                 "Run %s finished %s.</p>" % (
+                     esc(prov.get("WINDOW_START")), esc(prov.get("WINDOW_LAST_DEPARTURE")), esc(prov.get("HORIZON_END")),
+                     esc(ex.get("vehicle", {}).get("name")), esc(ex.get("vehicle", {}).get("speed_mps")),
+                     esc(run.get("run_id")), esc(run.get("finished"))))
+    parts.append("<h2>Recommendation: best deployment</h2>")
+    area = ex.get("candidate_area") or "all water cells"
+    if best:
+        gain = best.get("velocity_gain")
+        parts.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, arrive at the target at %s UTC "
+                     "after <b>%s</b>; velocity gain %s.</p><p class=meta>Least time to target over %d candidate cells "
+                     "(%s) and the allowed departures %s.</p></div>" % (
+                         esc(position(best["position"])), esc(best["departure"]), esc(best["arrival"]),
+                         esc(duration(best["time_to_target_s"])),
+                         "%+.0f %%" % (100 * gain) if gain is not None else "unknown (path lost)",
+                         best.get("candidate_cells", 0), esc(area),
+                         esc(", ".join("%s to %s" % tuple(a) for a in ex.get("allowed_departures", [])) or "whole window")))
+    else:
+        parts.append("<p class=warn>No candidate cell (%s) can reach the target within the window.</p>" % esc(area))
+    t = ex.get("target", {})
+    parts.append("<p>Target: %s, radius %s m.</p>" % (esc(position(t) if t else "-"), esc(t.get("radius_m"))))
+
+    if ex.get("rendezvous"):
+        parts.append("<h2>Rendezvous plans</h2>")
+        rows = [(r["plan"], r["follower"], r["mode"], position(r["leader_start"]), r["leader_departure"],
+                 r["leader_arrival"] or "unreachable", duration(r["band_s"]), r["band_cells"], r["free_feasible_cells"])
+                for r in ex["rendezvous"]]
+        parts.append(table(rows, ["plan", "follower", "departure rule", "leader start", "leader leaves (UTC)",
+                                  "leader arrives (UTC)", "band eps", "cells in band", "cells with a matching t_r"]))
+    if ex.get("trajectories"):
+        parts.append("<h2>Trajectories</h2>")
+        rows = [(t["name"], t["status"], t["speed_mps"], position(t["start"]), t["departure"], t["arrival"] or "-",
+                 duration(t["duration_s"]), "%.0f" % t["length_m"] if t["length_m"] is not None else "-",
+                 "%+.0f" % t["mismatch_s"] if t["mismatch_s"] is not None else "-") for t in ex["trajectories"]]
+        parts.append(table(rows, ["trajectory", "status", "speed (m/s)", "start", "departs (UTC)", "arrives (UTC)",
+                                  "duration", "length (m)", "arrives after the leader (s)"]))
+        parts.append("<p class=meta>Waypoints (lat, lon, time, speed) in waypoints/*.csv and *.kml; all vectors in "
+                     "tideplan.gpkg.</p>")
+
+    figs = figures(work)
+    if figs:
+        parts.append("<h2>Figures</h2>")
+        for name, data in figs:
+            parts.append("<figure><img alt='%s' src='data:image/png;base64,%s'><figcaption>%s</figcaption></figure>" % (
+                esc(name), data, esc(name)))
+
+    parts.append("<h2>Run</h2>")
+    stages = run.get("stages", [])
+    if stages:
+        parts.append(table([(s["stage"], s["status"], "%.2f s" % s["wall_s"] if "wall_s" in s else "-",
+                             "%.0f MiB" % s["peak_memory_mib"] if "peak_memory_mib" in s else "-", " ".join(s["outputs"]))
+                            for s in stages], ["stage", "status", "wall time", "peak memory", "outputs"]))
+        parts.append("<p class=meta>Total %.1f s on %s.</p>" % (run.get("total_wall_s", 0), esc(run.get("host"))))
+    parts.append("<h2>Provenance</h2>")
+    parts.append(table(sorted(prov.items()), ["key", "value"]))
+    if run.get("inputs"):
+        parts.append(table([(i["path"], i["bytes"], i["sha256"]) for i in run["inputs"]], ["input", "bytes", "sha256"]))
+    if run.get("versions"):
+        parts.append(table(sorted(run["versions"].items()), ["software", "version"]))
+    style = ("body{font-family:sans-serif;max-width:1100px;margin:1em auto;color:#222}"
+             "table{border-collapse:collapse;margin:.5em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 6px;"
+             "text-align:left;vertical-align:top;word-break:break-all}th{background:#eee}"
+             ".best{background:#eef7ee;border-left:5px solid #2ca02c;padding:.3em 1em}.warn{color:#b00}"
+             ".meta{color:#555;font-size:13px}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}")
+    return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>tideplan %s</title><style>%s</style>"
+            "</head><body>\n%s\n<p class=meta>Generated %s UTC by tideplan %s (commit %s).</p></body></html>\n" % (
+                esc(ex.get("scenario")), style, "\n".join(parts),
+                datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%MZ"),
+                esc(prov.get("TIDEPLAN_VERSION")), esc(prov.get("TIDEPLAN_GIT_COMMIT"))))
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    work = sys.argv[1]
+    ex = load(os.path.join(work, "export.json"))
+    if ex is not None and not ex.get("report", True):
+        return 0
+    out = os.path.join(work, "report.html")
+    tmp = os.path.join(work, ".tmp-%d-report.html" % os.getpid())
+    with open(tmp, "w") as f:
+        f.write(report(work))
+    os.replace(tmp, out)
+    print("make_report: wrote %s" % out, file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

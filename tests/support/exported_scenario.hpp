@@ -1,0 +1,36 @@
+#pragma once
+// The tiny synthetic scenario (tiny_scenario.hpp) with a rendezvous plan, solved, derived and
+// exported once per test process, for the tests that read the exported products back.
+#include <catch2/catch.hpp>
+
+#include "tests/support/fixtures.hpp"
+#include "tests/support/tiny_scenario.hpp"
+
+namespace tideplan::test {
+
+inline const std::string kTinyRendezvous =
+    "deployment:\n  isochrone_step: 10min\n"
+    "rendezvous:\n"
+    "  - name: meet\n"
+    "    leader: {x_m: 481500, y_m: 4250500, departure: \"2018-09-13T00:20Z\"}\n"
+    "    band: 5min\n"
+    "    followers:\n"
+    "      - {name: auv-2, departure: same, start: {x_m: 483800, y_m: 4250600}}\n"
+    "      - {name: auv-3, departure: free, start: {x_m: 484000, y_m: 4252800}}\n";
+
+inline const TinyScenario& exported_tiny_scenario(bool figures = false) {
+  static TinyScenario s = [&] {
+    TinyScenario t = make_tiny_scenario(figures ? "export-figures" : "export-products",
+                                        kTinyRendezvous + "export:\n  figures: " + (figures ? "true" : "false") +
+                                            "\n  report: true\n");
+    for (const char* stage : {"tideplan-solve", "tideplan-derive", "tideplan-export"}) {
+      const StageRun r = run_stage_exe(stage, "--scenario " + t.yaml.string());
+      INFO(r.output);
+      REQUIRE(r.status == 0);
+    }
+    return t;
+  }();
+  return s;
+}
+
+}  // namespace tideplan::test

@@ -1,0 +1,41 @@
+// The figures and report.html of an exported scenario: every figure type is a PNG that GDAL
+// opens, and the report embeds them and needs nothing from the network.
+#include <catch2/catch.hpp>
+
+#include <gdal_priv.h>
+
+#include <cstdlib>
+
+#include "tests/support/exported_scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace tideplan;
+using namespace tideplan::test;
+
+TEST_CASE("figures of every product type and a self-contained report.html") {
+  const TinyScenario& s = exported_tiny_scenario(true);
+  GDALAllRegister();
+  const std::vector<std::string> figures = {
+      "value_contours.png", "deploy_time.png",        "time_to_target.png",        "arrival_time.png",
+      "velocity_gain.png",  "rendezvous_meet_auv-2.png", "tr_meet_auv-3.png", "rendezvous_trajectories.png"};
+  for (const auto& f : figures) {
+    INFO(f);
+    GDALDataset* png = static_cast<GDALDataset*>(GDALOpen((s.work / "figures" / f).c_str(), GA_ReadOnly));
+    REQUIRE(png);
+    CHECK(std::string(png->GetDriver()->GetDescription()) == "PNG");
+    CHECK(png->GetRasterXSize() >= 600);
+    GDALClose(png);
+  }
+  const std::string cmd = "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/scripts/report/make_report.py " + s.work.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string html = read_text(s.work / "report.html");
+  std::size_t images = 0;
+  for (std::size_t at = html.find("data:image/png;base64,"); at != std::string::npos;
+       at = html.find("data:image/png;base64,", at + 1))
+    ++images;
+  CHECK(images >= figures.size());
+  CHECK(html.find("http://") == std::string::npos);
+  CHECK(html.find("https://") == std::string::npos);
+  CHECK(html.find("Deploy at") != std::string::npos);
+  CHECK(html.find("meet/auv-2") != std::string::npos);
+}
