@@ -11,8 +11,9 @@ namespace tideplan {
 RasterMetadata ExportProvenance::metadata() const {
   std::string files, sums;
   for (std::size_t k = 0; k < forecast_files.size(); ++k) {
-    files += (k ? ";" : "") + forecast_files[k];
-    sums += (k ? ";" : "") + forecast_sha256[k];
+    if (k) files += ';', sums += ';';
+    files += forecast_files[k];
+    sums += forecast_sha256[k];
   }
   char speed[32];
   std::snprintf(speed, sizeof speed, "%.3f", vehicle_speed_mps);

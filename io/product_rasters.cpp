@@ -60,7 +60,8 @@ ProductRaster value_raster(const ValueFunction& v, const std::string& crs_wkt) {
   p.file = "value.tif";
   p.raster.grid = v.grid;
   p.raster.crs_wkt = crs_wkt;
-  p.raster.units = "s";
+  const std::string seconds("s");  // (assigning the literal trips a GCC 12 -Wrestrict false positive)
+  p.raster.units = seconds;
   char speed[32];
   std::snprintf(speed, sizeof speed, "%.3f", v.speed_mps);
   p.raster.metadata = {{"QUANTITY", "value function V(t, x): least time to the target when leaving x at t"},
@@ -75,7 +76,7 @@ ProductRaster value_raster(const ValueFunction& v, const std::string& crs_wkt) {
     p.raster.bands.push_back(std::move(b));
   }
   p.style.ramp = ColourRamp::sequential;
-  p.style.units = "s";
+  p.style.units = seconds;
   finite_range(p.raster.bands.front().values, p.style.min, p.style.max, false);
   return p;
 }
@@ -85,11 +86,11 @@ std::vector<ProductRaster> deployment_rasters(const MapsArtefact& m, UtcSeconds 
   const RasterMetadata t = time_origin_metadata(origin);
   std::vector<ProductRaster> out;
   out.push_back(single("deploy_time.tif", m, hours_since(d.deploy_time, origin),
-                       "t*: best departure time, hours since " + format_iso8601(origin), "h", ColourRamp::sequential, t));
+                       std::string("t*: best departure time, hours since ") + format_iso8601(origin), "h", ColourRamp::sequential, t));
   out.push_back(single("time_to_target.tif", m, d.time_to_target_s, "time to target V(t*, x)", "s",
                        ColourRamp::sequential));
   out.push_back(single("arrival_time.tif", m, hours_since(d.arrival_time, origin),
-                       "arrival time t* + V, hours since " + format_iso8601(origin), "h", ColourRamp::sequential, t));
+                       std::string("arrival time t* + V, hours since ") + format_iso8601(origin), "h", ColourRamp::sequential, t));
   out.push_back(single("velocity_gain.tif", m, d.velocity_gain, "velocity gain s / (r V) - 1", "1",
                        ColourRamp::diverging));
   return out;
@@ -114,7 +115,7 @@ std::vector<ProductRaster> rendezvous_rasters(const MapsArtefact& m, UtcSeconds 
     b.raster.bands.push_back({rm.same_departure_mismatch_s, "arrival mismatch Vf(t1, x) - V1 (s)", {{"UNITS", "s"}}});
     out.push_back(std::move(b));
     ProductRaster f = single(stem + "_tr.tif", m, tr,
-                             "t_r: departure matching the leader's arrival, hours since " + format_iso8601(origin), "h",
+                             std::string("t_r: departure matching the leader's arrival, hours since ") + format_iso8601(origin), "h",
                              ColourRamp::sequential, meta);
     f.raster.bands.push_back({rm.free_residual_s, "residual t_r + Vf(t_r, x) - A1 (s)", {{"UNITS", "s"}}});
     out.push_back(std::move(f));

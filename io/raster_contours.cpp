@@ -62,7 +62,10 @@ std::vector<ContourFeature> contour_features(const PlaneGrid& g, const std::vect
   layer->CreateField(&lo);
   layer->CreateField(&hi);
   std::string fixed;
-  for (double v : levels) fixed += (fixed.empty() ? "" : ",") + std::to_string(v);
+  for (double v : levels) {
+    if (!fixed.empty()) fixed += ',';
+    fixed += std::to_string(v);
+  }
   CPLStringList options;
   options.SetNameValue("FIXED_LEVELS", fixed.c_str());
   options.SetNameValue("NODATA", std::to_string(kNoData).c_str());
@@ -75,7 +78,7 @@ std::vector<ContourFeature> contour_features(const PlaneGrid& g, const std::vect
     options.SetNameValue("ELEV_FIELD", "1");
   }
   if (GDALContourGenerateEx(raster->GetRasterBand(1), OGRLayer::ToHandle(layer), options.List(), nullptr, nullptr) != CE_None)
-    throw std::runtime_error(std::string("GDAL contour generation failed: ") + CPLGetLastErrorMsg());
+    throw std::runtime_error(std::string("GDAL contour generation failed: ").append(CPLGetLastErrorMsg()));
   layer->ResetReading();
   for (auto& f : *layer) {
     ContourFeature c;
