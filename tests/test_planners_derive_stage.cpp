@@ -76,7 +76,7 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
 
   // A steady current: V(t*) is the exact V whatever t*; the gain of the straight path to the
   // contact point p on the disc is |x - p| / (r V) - 1.
-  int checked = 0;
+  int checked = 0, opposed = 0;
   for (int j = 2; j < g.ny; j += 6)
     for (int i = 2; i < g.nx; i += 6) {
       const std::size_t p = g.index(i, j);
@@ -94,9 +94,14 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
       const double py = kTarget.y_m - kTarget.radius_m * (kTarget.y_m - ay) / dd;
       const double gain = std::hypot(px - x, py - y) / V - 1;
       CHECK(std::fabs(m.deployment.velocity_gain[p] - gain) < 0.02);
+      if (gain < -0.05) {  // the current opposes: the map says so too
+        CHECK(m.deployment.velocity_gain[p] < 0);
+        ++opposed;
+      }
       ++checked;
     }
   CHECK(checked > 40);
+  CHECK(opposed > 5);
   CHECK(m.deployment.paths_lost == 0);
 
   // Isochrone raster at 01:00 with 30 min levels.
