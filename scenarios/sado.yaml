@@ -46,6 +46,7 @@ window:
 # 2018-09-13T23:27Z, so both leaders leave inside it.
 deployment:
   isochrone_departures: ["2018-09-14T00:30Z", "2018-09-14T03:00Z"]
+  candidate_area: sado/deployment_area.geojson   # where the support vessel can launch (report)
 
 rendezvous:
   # Same departure time: a second LAUV leaves with the leader from the bay north-west of it;
