@@ -448,6 +448,12 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
 #pragma omp parallel for num_threads(threads)
     for (std::size_t p = 0; p < n; ++p) reachable[p] = later[p] < later_cap - tolerance;
     dilate_mask(g, reachable.data(), reach_cells, may_reach);
+    // The disc itself may hold no node (a target smaller than a cell): nodes that can
+    // arrive within one step are within reach however coarse the grid.
+    const double arrival_reach = (r + vmax) * dt + target.radius_m + std::max(g.dx_m, g.dy_m);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        if (target.distance_to_centre(g.x(i), g.y(j)) <= arrival_reach) may_reach[g.index(i, j)] = 1;
     if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
 
     const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), obstacle.data(),

@@ -160,3 +160,16 @@ TEST_CASE("the target cannot be reached after the horizon: V = M there, finite a
     CHECK(std::fabs((i - 25) * 200.0 - std::min(left + 100, 5000.0)) <= 400);
   }
 }
+
+TEST_CASE("a target smaller than a cell and holding no node is still reached") {
+  const FlowField flow = uniform_flow(34, 34, 300, every(600, 7200), [](double) { return std::pair{0.2, 0.0}; });
+  const TargetDisc target{5050, 4950, 100};  // between nodes: no node within 100 m
+  const DepartureWindow w = DepartureWindow::from_duration(0, 3600, 600, 3600);
+  const ValueFunction V = solve_value_function(flow, target, 1.0, w, SolverSettings{});
+  // 2 km west of the target, with the current: (d - R) / (r + w).
+  const int i = static_cast<int>(std::lround(3050 / 300.0)), j = static_cast<int>(std::lround(4950 / 300.0));
+  const double x = V.grid.x(i), y = V.grid.y(j);
+  const double exact = exact_uniform_steady(x, y, 5050, 4950, 100, 1.0, 0.2, 0.0);
+  CHECK(V.reachable(V.at(0, i, j)));
+  CHECK(V.at(0, i, j) == Approx(exact).epsilon(0.03));
+}
