@@ -451,8 +451,12 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     // The disc itself may hold no node (a target smaller than a cell): nodes that can
     // arrive within one step are within reach however coarse the grid.
     const double arrival_reach = (r + vmax) * dt + target.radius_m + std::max(g.dx_m, g.dy_m);
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i)
+    const int i0 = std::max(0, static_cast<int>(std::floor(g.fi(target.x_m - arrival_reach))));
+    const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil(g.fi(target.x_m + arrival_reach))));
+    const int j0 = std::max(0, static_cast<int>(std::floor(g.fj(target.y_m - arrival_reach))));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil(g.fj(target.y_m + arrival_reach))));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
         if (target.distance_to_centre(g.x(i), g.y(j)) <= arrival_reach) may_reach[g.index(i, j)] = 1;
     if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
 
