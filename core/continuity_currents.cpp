@@ -1,8 +1,9 @@
 #include "core/continuity_currents.hpp"
 
+#include "core/grid_flood.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
 
 namespace tideplan {
@@ -88,22 +89,9 @@ void ContinuityCurrents::update_wet_set(double level_m) {
   for (std::size_t k = 0; k < n_cells; ++k)
     wet[k] = cells_.active(k) && cells_.bed_depth_m[k] + level_m > settings_.dry_depth_m;
   // Wet cells cut off from the sea by dry flats hold their water: they take no part.
-  std::deque<std::size_t> queue;
   for (std::size_t k = 0; k < n_cells; ++k)
-    if (wet[k] && open_sea(k)) linked[k] = 1, queue.push_back(k);
-  const int M = grid_.m_count(), N = grid_.n_count();
-  const int dm[4] = {1, -1, 0, 0}, dn[4] = {0, 0, 1, -1};
-  while (!queue.empty()) {
-    const std::size_t k = queue.front();
-    queue.pop_front();
-    const int m = int(k % M), n = int(k / M);
-    for (int d = 0; d < 4; ++d) {
-      const int m2 = m + dm[d], n2 = n + dn[d];
-      if (m2 < 0 || n2 < 0 || m2 >= M || n2 >= N) continue;
-      const std::size_t k2 = grid_.index(m2, n2);
-      if (wet[k2] && !linked[k2]) linked[k2] = 1, queue.push_back(k2);
-    }
-  }
+    if (wet[k] && open_sea(k)) linked[k] = 1;
+  flood_4_neighbours(grid_.m_count(), grid_.n_count(), linked, [&](std::size_t, std::size_t to) { return wet[to] != 0; });
   connected_ = std::move(linked);
 }
 

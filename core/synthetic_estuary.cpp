@@ -1,8 +1,9 @@
 #include "core/synthetic_estuary.hpp"
 
+#include "core/grid_flood.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -63,26 +64,16 @@ EstuaryCells build_estuary(const CurvilinearGrid& g, const std::vector<std::uint
       if (e.active(g.index(m, n)))
         if (const double d = std::abs(g.centre(m, n) - layout.inside_seed); d < seed_d) seed_d = d, seed = g.index(m, n);
   if (seed == n_cells) throw std::invalid_argument("synthetic estuary: no water cell on the grid");
-  const int dm[4] = {1, -1, 0, 0}, dn[4] = {0, 0, 1, -1};
-  std::deque<std::size_t> queue{seed};
   e.inside[seed] = 1;
-  while (!queue.empty()) {
-    const std::size_t k = queue.front();
-    queue.pop_front();
-    const int m = int(k % M), n = int(k / M);
-    for (int d = 0; d < 4; ++d) {
-      const int m2 = m + dm[d], n2 = n + dn[d];
-      if (m2 < 0 || n2 < 0 || m2 >= M || n2 >= N) continue;
-      const std::size_t k2 = g.index(m2, n2);
-      if (!e.active(k2) || e.inside[k2]) continue;
-      if (segments_cross(g.centre(m, n), g.centre(m2, n2), layout.mouth_a, layout.mouth_b)) continue;
-      e.inside[k2] = 1;
-      queue.push_back(k2);
-    }
-  }
+  // The mouth segment closes the estuary: the flood from inside never steps across it.
+  flood_4_neighbours(M, N, e.inside, [&](std::size_t from, std::size_t to) {
+    return e.active(to) && !segments_cross(g.centre(int(from % M), int(from / M)),
+                                           g.centre(int(to % M), int(to / M)), layout.mouth_a, layout.mouth_b);
+  });
 
   // Boundaries: water cells at the grid's edge or beside unmodelled cells are open sea
   // outside the mouth, the river near river_end inside, and closed walls elsewhere inside.
+  const int dm[4] = {1, -1, 0, 0}, dn[4] = {0, 0, 1, -1};
   for (int n = 0; n < N; ++n)
     for (int m = 0; m < M; ++m) {
       const std::size_t k = g.index(m, n);
@@ -103,20 +94,8 @@ EstuaryCells build_estuary(const CurvilinearGrid& g, const std::vector<std::uint
   // Water the sea cannot reach on this grid (ponds, channels narrower than a cell) is land.
   {
     std::vector<std::uint8_t> reached(n_cells, 0);
-    std::deque<std::size_t> q;
-    for (std::size_t k = 0; k < n_cells; ++k)
-      if (e.kind[k] == CellKind::open_sea) reached[k] = 1, q.push_back(k);
-    while (!q.empty()) {
-      const std::size_t k = q.front();
-      q.pop_front();
-      const int m = int(k % M), n = int(k / M);
-      for (int d = 0; d < 4; ++d) {
-        const int m2 = m + dm[d], n2 = n + dn[d];
-        if (m2 < 0 || n2 < 0 || m2 >= M || n2 >= N) continue;
-        const std::size_t k2 = g.index(m2, n2);
-        if (e.active(k2) && !reached[k2]) reached[k2] = 1, q.push_back(k2);
-      }
-    }
+    for (std::size_t k = 0; k < n_cells; ++k) reached[k] = e.kind[k] == CellKind::open_sea;
+    flood_4_neighbours(M, N, reached, [&](std::size_t, std::size_t to) { return e.active(to); });
     for (std::size_t k = 0; k < n_cells; ++k)
       if (e.active(k) && !reached[k]) e.kind[k] = CellKind::inactive, e.inside[k] = 0;
   }
