@@ -3,6 +3,7 @@
 // of the cells it crosses, along the model's own grid directions.
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace tideplan {
 
@@ -21,12 +22,25 @@ inline bool centre_velocity(FaceVelocity before, FaceVelocity after, float& out)
   return n > 0;
 }
 
-// Grid-direction components (u along xi, v along eta) to east/north, where `angle_rad` is the
-// angle from true east to the xi axis, counter-clockwise.
-inline void grid_to_east_north(double angle_rad, float u_xi, float v_eta, float& east, float& north) {
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
-  east = static_cast<float>(u_xi * c - v_eta * s);
-  north = static_cast<float>(u_xi * s + v_eta * c);
+// The model's grid directions at one cell: cosine and sine of the angle from true east to
+// the xi axis, counter-clockwise. Worked out once per cell, not once per cell and time.
+struct GridAxes {
+  float cos = 1, sin = 0;
+  static GridAxes at_angle(double angle_rad) {
+    return {static_cast<float>(std::cos(angle_rad)), static_cast<float>(std::sin(angle_rad))};
+  }
+};
+
+inline std::vector<GridAxes> grid_axes(const std::vector<double>& angles_rad) {
+  std::vector<GridAxes> out(angles_rad.size());
+  for (std::size_t p = 0; p < out.size(); ++p) out[p] = GridAxes::at_angle(angles_rad[p]);
+  return out;
+}
+
+// Grid-direction components (u along xi, v along eta) to east/north.
+inline void grid_to_east_north(GridAxes axes, float u_xi, float v_eta, float& east, float& north) {
+  east = u_xi * axes.cos - v_eta * axes.sin;
+  north = u_xi * axes.sin + v_eta * axes.cos;
 }
 
 }  // namespace tideplan

@@ -7,6 +7,7 @@
 
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
+#include "core/parallel_times.hpp"
 #include "io/cf_variable.hpp"
 #include "io/model_file.hpp"
 #include "io/variable_names.hpp"
@@ -47,10 +48,11 @@ class CfGenericReader final : public ForecastReader {
     else weights_.assign(1, 1.0);
     if (!angle_.empty()) {
       require_shape(file_, angle_, {ny, nx}, "(y, x) = " + shape_text({ny, nx}));
-      angle_rad_ = read_cf_doubles(file_, angle_);
+      std::vector<double> angle_rad = read_cf_doubles(file_, angle_);
       const std::string units = file_.text_att(angle_, "units").value_or("degrees");
       if (units.find("rad") == std::string::npos)
-        for (double& a : angle_rad_) a *= M_PI / 180;
+        for (double& a : angle_rad) a *= M_PI / 180;
+      grid_axes_ = grid_axes(angle_rad);
     }
     level_ = pick("water_level", standard_name_in(kLevelNames));
     if (!level_.empty()) require_shape(file_, level_, {nt, ny, nx}, "(time, y, x) = " + shape_text({nt, ny, nx}));
@@ -95,7 +97,7 @@ class CfGenericReader final : public ForecastReader {
     out.north_mps.resize(base + count * n);
     out.water_level_m.resize(base + count * n);
     out.wet.resize(base + count * n);
-    for (std::size_t k = 0; k < count; ++k)
+    parallel_times(count, [&](std::size_t k) {
       for (std::size_t p = 0; p < n; ++p) {
         const std::size_t q = base + k * n + p;
         out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
@@ -113,14 +115,15 @@ class CfGenericReader final : public ForecastReader {
         if (!L.empty() && !std::isfinite(L[k * n + p]))
           file_.fail("variable '" + level_ + "' holds no value (fill or NaN) where '" + u_ + "' has a current: " +
                      cell_text(times_[first + k], int(p / nx), int(p % nx), "y", "x"));
-        if (angle_rad_.empty()) {
+        if (grid_axes_.empty()) {
           out.east_mps[q] = float(u), out.north_mps[q] = float(v);
         } else {
-          grid_to_east_north(angle_rad_[p], float(u), float(v), out.east_mps[q], out.north_mps[q]);
+          grid_to_east_north(grid_axes_[p], float(u), float(v), out.east_mps[q], out.north_mps[q]);
         }
         out.water_level_m[q] = L.empty() ? 0.0f : L[k * n + p];
         out.wet[q] = 1;
       }
+    });
   }
 
  private:
@@ -243,7 +246,8 @@ class CfGenericReader final : public ForecastReader {
   ModelGrid grid_;
   std::vector<UtcSeconds> times_;
   std::string u_, v_, angle_, time_, level_;
-  std::vector<double> angle_rad_, weights_;
+  std::vector<GridAxes> grid_axes_;
+  std::vector<double> weights_;
   std::size_t layers_ = 1;
 };
 

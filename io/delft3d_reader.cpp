@@ -4,6 +4,7 @@
 
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
+#include "core/parallel_times.hpp"
 #include "io/cf_variable.hpp"
 #include "io/model_file.hpp"
 #include "io/variable_names.hpp"
@@ -74,62 +75,53 @@ class Delft3dReader final : public ForecastReader {
     out.north_mps.resize(base + count * n);
     out.water_level_m.resize(base + count * n);
     out.wet.resize(base + count * n);
-    // Times in parallel; an error inside is carried out of the parallel region.
-    std::string error;
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < count; ++k) {
-      try {
-        std::vector<double> w(K);
-        const UtcSeconds t = times_[first + k];
-        const float* kfu = &KFU[k * n];
-        const float* kfv = &KFV[k * n];
-        const float* s1 = &S1[k * n];
-        auto face_open = [](float flag) { return flag == 1.0f; };
-        // Layer weights per cell, then the chosen layer's velocity on each face.
-        auto face = [&](const std::vector<float>& F, const float* flags, int r, int c, const char* var) {
-          FaceVelocity f;
-          if (r < 0 || c < 0 || r >= grid_.rows || c >= grid_.cols) return f;
-          const std::size_t p = grid_.index(r, c);
-          if (!face_open(flags[p])) return f;
-          f.wet = true;
-          double value = 0;
-          const double depth = grid_.bed_depth_m.empty() ? 0 : grid_.bed_depth_m[p] + s1[p];
-          layer_weights(layer_, fractions_.data(), static_cast<int>(K), depth, w.data());
-          for (std::size_t l = 0; l < K; ++l) {
-            if (w[l] == 0) continue;
-            const float x = F[(k * K + l) * n + p];
-            if (!std::isfinite(x))
-              file_.fail("variable '" + names_[var] + "' holds no value (fill or NaN) at a wet " +
-                         (var[0] == 'u' ? "u" : "v") + "-point (" + names_[var[0] == 'u' ? "wet_u" : "wet_v"] +
-                         " = 1): " + cell_text(t, r, c, "n", "m") + ", layer " + std::to_string(l));
-            value += w[l] * x;
-          }
-          f.value = static_cast<float>(value);
-          return f;
-        };
-        for (int r = 0; r < grid_.rows; ++r)
-          for (int c = 0; c < grid_.cols; ++c) {
-            const std::size_t p = grid_.index(r, c), q = base + k * n + p;
-            out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
-            out.wet[q] = 0;
-            if (!grid_.in_domain[p]) continue;
-            float u = 0, v = 0;
-            const bool wu = centre_velocity(face(U, kfu, r, c - 1, "u"), face(U, kfu, r, c, "u"), u);
-            const bool wv = centre_velocity(face(V, kfv, r - 1, c, "v"), face(V, kfv, r, c, "v"), v);
-            if (!wu && !wv) continue;  // all four faces closed: a dry cell
-            if (!std::isfinite(s1[p]))
-              file_.fail("variable '" + names_["water_level"] + "' holds no value (fill or NaN) at a wet cell: " +
-                         cell_text(t, r, c, "n", "m"));
-            grid_to_east_north(alfas_[p] * kDegree, u, v, out.east_mps[q], out.north_mps[q]);
-            out.water_level_m[q] = s1[p];
-            out.wet[q] = 1;
-          }
-      } catch (const InputError& e) {
-#pragma omp critical(delft3d_error)
-        if (error.empty()) error = e.what();
-      }
-    }
-    if (!error.empty()) throw InputError(error);
+    parallel_times(count, [&](std::size_t k) {
+      std::vector<double> w(K);
+      const UtcSeconds t = times_[first + k];
+      const float* kfu = &KFU[k * n];
+      const float* kfv = &KFV[k * n];
+      const float* s1 = &S1[k * n];
+      auto face_open = [](float flag) { return flag == 1.0f; };
+      // Layer weights per cell, then the chosen layer's velocity on each face.
+      auto face = [&](const std::vector<float>& F, const float* flags, int r, int c, const char* var) {
+        FaceVelocity f;
+        if (r < 0 || c < 0 || r >= grid_.rows || c >= grid_.cols) return f;
+        const std::size_t p = grid_.index(r, c);
+        if (!face_open(flags[p])) return f;
+        f.wet = true;
+        double value = 0;
+        const double depth = grid_.bed_depth_m.empty() ? 0 : grid_.bed_depth_m[p] + s1[p];
+        layer_weights(layer_, fractions_.data(), static_cast<int>(K), depth, w.data());
+        for (std::size_t l = 0; l < K; ++l) {
+          if (w[l] == 0) continue;
+          const float x = F[(k * K + l) * n + p];
+          if (!std::isfinite(x))
+            file_.fail("variable '" + names_[var] + "' holds no value (fill or NaN) at a wet " +
+                       (var[0] == 'u' ? "u" : "v") + "-point (" + names_[var[0] == 'u' ? "wet_u" : "wet_v"] +
+                       " = 1): " + cell_text(t, r, c, "n", "m") + ", layer " + std::to_string(l));
+          value += w[l] * x;
+        }
+        f.value = static_cast<float>(value);
+        return f;
+      };
+      for (int r = 0; r < grid_.rows; ++r)
+        for (int c = 0; c < grid_.cols; ++c) {
+          const std::size_t p = grid_.index(r, c), q = base + k * n + p;
+          out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
+          out.wet[q] = 0;
+          if (!grid_.in_domain[p]) continue;
+          float u = 0, v = 0;
+          const bool wu = centre_velocity(face(U, kfu, r, c - 1, "u"), face(U, kfu, r, c, "u"), u);
+          const bool wv = centre_velocity(face(V, kfv, r - 1, c, "v"), face(V, kfv, r, c, "v"), v);
+          if (!wu && !wv) continue;  // all four faces closed: a dry cell
+          if (!std::isfinite(s1[p]))
+            file_.fail("variable '" + names_["water_level"] + "' holds no value (fill or NaN) at a wet cell: " +
+                       cell_text(t, r, c, "n", "m"));
+          grid_to_east_north(grid_axes_[p], u, v, out.east_mps[q], out.north_mps[q]);
+          out.water_level_m[q] = s1[p];
+          out.wet[q] = 1;
+        }
+    });
   }
 
  private:
@@ -138,7 +130,9 @@ class Delft3dReader final : public ForecastReader {
     grid_.lat_deg = read_cf_doubles(file_, names_["lat"]);
     const auto kcs = read_cf_doubles(file_, names_["active"]);
     const auto alfas = read_cf_doubles(file_, names_["angle"]);
-    alfas_.assign(alfas.begin(), alfas.end());
+    std::vector<double> alfas_rad(alfas);
+    for (double& a : alfas_rad) a *= kDegree;
+    grid_axes_ = grid_axes(alfas_rad);
     grid_.in_domain.assign(nr * nc, 0);
     for (std::size_t p = 0; p < nr * nc; ++p) {
       const bool active = std::isfinite(kcs[p]) && kcs[p] != 0;
@@ -148,7 +142,7 @@ class Delft3dReader final : public ForecastReader {
       if (active && !(std::isfinite(grid_.lon_deg[p]) && std::isfinite(grid_.lat_deg[p])))
         file_.fail("variables '" + names_["lon"] + "'/'" + names_["lat"] + "' hold no position at an active cell (" +
                    names_["active"] + " != 0): n " + std::to_string(p / nc) + ", m " + std::to_string(p % nc));
-      if (active && !std::isfinite(alfas_[p]))
+      if (active && !std::isfinite(alfas[p]))
         file_.fail("variable '" + names_["angle"] + "' holds no value at an active cell: n " +
                    std::to_string(p / nc) + ", m " + std::to_string(p % nc));
       grid_.in_domain[p] = active;
@@ -187,7 +181,7 @@ class Delft3dReader final : public ForecastReader {
   CurrentLayer layer_;
   ModelGrid grid_;
   std::vector<UtcSeconds> times_;
-  std::vector<float> alfas_;
+  std::vector<GridAxes> grid_axes_;
   std::size_t layers_ = 1;
   std::vector<double> fractions_;
 };

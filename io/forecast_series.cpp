@@ -9,6 +9,8 @@
 namespace tideplan {
 namespace {
 
+constexpr std::size_t kTimesPerRead = 8;
+
 bool same_grid(const ModelGrid& a, const ModelGrid& b) {
   if (a.rows != b.rows || a.cols != b.cols) return false;
   for (std::size_t p = 0; p < a.size(); ++p) {
@@ -64,10 +66,16 @@ ModelForecast ForecastSeries::read_span(UtcSeconds from, UtcSeconds to, const st
     out.sources.push_back(f->path().string());
     out.synthetic = out.synthetic || f->synthetic();
   }
-  // Runs of consecutive times from one file are read in one hyperslab each.
+  const std::size_t values = (last - first + 1) * out.grid.size();
+  out.state.east_mps.reserve(values);
+  out.state.north_mps.reserve(values);
+  out.state.water_level_m.reserve(values);
+  out.state.wet.reserve(values);
+  // Runs of consecutive times from one file are read as hyperslabs of a few times each: the
+  // readers' input buffers then stay small and warm instead of doubling the memory.
   for (std::size_t k = first; k <= last;) {
     std::size_t run = 1;
-    while (k + run <= last && file_of_[k + run] == file_of_[k] &&
+    while (run < kTimesPerRead && k + run <= last && file_of_[k + run] == file_of_[k] &&
            index_in_file_[k + run] == index_in_file_[k] + run)
       ++run;
     files_[file_of_[k]]->read(index_in_file_[k], run, out.state);

@@ -4,6 +4,7 @@
 
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
+#include "core/parallel_times.hpp"
 #include "io/cf_variable.hpp"
 #include "io/model_file.hpp"
 #include "io/variable_names.hpp"
@@ -46,18 +47,19 @@ class RomsReader final : public ForecastReader {
     require_degrees(file_, names_["lat"], "latitude");
     grid_.lon_deg = read_cf_doubles(file_, names_["lon"]);
     grid_.lat_deg = read_cf_doubles(file_, names_["lat"]);
-    angle_ = read_cf_doubles(file_, names_["angle"]);
+    const std::vector<double> angle = read_cf_doubles(file_, names_["angle"]);
     mask_rho_ = static_mask("mask_rho", er, xr);
     mask_u_ = static_mask("mask_u", er, xr - 1);
     mask_v_ = static_mask("mask_v", er - 1, xr);
     grid_.in_domain.assign(er * xr, 0);
     for (std::size_t p = 0; p < er * xr; ++p) {
       grid_.in_domain[p] = mask_rho_[p];
-      if (mask_rho_[p] && !(std::isfinite(grid_.lon_deg[p]) && std::isfinite(grid_.lat_deg[p]) && std::isfinite(angle_[p])))
+      if (mask_rho_[p] && !(std::isfinite(grid_.lon_deg[p]) && std::isfinite(grid_.lat_deg[p]) && std::isfinite(angle[p])))
         file_.fail("variables '" + names_["lon"] + "', '" + names_["lat"] + "', '" + names_["angle"] +
                    "' must hold numbers at every water point (mask_rho = 1): eta " + std::to_string(p / xr) +
                    ", xi " + std::to_string(p % xr));
     }
+    grid_axes_ = grid_axes(angle);
     if (file_.has_var(names_["depth"])) {
       require_shape(file_, names_["depth"], {er, xr}, rho);
       const auto h = read_cf_doubles(file_, names_["depth"]);
@@ -91,8 +93,8 @@ class RomsReader final : public ForecastReader {
     out.north_mps.resize(base + count * n);
     out.water_level_m.resize(base + count * n);
     out.wet.resize(base + count * n);
-    std::vector<double> w(K);
-    for (std::size_t k = 0; k < count; ++k) {
+    parallel_times(count, [&](std::size_t k) {
+      std::vector<double> w(K);
       const UtcSeconds t = times_[first + k];
       // ROMS numbers layers from the bottom; layer_weights wants the surface first.
       auto face = [&](const std::vector<float>& F, const std::vector<std::uint8_t>& mask, const std::vector<float>& wd,
@@ -131,11 +133,11 @@ class RomsReader final : public ForecastReader {
           if (has_level_ && !std::isfinite(zeta[k * n + p]))
             file_.fail("variable '" + names_["water_level"] + "' holds no value (fill or NaN) at a wet point: " +
                        cell_text(t, int(r), int(c), "eta", "xi"));
-          grid_to_east_north(angle_[p], u, v, out.east_mps[q], out.north_mps[q]);
+          grid_to_east_north(grid_axes_[p], u, v, out.east_mps[q], out.north_mps[q]);
           out.water_level_m[q] = has_level_ ? zeta[k * n + p] : 0.0f;
           out.wet[q] = 1;
         }
-    }
+    });
   }
 
  private:
@@ -197,7 +199,7 @@ class RomsReader final : public ForecastReader {
   CurrentLayer layer_;
   ModelGrid grid_;
   std::vector<UtcSeconds> times_;
-  std::vector<double> angle_;
+  std::vector<GridAxes> grid_axes_;
   std::vector<std::uint8_t> mask_rho_, mask_u_, mask_v_;
   std::size_t layers_ = 1;
   std::vector<double> fractions_;
