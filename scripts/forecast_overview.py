@@ -10,6 +10,7 @@ Reads NetCDF through GDAL's netCDF driver (every variable the same way, so row o
 import argparse
 import datetime as dt
 import os
+import warnings
 
 import numpy as np
 from osgeo import gdal
@@ -20,6 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
 gdal.UseExceptions()
+# The netCDF driver warns about the layer dimension (no coordinate variable); it is not used.
+gdal.PushErrorHandler("CPLQuietErrorHandler")
 
 
 def read(path, var):
@@ -65,7 +68,11 @@ def main():
     ds = gdal.Open(f'NETCDF:"{args.map}":S1')
     md = ds.GetMetadata()
     times = np.array([float(x) for x in md["NETCDF_DIM_time_VALUES"].strip("{}").split(",")])
-    epoch = dt.datetime(2018, 9, 10, tzinfo=dt.timezone.utc)
+    units = md["time#units"]  # "seconds since YYYY-MM-DD[ hh:mm:ss]", as the reader requires
+    if not units.startswith("seconds since "):
+        raise SystemExit(f"{args.map}: variable 'time': units '{units}' (expected seconds since <date>)")
+    epoch = dt.datetime.fromisoformat(units[len("seconds since "):].strip().replace("Z", "")).replace(
+        tzinfo=dt.timezone.utc)
     active = kcs > 0
     level = np.array([s1[k][active].mean() for k in range(s1.shape[0])])
     rate = np.gradient(level, times)
@@ -88,7 +95,11 @@ def main():
         ue, vn = currents(k)
         speed = np.hypot(ue, vn)
         when = (epoch + dt.timedelta(seconds=times[k])).strftime("%Y-%m-%d %H:%M UTC")
-        pc = ax.pcolormesh(xz, yz, depth, cmap="Blues", vmin=-2, vmax=40, shading="nearest")
+        with warnings.catch_warnings():
+            # A curvilinear grid's centres do not increase along rows; "nearest" still draws
+            # each cell around its centre, which is all an overview needs.
+            warnings.simplefilter("ignore", UserWarning)
+            pc = ax.pcolormesh(xz, yz, depth, cmap="Blues", vmin=-2, vmax=40, shading="nearest")
         ax.imshow(np.ma.masked_where(la == 0, la), extent=ext, cmap=ListedColormap(["#c9b98f"]),
                   interpolation="nearest", zorder=2)
         e = args.every
