@@ -1,7 +1,10 @@
 // Delft3D-FLOW map files through tideplan-ingest's library: staggered currents along rotated
 // grid directions back to east/north, packing and fill values, drying cells, several files
-// joined along time, only the needed span read, and the low-tide window start.
+// joined along time, 3-D layers weighed by THICK, only the needed span read, and the low-tide
+// window start.
 #include <catch2/catch.hpp>
+
+#include <netcdf.h>
 
 #include <cmath>
 
@@ -147,6 +150,48 @@ TEST_CASE("a cell whose faces all close dries at those times only") {
     REQUIRE(m.state.wet[k * m.grid.size() + m.grid.index(12, 15)] == (dry ? 0 : 1));
     REQUIRE(m.state.wet[k * m.grid.size() + m.grid.index(12, 14)] == 1);
   }
+}
+
+TEST_CASE("3-D runs: THICK weighs the layers of depth_average, and a depth interpolates between layer centres") {
+  ModelFixture f;
+  f.current = linear_current;
+  f.times_s = every_10min(3);
+  f.delft3d_thick = {0.1, 0.2, 0.3, 0.4};  // currents 1, 1/2, 1/3, 1/4 of `current` from the surface down
+  auto ingest_layer = [&](const std::string& name, const std::string& layer, bool with_thick) {
+    const auto dir = temp_dir(name);
+    ModelFixture g = f;
+    if (!with_thick) g.delft3d_thick = {0.25, 0.25, 0.25, 0.25};
+    write_delft3d((dir / "map.nc").string(), g);
+    if (!with_thick) {  // the same file without THICK: the reader must fall back to equal layers
+      int id, var;
+      REQUIRE(nc_open((dir / "map.nc").c_str(), NC_WRITE, &id) == NC_NOERR);
+      REQUIRE(nc_redef(id) == NC_NOERR);
+      REQUIRE(nc_inq_varid(id, "THICK", &var) == NC_NOERR);
+      REQUIRE(nc_rename_var(id, var, "THICK_unused") == NC_NOERR);
+      REQUIRE(nc_close(id) == NC_NOERR);
+    }
+    scenario_for(dir, (dir / "map.nc").string(), f);
+    std::string yaml = read_text(dir / "s.yaml");
+    yaml.insert(yaml.find("  layout: delft3d\n") + 18, "  current_layer: " + layer + "\n");
+    write_text(dir / "s.yaml", yaml);
+    return ingest_forecast(load_scenario(dir / "s.yaml")).forecast;
+  };
+  auto error = [&](const ModelForecast& m, double share) {
+    ModelFixture scaled = f;
+    scaled.current = [share](double t, double x, double y) {
+      const PlaneVector v = linear_current(t, x, y);
+      return PlaneVector{share * v.x, share * v.y};
+    };
+    return max_centre_error(scaled, m);
+  };
+  REQUIRE(error(ingest_layer("d3d-thick-surface", "surface", true), 1.0) < 1e-5);
+  // Shares 0.1, 0.2, 0.3, 0.4 of currents 1, 1/2, 1/3, 1/4: 0.1 each, 0.4 in all.
+  REQUIRE(error(ingest_layer("d3d-thick-average", "depth_average", true), 0.4) < 1e-5);
+  // A 10 m column: layer centres 0.5, 2, 4.5 and 8 m down; 3 m is 0.4 of the way from the
+  // second to the third: 0.6 / 2 + 0.4 / 3.
+  REQUIRE(error(ingest_layer("d3d-thick-depth", "3m", true), 0.6 / 2 + 0.4 / 3) < 1e-5);
+  // Without THICK the layers are equal: (1 + 1/2 + 1/3 + 1/4) / 4.
+  REQUIRE(error(ingest_layer("d3d-no-thick", "depth_average", false), (1 + 0.5 + 1.0 / 3 + 0.25) / 4) < 1e-5);
 }
 
 TEST_CASE("only the span the window needs is read") {

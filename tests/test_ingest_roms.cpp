@@ -1,5 +1,6 @@
 // ROMS files through ingest and regrid: u/v on the C-grid's u- and v-points along a rotated
-// grid, angle in radians (sign pinned), masks, s-layers, and the current on the Cartesian grid.
+// grid, angle in radians (sign pinned), land and time-varying wet/dry masks, s-layers, and the
+// current on the Cartesian grid.
 #include <catch2/catch.hpp>
 
 #include <netcdf.h>
@@ -134,4 +135,44 @@ TEST_CASE("ROMS land (mask_rho) is neither wet nor given a current") {
   REQUIRE(m.state.east_mps[m.grid.index(9, 11)] == 0);
   REQUIRE(m.state.wet[m.grid.index(9, 9)]);
   REQUIRE(interior_error(f, m) < 0.03);  // one-sided next to land, exact elsewhere
+}
+
+TEST_CASE("ROMS wet/dry masks: a cell dries at those times only, its faces carry no current, and regrid closes it") {
+  const auto dir = temp_dir("roms-wetdry");
+  ModelFixture f;
+  f.grid.rotation_deg = 30;
+  f.times_s = every_10min(3);
+  f.roms_wetdry = true;  // uniform current: one-sided face means next to the dry patch stay exact
+  auto dry_patch = [](int r, int c) { return r >= 10 && r < 13 && c >= 11 && c < 14; };
+  f.dry = [&](double t, int r, int c) { return t >= 3600 && t < 5400 && dry_patch(r, c); };
+  const Scenario s = roms_scenario(dir, f);
+  const ModelForecast m = ingest_forecast(s).forecast;
+  std::size_t dried = 0;
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    const double t = m.times[k] - kFixtureEpoch;
+    const bool dry = t >= 3600 && t < 5400;
+    INFO("time " << t);
+    REQUIRE(m.state.wet[k * m.grid.size() + m.grid.index(11, 12)] == (dry ? 0 : 1));
+    REQUIRE(m.state.wet[k * m.grid.size() + m.grid.index(11, 14)] == 1);
+    dried += dry;
+  }
+  REQUIRE(dried >= 3);
+  // The zeros ROMS writes on dry faces would pull the neighbours' mean towards 0 by up to 0.27 m/s.
+  REQUIRE(interior_error(f, m) < 1e-5);
+
+  const FlowField flow = regrid_forecast(s, m);
+  const PlaneVector centre = grid_point(f.grid, 11, 12);
+  int ni = 0, nj = 0;
+  double best = 1e300;
+  for (int j = 0; j < flow.grid.ny; ++j)
+    for (int i = 0; i < flow.grid.nx; ++i) {
+      const double d = std::hypot(flow.grid.x(i) - centre.x, flow.grid.y(j) - centre.y);
+      if (d < best) best = d, ni = i, nj = j;
+    }
+  REQUIRE(best < 60);
+  for (std::size_t k = 0; k < flow.times.size(); ++k) {
+    const double t = flow.times[k] - kFixtureEpoch;
+    INFO("time " << t);
+    REQUIRE(flow.obstacle[flow.at(k, ni, nj)] == (t >= 3600 && t < 5400 ? 1 : 0));
+  }
 }

@@ -122,6 +122,10 @@ struct ModelFixture {
   std::function<bool(double t, int r, int c)> dry = [](double, int, int) { return false; };
   bool pack_currents = false;  // as short integers with scale_factor, add_offset, _FillValue
   int roms_layers = 1;         // ROMS s_rho layers; the current shrinks by half a layer at a time downwards
+  bool roms_wetdry = false;    // ROMS: write wetdry_mask_rho/_u/_v from `dry` (else dry cells are not marked)
+  // Delft3D: THICK, the layers' shares of the water column from the surface down (empty: a
+  // 2-D run). The current in layer l (0 = surface) is 1 / (1 + l) times `current`.
+  std::vector<double> delft3d_thick;
   std::string comment = "test fixture";
 };
 
@@ -156,7 +160,8 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
   const ModelGeometry g = model_geometry(s);
   const Projection p(s.crs);
   const std::size_t N = s.rows, M = s.cols, T = f.times_s.size(), n = N * M;
-  std::vector<double> U(T * n, std::nan("")), V(T * n, std::nan(""));
+  const std::size_t K = f.delft3d_thick.empty() ? 1 : f.delft3d_thick.size();
+  std::vector<double> U(T * K * n, std::nan("")), V(T * K * n, std::nan(""));
   std::vector<int> KFU(T * n, 0), KFV(T * n, 0), KCS(n);
   std::vector<float> S1(T * n), DPS0(n), ALFAS(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -173,12 +178,14 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
         S1[k] = static_cast<float>(f.level(ts));
         if (open(r, c) && open(r, c + 1)) {
           const PlaneVector at = grid_point(s, r, c + 0.5);
-          U[k] = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q]);
+          const double u = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q]);
+          for (std::size_t l = 0; l < K; ++l) U[(t * K + l) * n + q] = u / double(1 + l);
           KFU[k] = 1;
         }
         if (open(r, c) && open(r + 1, c)) {
           const PlaneVector at = grid_point(s, r + 0.5, c);
-          V[k] = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q] + M_PI / 2);
+          const double v = along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[q] + M_PI / 2);
+          for (std::size_t l = 0; l < K; ++l) V[(t * K + l) * n + q] = v / double(1 + l);
           KFV[k] = 1;
         }
       }
@@ -188,10 +195,14 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
   nc.define_dim("time", T);
   nc.define_dim("N", N);
   nc.define_dim("M", M);
-  nc.define_dim("KMAXOUT_RESTR", 1);
+  nc.define_dim("KMAXOUT_RESTR", K);
   nc.define_var("time", NC_DOUBLE, {"time"});
   nc.put_att("time", "units", f.time_units);
   nc.put_att("time", "calendar", f.calendar);
+  if (!f.delft3d_thick.empty()) {
+    nc.define_var("THICK", NC_FLOAT, {"KMAXOUT_RESTR"});
+    nc.put_att("THICK", "long_name", "Fraction part of layer thickness of total water-height");
+  }
   for (const char* v : {"XZ", "YZ"}) nc.define_var(v, NC_DOUBLE, {"N", "M"});
   nc.put_att("XZ", "units", "degrees_east");
   nc.put_att("YZ", "units", "degrees_north");
@@ -208,6 +219,10 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
   nc.define_var("DPS0", NC_FLOAT, {"N", "M"});
   nc.end_definitions();
   nc.write("time", f.times_s.data());
+  if (!f.delft3d_thick.empty()) {
+    const std::vector<float> thick(f.delft3d_thick.begin(), f.delft3d_thick.end());
+    nc.write("THICK", thick.data());
+  }
   nc.write("XZ", g.lon.data());
   nc.write("YZ", g.lat.data());
   std::vector<double> xc(n), yc(n);
@@ -238,6 +253,20 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   const std::size_t nu = E * (X - 1), nv = (E - 1) * X;
   std::vector<double> U(T * K * nu), V(T * K * nv), mask_rho(n), mask_u(nu), mask_v(nv), h(n), angle(n);
   std::vector<float> zeta(T * n);
+  // Time-varying wet/dry masks as ROMS writes them with WET_DRY: 1 wet, 0 dry, faces wet when
+  // both cells are; currents on dry faces are written as 0 (stale water the reader must ignore).
+  std::vector<float> wd_rho(T * n, 1), wd_u(T * nu, 1), wd_v(T * nv, 1);
+  auto wet_at = [&](std::size_t t, std::size_t j, std::size_t i) {
+    return !f.land(int(j), int(i)) && !f.dry(f.times_s[t] * f.seconds_per_unit, int(j), int(i));
+  };
+  for (std::size_t t = 0; t < T && f.roms_wetdry; ++t) {
+    for (std::size_t j = 0; j < E; ++j)
+      for (std::size_t i = 0; i < X; ++i) {
+        wd_rho[t * n + j * X + i] = wet_at(t, j, i);
+        if (i + 1 < X) wd_u[t * nu + j * (X - 1) + i] = wet_at(t, j, i) && wet_at(t, j, i + 1);
+        if (j + 1 < E) wd_v[t * nv + j * X + i] = wet_at(t, j, i) && wet_at(t, j + 1, i);
+      }
+  }
   for (std::size_t k = 0; k < n; ++k) {
     mask_rho[k] = f.land(int(k / X), int(k % X)) ? 0 : 1;
     h[k] = f.depth(int(k / X), int(k % X));
@@ -256,13 +285,19 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
         for (std::size_t i = 0; i + 1 < X; ++i) {
           const PlaneVector at = grid_point(s, double(j), i + 0.5);
           U[(t * K + l) * nu + j * (X - 1) + i] =
-              mask_u[j * (X - 1) + i] ? factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i]) : 1e37;
+              !mask_u[j * (X - 1) + i] ? 1e37
+              : wd_u[t * nu + j * (X - 1) + i] == 0
+                  ? 0.0
+                  : factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i]);
         }
       for (std::size_t j = 0; j + 1 < E; ++j)
         for (std::size_t i = 0; i < X; ++i) {
           const PlaneVector at = grid_point(s, j + 0.5, double(i));
           V[(t * K + l) * nv + j * X + i] =
-              mask_v[j * X + i] ? factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i] + M_PI / 2) : 1e37;
+              !mask_v[j * X + i] ? 1e37
+              : wd_v[t * nv + j * X + i] == 0
+                  ? 0.0
+                  : factor * along(p, at.x, at.y, f.current(ts, at.x, at.y), g.alfa_rad[j * X + i] + M_PI / 2);
         }
     }
   }
@@ -293,6 +328,11 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   nc.put_att("u", "_FillValue", 1e37);
   nc.define_var("v", NC_DOUBLE, {"ocean_time", "s_rho", "eta_v", "xi_v"});
   nc.put_att("v", "_FillValue", 1e37);
+  if (f.roms_wetdry) {
+    nc.define_var("wetdry_mask_rho", NC_FLOAT, {"ocean_time", "eta_rho", "xi_rho"});
+    nc.define_var("wetdry_mask_u", NC_FLOAT, {"ocean_time", "eta_u", "xi_u"});
+    nc.define_var("wetdry_mask_v", NC_FLOAT, {"ocean_time", "eta_v", "xi_v"});
+  }
   nc.end_definitions();
   nc.write("ocean_time", f.times_s.data());
   nc.write("lon_rho", g.lon.data());
@@ -305,6 +345,11 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   nc.write("zeta", zeta.data());
   nc.write("u", U.data());
   nc.write("v", V.data());
+  if (f.roms_wetdry) {
+    nc.write("wetdry_mask_rho", wd_rho.data());
+    nc.write("wetdry_mask_u", wd_u.data());
+    nc.write("wetdry_mask_v", wd_v.data());
+  }
   nc.close();
 }
 
