@@ -2,6 +2,7 @@
 
 #include <gdal_alg.h>
 #include <gdal_priv.h>
+#include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
@@ -59,11 +60,22 @@ void geographic_extent(const std::filesystem::path& file, const std::string& key
   extent[1] = extent[3] = -1e300;
   for (int k = 0; k < vec->GetLayerCount(); ++k) {
     OGRLayer* layer = vec->GetLayer(k);
-    const OGRSpatialReference* srs = layer->GetSpatialRef();
-    if (srs && !srs->IsGeographic())
-      throw InputError(key + ": " + file.string() + ": polygons in a projected CRS; give them in lon/lat, or set area.crs and a lon/lat box");
     OGREnvelope e;
     if (layer->GetExtent(&e, TRUE) != OGRERR_NONE) continue;
+    // A layer in any CRS: its bounds in lon/lat, densified along the edges, since a projected
+    // rectangle's edges are curves in lon/lat. A layer without a CRS is taken as lon/lat.
+    if (const OGRSpatialReference* srs = layer->GetSpatialRef()) {
+      OGRSpatialReference source(*srs), wgs84;
+      source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      wgs84.importFromEPSG(4326);
+      wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      std::unique_ptr<OGRCoordinateTransformation> to_geo(OGRCreateCoordinateTransformation(&source, &wgs84));
+      double x0, y0, x1, y1;
+      if (!to_geo || !to_geo->TransformBounds(e.MinX, e.MinY, e.MaxX, e.MaxY, &x0, &y0, &x1, &y1, 21))
+        throw InputError(key + ": " + file.string() + ": layer '" + layer->GetName() +
+                         "': its CRS cannot be transformed to lon/lat (" + CPLGetLastErrorMsg() + ")");
+      e.MinX = x0, e.MinY = y0, e.MaxX = x1, e.MaxY = y1;
+    }
     extent[0] = std::min(extent[0], e.MinX);
     extent[1] = std::max(extent[1], e.MaxX);
     extent[2] = std::min(extent[2], e.MinY);

@@ -14,8 +14,8 @@ namespace tideplan {
 std::vector<std::uint8_t> rasterize_polygons(const std::filesystem::path& file, const PlaneGrid& grid,
                                              const std::string& crs_wkt, const std::string& key);
 
-// The lon/lat extent (lon_min, lon_max, lat_min, lat_max) of a file's polygons, which must be
-// in geographic coordinates.
+// The lon/lat extent (lon_min, lon_max, lat_min, lat_max) of a file's polygons, whatever the
+// CRS of each layer (none = lon/lat).
 void geographic_extent(const std::filesystem::path& file, const std::string& key, double extent[4]);
 
 }  // namespace tideplan

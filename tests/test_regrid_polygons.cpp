@@ -82,8 +82,12 @@ TEST_CASE("land polygons and exclusion zones (GeoJSON in lon/lat) are rasterised
   REQUIRE(water > 200);
 }
 
-TEST_CASE("nodes outside area.polygon are obstacles; the grid covers the polygon's extent") {
-  const auto dir = temp_dir("rg-area-polygon");
+namespace {
+
+// A triangle, the lower-left half of a box around the model's middle, as area.polygon: in
+// lon/lat, or in UTM metres with the GeoJSON (2008) "crs" member.
+void area_polygon_case(bool projected) {
+  const auto dir = temp_dir(projected ? "rg-area-polygon-utm" : "rg-area-polygon");
   ModelFixture f;
   f.grid.rows = 40, f.grid.cols = 40;
   f.times_s = every_10min(3);
@@ -91,12 +95,18 @@ TEST_CASE("nodes outside area.polygon are obstacles; the grid covers the polygon
   const ModelGeometry g = model_geometry(f.grid);
   const std::size_t mid = std::size_t(20) * 40 + 20;
   const double lon = g.lon[mid], lat = g.lat[mid];
-  // A triangle: the box's lower-left half.
-  char buf[600];
+  double corner[4][2] = {{lon - 0.01, lat - 0.008}, {lon + 0.01, lat - 0.008}, {lon - 0.01, lat + 0.008},
+                         {lon - 0.01, lat - 0.008}};
+  const Projection utm("EPSG:32629");
+  if (projected)
+    for (auto& c : corner) utm.to_plane(c[0], c[1], c[0], c[1]);
+  char buf[800];
   std::snprintf(buf, sizeof buf,
-                "{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"
+                "{\"type\":\"FeatureCollection\",%s\"features\":[{\"type\":\"Feature\",\"properties\":{},"
                 "\"geometry\":{\"type\":\"Polygon\",\"coordinates\":[[[%.7f,%.7f],[%.7f,%.7f],[%.7f,%.7f],[%.7f,%.7f]]]}}]}",
-                lon - 0.01, lat - 0.008, lon + 0.01, lat - 0.008, lon - 0.01, lat + 0.008, lon - 0.01, lat - 0.008);
+                projected ? "\"crs\":{\"type\":\"name\",\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::32629\"}}," : "",
+                corner[0][0], corner[0][1], corner[1][0], corner[1][1], corner[2][0], corner[2][1], corner[3][0],
+                corner[3][1]);
   write_text(dir / "area.geojson", buf);
   ScenarioText st;
   st.forecast = (dir / "map.nc").string();
@@ -131,4 +141,14 @@ TEST_CASE("nodes outside area.polygon are obstacles; the grid covers the polygon
     }
   REQUIRE(in > 50);
   REQUIRE(out > 50);
+}
+
+}  // namespace
+
+TEST_CASE("nodes outside area.polygon are obstacles; the grid covers the polygon's extent") {
+  area_polygon_case(false);
+}
+
+TEST_CASE("area.polygon in a projected CRS covers the same nodes as in lon/lat") {
+  area_polygon_case(true);
 }
