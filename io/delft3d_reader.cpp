@@ -42,9 +42,7 @@ class Delft3dReader final : public ForecastReader {
                                                  : "(time, N, M) = " + shape_text(uexpect);
     require_shape(file_, names_["u"], uexpect, utext);
     require_shape(file_, names_["v"], uexpect, utext);
-    require_degrees(file_, names_["lon"], "longitude");
-    require_degrees(file_, names_["lat"], "latitude");
-    read_static(nr, nc);
+    read_static(nr, nc, spec.crs);
     read_layer_fractions();
   }
 
@@ -125,14 +123,11 @@ class Delft3dReader final : public ForecastReader {
   }
 
  private:
-  void read_static(std::size_t nr, std::size_t nc) {
+  void read_static(std::size_t nr, std::size_t nc, const std::string& model_crs) {
     grid_.lon_deg = read_cf_doubles(file_, names_["lon"]);
     grid_.lat_deg = read_cf_doubles(file_, names_["lat"]);
     const auto kcs = read_cf_doubles(file_, names_["active"]);
     const auto alfas = read_cf_doubles(file_, names_["angle"]);
-    std::vector<double> alfas_rad(alfas);
-    for (double& a : alfas_rad) a *= kDegree;
-    grid_axes_ = grid_axes(alfas_rad);
     grid_.in_domain.assign(nr * nc, 0);
     for (std::size_t p = 0; p < nr * nc; ++p) {
       const bool active = std::isfinite(kcs[p]) && kcs[p] != 0;
@@ -147,6 +142,11 @@ class Delft3dReader final : public ForecastReader {
                    std::to_string(p / nc) + ", m " + std::to_string(p % nc));
       grid_.in_domain[p] = active;
     }
+    std::vector<double> alfas_rad(alfas);
+    for (double& a : alfas_rad) a *= kDegree;
+    model_positions_to_geographic(file_, names_["lon"], names_["lat"], model_crs, grid_.lon_deg, grid_.lat_deg,
+                                  alfas_rad);
+    grid_axes_ = grid_axes(alfas_rad);
     std::string depth = names_["depth"];
     if (!file_.has_var(depth) && !names_.overridden("depth") && file_.has_var("DPS")) depth = "DPS";
     if (!file_.has_var(depth)) return;  // no bed depth: vehicle.min_depth_m cannot apply

@@ -1,9 +1,11 @@
 #include "io/model_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/errors.hpp"
 #include "io/cf_time.hpp"
+#include "io/projection.hpp"
 #include "io/scenario.hpp"
 
 namespace tideplan {
@@ -64,7 +66,40 @@ void require_degrees(const NcFile& file, const std::string& variable, const std:
   if (u.rfind("degree", 0) != 0)
     file.fail("variable '" + variable + "' has units '" + *units + "', expected " + axis +
               " in degrees (degrees_" + (axis == "longitude" ? "east" : "north") +
-              "); models on projected coordinates are not supported");
+              "); for a model on projected coordinates, set forecast.crs to the CRS of its x/y");
+}
+
+void model_positions_to_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
+                                   const std::string& crs, std::vector<double>& x_lon, std::vector<double>& y_lat,
+                                   std::vector<double>& angle_rad) {
+  if (crs.empty()) {
+    require_degrees(file, x_var, "longitude");
+    require_degrees(file, y_var, "latitude");
+    return;
+  }
+  for (const std::string& v : {x_var, y_var}) {
+    std::string u = file.text_att(v, "units").value_or("");
+    std::transform(u.begin(), u.end(), u.begin(), ::tolower);
+    if (u.rfind("degree", 0) == 0)
+      file.fail("variable '" + v + "' is in degrees, but forecast.crs (" + crs.substr(0, 40) +
+                ") says the model's x/y are projected; leave forecast.crs empty for a model in lon/lat");
+  }
+  const Projection model(crs);
+  std::vector<std::size_t> at;
+  std::vector<double> lon, lat;
+  for (std::size_t p = 0; p < x_lon.size(); ++p)
+    if (std::isfinite(x_lon[p]) && std::isfinite(y_lat[p])) {
+      at.push_back(p);
+      lon.push_back(x_lon[p]);
+      lat.push_back(y_lat[p]);
+    }
+  model.to_geo(lon, lat);
+  const std::vector<double> true_east = model.grid_rotations_rad(lon, lat);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    x_lon[at[k]] = lon[k];
+    y_lat[at[k]] = lat[k];
+    angle_rad[at[k]] -= true_east[k];  // from the x axis to the xi axis, less x axis to true east
+  }
 }
 
 std::string cell_text(UtcSeconds t, int row, int col, const char* row_name, const char* col_name) {

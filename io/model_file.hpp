@@ -22,6 +22,16 @@ bool says_synthetic(const NcFile& file);
 CurrentLayer parse_current_layer(const std::string& text);
 // InputError unless the variable's `units` are degrees (or it has none).
 void require_degrees(const NcFile& file, const std::string& variable, const std::string& axis);
+
+// A model's cell positions and grid angles as every reader delivers them: lon/lat in degrees
+// and angles from true east (radians). With forecast.crs empty, `x_var`/`y_var` must already
+// be lon/lat in degrees. With forecast.crs set (a model run on Cartesian coordinates, as
+// Delft3D and ROMS can be), they are metres in that CRS and the angles, which such models
+// measure from the CRS's x axis, are turned to true east by the meridian convergence.
+// NaN positions (no cell there) stay NaN.
+void model_positions_to_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
+                                   const std::string& crs, std::vector<double>& x_lon, std::vector<double>& y_lat,
+                                   std::vector<double>& angle_rad);
 std::string shape_text(const std::vector<std::size_t>& lengths);
 
 // "time 2018-09-10T01:00Z, row 12, col 40" for messages.

@@ -43,11 +43,9 @@ class RomsReader final : public ForecastReader {
                   "(ocean_time, " + lay + "eta_u, xi_u) = " + shape_text(with_layers(er, xr - 1)) + " (xi_u = xi_rho - 1)");
     require_shape(file_, names_["v"], with_layers(er - 1, xr),
                   "(ocean_time, " + lay + "eta_v, xi_v) = " + shape_text(with_layers(er - 1, xr)) + " (eta_v = eta_rho - 1)");
-    require_degrees(file_, names_["lon"], "longitude");
-    require_degrees(file_, names_["lat"], "latitude");
     grid_.lon_deg = read_cf_doubles(file_, names_["lon"]);
     grid_.lat_deg = read_cf_doubles(file_, names_["lat"]);
-    const std::vector<double> angle = read_cf_doubles(file_, names_["angle"]);
+    std::vector<double> angle = read_cf_doubles(file_, names_["angle"]);
     mask_rho_ = static_mask("mask_rho", er, xr);
     mask_u_ = static_mask("mask_u", er, xr - 1);
     mask_v_ = static_mask("mask_v", er - 1, xr);
@@ -59,6 +57,7 @@ class RomsReader final : public ForecastReader {
                    "' must hold numbers at every water point (mask_rho = 1): eta " + std::to_string(p / xr) +
                    ", xi " + std::to_string(p % xr));
     }
+    model_positions_to_geographic(file_, names_["lon"], names_["lat"], spec.crs, grid_.lon_deg, grid_.lat_deg, angle);
     grid_axes_ = grid_axes(angle);
     if (file_.has_var(names_["depth"])) {
       require_shape(file_, names_["depth"], {er, xr}, rho);

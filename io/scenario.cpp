@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "io/projection.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,6 +59,17 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
   const std::string& layer = s.forecast.current_layer;
   if (layer != "surface" && layer != "depth_average" && !parse_depth_m(layer))
     f.fail("forecast.current_layer", "surface, depth_average or a depth such as 5m");
+  s.forecast.crs = f.text("forecast.crs");
+  if (!s.forecast.crs.empty()) {
+    if (s.forecast.layout == "cf")
+      f.fail("forecast.crs", "empty for layout cf (CF files give longitude/latitude; set it for delft3d or roms models on projected x/y)");
+    try {
+      Projection check(s.forecast.crs);
+    } catch (const InputError&) {
+      f.fail("forecast.crs", "the projected CRS of the model's x/y, such as EPSG:28992 (GDAL could not read '" +
+                                 s.forecast.crs.substr(0, 60) + "')");
+    }
+  }
   auto& syn = s.forecast.synthetic;
   syn.enabled = f.flag("forecast.synthetic.enabled");
   syn.start = f.time("forecast.synthetic.start");

@@ -34,6 +34,7 @@ struct ForecastSpec {
   std::string layout;
   std::map<std::string, std::string> variables;
   std::string current_layer;
+  std::string crs;  // the CRS of the model's x/y when they are metres; "" = lon/lat degrees
   struct Synthetic {
     bool enabled = false;
     UtcSeconds start = 0;

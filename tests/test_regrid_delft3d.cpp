@@ -30,7 +30,7 @@ struct Run {
 };
 
 Run regrid(const std::string& name, const ModelFixture& f, double half_lon = 0.005, double half_lat = 0.004,
-           const std::string& extra = "") {
+           const std::string& extra = "", const std::string& forecast_lines = "") {
   const auto dir = temp_dir(name);
   write_delft3d((dir / "map.nc").string(), f);
   const ModelGeometry g = model_geometry(f.grid);
@@ -42,7 +42,9 @@ Run regrid(const std::string& name, const ModelFixture& f, double half_lon = 0.0
   st.lat_min = g.lat[mid] - half_lat, st.lat_max = g.lat[mid] + half_lat;
   st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
   st.extra = extra;
-  write_text(dir / "s.yaml", st.yaml());
+  std::string yaml = st.yaml();
+  yaml.insert(yaml.find("  layout: delft3d\n") + 18, forecast_lines);
+  write_text(dir / "s.yaml", yaml);
   Run run{load_scenario(dir / "s.yaml"), {}};
   run.flow = regrid_forecast(run.scenario, ingest_forecast(run.scenario).forecast);
   return run;
@@ -79,6 +81,41 @@ TEST_CASE("a linear current is recovered on the Cartesian grid within 1e-3 m/s, 
     REQUIRE(checked > 1000);
     REQUIRE(worst < 1e-3);
   }
+}
+
+TEST_CASE("a Delft3D model on Cartesian coordinates (forecast.crs): positions, ALFAS from the x axis, currents") {
+  ModelFixture f;
+  f.grid.rotation_deg = 30;
+  f.grid.origin_x = 680000;  // 180 km east of the central meridian: grid north is 1.3 degrees off true north
+  f.times_s = every_10min(3);
+  f.current = [](double t, double x, double y) { return linear_current(t, x - 160000, y); };
+  f.delft3d_metres = true;
+  const Run run = regrid("rg-metres", f, 0.005, 0.004, "", "  crs: EPSG:32629\n");
+  const FlowField& flow = run.flow;
+  std::size_t checked = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < flow.times.size(); ++k)
+    for (int j = 0; j < flow.grid.ny; ++j)
+      for (int i = 0; i < flow.grid.nx; ++i) {
+        double r, c;
+        model_coordinates(f.grid, flow.grid.x(i), flow.grid.y(j), r, c);
+        if (r < 1.5 || c < 1.5 || r > f.grid.rows - 2.5 || c > f.grid.cols - 2.5) continue;
+        const std::size_t p = flow.at(k, i, j);
+        REQUIRE_FALSE(flow.obstacle[p]);
+        const PlaneVector want = f.current(flow.times[k] - kEpoch, flow.grid.x(i), flow.grid.y(j));
+        worst = std::max({worst, std::fabs(flow.u_mps[p] - want.x), std::fabs(flow.v_mps[p] - want.y)});
+        ++checked;
+      }
+  INFO("worst " << worst);
+  REQUIRE(checked > 1000);
+  // Taking ALFAS as from true east would be off by 1.3 degrees: about 0.015 m/s here.
+  REQUIRE(worst < 1e-3);
+
+  // The same file without forecast.crs, and a lon/lat file with it: one line each, naming the key.
+  REQUIRE_THROWS_WITH(regrid("rg-metres-no-crs", f), Catch::Contains("forecast.crs") && Catch::Contains("'XZ'"));
+  f.delft3d_metres = false;
+  REQUIRE_THROWS_WITH(regrid("rg-degrees-crs", f, 0.005, 0.004, "", "  crs: EPSG:32629\n"),
+                      Catch::Contains("forecast.crs") && Catch::Contains("degrees"));
 }
 
 TEST_CASE("a rotation or sign error fails: a current along true north stays along true north") {

@@ -67,6 +67,10 @@ TEST_CASE("wrong types and values name the key and what was expected") {
   CHECK_THAT(e, Catch::Contains("'target.lat'"));
   e = error_of("vehicle: {speed_mps: 1}\n");
   CHECK_THAT(e, Catch::Contains("'target.lon': expected a position"));
+  e = error_of(kTarget + "forecast: {layout: delft3d, crs: EPSG:4326}\n");  // geographic, not metres
+  CHECK_THAT(e, Catch::Contains("'forecast.crs': expected the projected CRS of the model's x/y"));
+  e = error_of(kTarget + "forecast: {layout: cf, crs: EPSG:32629}\n");
+  CHECK_THAT(e, Catch::Contains("'forecast.crs': expected empty for layout cf"));
 }
 
 TEST_CASE("malformed YAML is one line naming the file and line") {

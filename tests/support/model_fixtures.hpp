@@ -126,6 +126,9 @@ struct ModelFixture {
   // Delft3D: THICK, the layers' shares of the water column from the surface down (empty: a
   // 2-D run). The current in layer l (0 = surface) is 1 / (1 + l) times `current`.
   std::vector<double> delft3d_thick;
+  // Delft3D on Cartesian coordinates: XZ/YZ/XCOR/YCOR in metres of `grid.crs`, and ALFAS from
+  // that CRS's x axis (as such a model writes them), instead of lon/lat and true east.
+  bool delft3d_metres = false;
   std::string comment = "test fixture";
 };
 
@@ -167,7 +170,7 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
   for (std::size_t k = 0; k < n; ++k) {
     KCS[k] = f.land(int(k / M), int(k % M)) ? 0 : 1;
     DPS0[k] = static_cast<float>(f.depth(int(k / M), int(k % M)));
-    ALFAS[k] = static_cast<float>(g.alfa_rad[k] * 180 / M_PI);
+    ALFAS[k] = static_cast<float>(f.delft3d_metres ? s.rotation_deg : g.alfa_rad[k] * 180 / M_PI);
   }
   for (std::size_t t = 0; t < T; ++t) {
     const double ts = f.times_s[t] * f.seconds_per_unit;
@@ -204,8 +207,8 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
     nc.put_att("THICK", "long_name", "Fraction part of layer thickness of total water-height");
   }
   for (const char* v : {"XZ", "YZ"}) nc.define_var(v, NC_DOUBLE, {"N", "M"});
-  nc.put_att("XZ", "units", "degrees_east");
-  nc.put_att("YZ", "units", "degrees_north");
+  nc.put_att("XZ", "units", f.delft3d_metres ? "m" : "degrees_east");
+  nc.put_att("YZ", "units", f.delft3d_metres ? "m" : "degrees_north");
   nc.define_var("XCOR", NC_DOUBLE, {"N", "M"});
   nc.define_var("YCOR", NC_DOUBLE, {"N", "M"});
   nc.define_var("ALFAS", NC_FLOAT, {"N", "M"});
@@ -223,12 +226,13 @@ inline void write_delft3d(const std::string& path, const ModelFixture& f) {
     const std::vector<float> thick(f.delft3d_thick.begin(), f.delft3d_thick.end());
     nc.write("THICK", thick.data());
   }
-  nc.write("XZ", g.lon.data());
-  nc.write("YZ", g.lat.data());
+  nc.write("XZ", f.delft3d_metres ? g.x.data() : g.lon.data());
+  nc.write("YZ", f.delft3d_metres ? g.y.data() : g.lat.data());
   std::vector<double> xc(n), yc(n);
   for (std::size_t k = 0; k < n; ++k) {
     const PlaneVector q = grid_point(s, double(k / M) + 0.5, double(k % M) + 0.5);
-    p.to_geo(q.x, q.y, xc[k], yc[k]);
+    if (f.delft3d_metres) xc[k] = q.x, yc[k] = q.y;
+    else p.to_geo(q.x, q.y, xc[k], yc[k]);
   }
   nc.write("XCOR", xc.data());
   nc.write("YCOR", yc.data());
