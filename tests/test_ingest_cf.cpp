@@ -25,18 +25,9 @@ PlaneVector linear_current(double t, double x, double y) {
 
 Scenario cf_scenario(const std::filesystem::path& dir, const std::string& model, const ModelFixture& f,
                      const std::string& layout = "cf", const std::string& forecast_lines = "") {
-  const ModelGeometry g = model_geometry(f.grid);
-  ScenarioText st;
-  st.forecast = model;
-  st.layout = layout;
-  st.work_dir = (dir / "out").string();
-  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
-  st.lon_min = g.lon[mid] - 0.005, st.lon_max = g.lon[mid] + 0.005;
-  st.lat_min = g.lat[mid] - 0.004, st.lat_max = g.lat[mid] + 0.004;
-  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
-  std::string yaml = st.yaml();
-  yaml.insert(yaml.find("  layout: ") + 11 + layout.size(), forecast_lines);
-  write_text(dir / "s.yaml", yaml);
+  ScenarioText st = scenario_around_middle(f, model, layout, (dir / "out").string());
+  st.forecast_extra = forecast_lines;
+  write_text(dir / "s.yaml", st.yaml());
   return load_scenario(dir / "s.yaml");
 }
 
@@ -194,9 +185,8 @@ TEST_CASE("CF: 1-D longitude and latitude coordinate variables") {
   st.work_dir = (dir / "out").string();
   st.lon_min = -8.79, st.lon_max = -8.77, st.lat_min = 38.485, st.lat_max = 38.50;
   st.target_lon = -8.78, st.target_lat = 38.49;
-  std::string yaml = st.yaml();
-  yaml.insert(yaml.find("  layout: cf\n") + 13, "  variables:\n    u: east\n    v: north\n");
-  write_text(dir / "s.yaml", yaml);
+  st.forecast_extra = "  variables:\n    u: east\n    v: north\n";
+  write_text(dir / "s.yaml", st.yaml());
   const Scenario s = load_scenario(dir / "s.yaml");
   const ForecastArtefact a = ingest_forecast(s);
   REQUIRE(a.forecast.grid.lon_deg[a.forecast.grid.index(2, 3)] == Approx(-8.797));

@@ -30,14 +30,7 @@ PlaneVector linear_current(double t, double x, double y) {
 
 Scenario scenario_for(const std::filesystem::path& dir, const std::string& forecast, const ModelFixture& f,
                       const std::string& window_start = "2018-09-10T01:00Z", const std::string& window_extra = "") {
-  const ModelGeometry g = model_geometry(f.grid);
-  ScenarioText st;
-  st.forecast = forecast;
-  st.work_dir = (dir / "out").string();
-  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
-  st.lon_min = g.lon[mid] - 0.005, st.lon_max = g.lon[mid] + 0.005;
-  st.lat_min = g.lat[mid] - 0.004, st.lat_max = g.lat[mid] + 0.004;
-  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
+  ScenarioText st = scenario_around_middle(f, forecast, "delft3d", (dir / "out").string());
   st.window_start = window_start;
   st.window_extra = window_extra;
   write_text(dir / "s.yaml", st.yaml());
@@ -170,10 +163,9 @@ TEST_CASE("3-D runs: THICK weighs the layers of depth_average, and a depth inter
       REQUIRE(nc_rename_var(id, var, "THICK_unused") == NC_NOERR);
       REQUIRE(nc_close(id) == NC_NOERR);
     }
-    scenario_for(dir, (dir / "map.nc").string(), f);
-    std::string yaml = read_text(dir / "s.yaml");
-    yaml.insert(yaml.find("  layout: delft3d\n") + 18, "  current_layer: " + layer + "\n");
-    write_text(dir / "s.yaml", yaml);
+    ScenarioText st = scenario_around_middle(f, (dir / "map.nc").string(), "delft3d", (dir / "out").string());
+    st.forecast_extra = "  current_layer: " + layer + "\n";
+    write_text(dir / "s.yaml", st.yaml());
     return ingest_forecast(load_scenario(dir / "s.yaml")).forecast;
   };
   auto error = [&](const ModelForecast& m, double share) {

@@ -25,21 +25,9 @@ PlaneVector linear_current(double t, double x, double y) {
 
 Scenario roms_scenario(const std::filesystem::path& dir, const ModelFixture& f, const std::string& layer = "surface") {
   write_roms((dir / "roms.nc").string(), f);
-  const ModelGeometry g = model_geometry(f.grid);
-  ScenarioText st;
-  st.forecast = (dir / "roms.nc").string();
-  st.layout = "roms";
-  st.work_dir = (dir / "out").string();
-  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
-  st.lon_min = g.lon[mid] - 0.005, st.lon_max = g.lon[mid] + 0.005;
-  st.lat_min = g.lat[mid] - 0.004, st.lat_max = g.lat[mid] + 0.004;
-  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
-  st.extra = "forecast:\n  current_layer: " + layer + "\n";
-  // The forecast section is already written: put current_layer into it instead.
-  std::string yaml = st.yaml();
-  yaml = yaml.substr(0, yaml.size() - st.extra.size());
-  yaml.insert(yaml.find("  layout: roms\n") + 15, "  current_layer: " + layer + "\n");
-  write_text(dir / "s.yaml", yaml);
+  ScenarioText st = scenario_around_middle(f, (dir / "roms.nc").string(), "roms", (dir / "out").string());
+  st.forecast_extra = "  current_layer: " + layer + "\n";
+  write_text(dir / "s.yaml", st.yaml());
   return load_scenario(dir / "s.yaml");
 }
 

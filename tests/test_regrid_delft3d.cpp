@@ -33,21 +33,33 @@ Run regrid(const std::string& name, const ModelFixture& f, double half_lon = 0.0
            const std::string& extra = "", const std::string& forecast_lines = "") {
   const auto dir = temp_dir(name);
   write_delft3d((dir / "map.nc").string(), f);
-  const ModelGeometry g = model_geometry(f.grid);
-  ScenarioText st;
-  st.forecast = (dir / "map.nc").string();
-  st.work_dir = (dir / "out").string();
-  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
-  st.lon_min = g.lon[mid] - half_lon, st.lon_max = g.lon[mid] + half_lon;
-  st.lat_min = g.lat[mid] - half_lat, st.lat_max = g.lat[mid] + half_lat;
-  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
+  ScenarioText st = scenario_around_middle(f, (dir / "map.nc").string(), "delft3d", (dir / "out").string(), half_lon, half_lat);
   st.extra = extra;
-  std::string yaml = st.yaml();
-  yaml.insert(yaml.find("  layout: delft3d\n") + 18, forecast_lines);
-  write_text(dir / "s.yaml", yaml);
+  st.forecast_extra = forecast_lines;
+  write_text(dir / "s.yaml", st.yaml());
   Run run{load_scenario(dir / "s.yaml"), {}};
   run.flow = regrid_forecast(run.scenario, ingest_forecast(run.scenario).forecast);
   return run;
+}
+
+// The largest difference from the fixture's current over the nodes away from the model's
+// outer ring, where centre values are one-sided; every one of them must be water.
+double interior_error(const ModelFixture& f, const FlowField& flow, std::size_t& checked) {
+  double worst = 0;
+  checked = 0;
+  for (std::size_t k = 0; k < flow.times.size(); ++k)
+    for (int j = 0; j < flow.grid.ny; ++j)
+      for (int i = 0; i < flow.grid.nx; ++i) {
+        double r, c;
+        model_coordinates(f.grid, flow.grid.x(i), flow.grid.y(j), r, c);
+        if (r < 1.5 || c < 1.5 || r > f.grid.rows - 2.5 || c > f.grid.cols - 2.5) continue;
+        const std::size_t p = flow.at(k, i, j);
+        REQUIRE_FALSE(flow.obstacle[p]);
+        const PlaneVector want = f.current(flow.times[k] - kEpoch, flow.grid.x(i), flow.grid.y(j));
+        worst = std::max({worst, std::fabs(flow.u_mps[p] - want.x), std::fabs(flow.v_mps[p] - want.y)});
+        ++checked;
+      }
+  return worst;
 }
 
 }  // namespace
@@ -63,20 +75,7 @@ TEST_CASE("a linear current is recovered on the Cartesian grid within 1e-3 m/s, 
     REQUIRE(flow.crs_wkt.find("32629") != std::string::npos);  // area.crs auto: UTM 29N
     REQUIRE(flow.grid.dx_m == 100);
     std::size_t checked = 0;
-    double worst = 0;
-    for (std::size_t k = 0; k < flow.times.size(); ++k)
-      for (int j = 0; j < flow.grid.ny; ++j)
-        for (int i = 0; i < flow.grid.nx; ++i) {
-          double r, c;
-          model_coordinates(f.grid, flow.grid.x(i), flow.grid.y(j), r, c);
-          // Away from the model's outer ring, where centre values are one-sided.
-          if (r < 1.5 || c < 1.5 || r > f.grid.rows - 2.5 || c > f.grid.cols - 2.5) continue;
-          const std::size_t p = flow.at(k, i, j);
-          REQUIRE_FALSE(flow.obstacle[p]);
-          const PlaneVector want = linear_current(flow.times[k] - kEpoch, flow.grid.x(i), flow.grid.y(j));
-          worst = std::max({worst, std::fabs(flow.u_mps[p] - want.x), std::fabs(flow.v_mps[p] - want.y)});
-          ++checked;
-        }
+    const double worst = interior_error(f, flow, checked);
     INFO("rotation " << rotation << ", worst " << worst);
     REQUIRE(checked > 1000);
     REQUIRE(worst < 1e-3);
@@ -91,21 +90,8 @@ TEST_CASE("a Delft3D model on Cartesian coordinates (forecast.crs): positions, A
   f.current = [](double t, double x, double y) { return linear_current(t, x - 160000, y); };
   f.delft3d_metres = true;
   const Run run = regrid("rg-metres", f, 0.005, 0.004, "", "  crs: EPSG:32629\n");
-  const FlowField& flow = run.flow;
   std::size_t checked = 0;
-  double worst = 0;
-  for (std::size_t k = 0; k < flow.times.size(); ++k)
-    for (int j = 0; j < flow.grid.ny; ++j)
-      for (int i = 0; i < flow.grid.nx; ++i) {
-        double r, c;
-        model_coordinates(f.grid, flow.grid.x(i), flow.grid.y(j), r, c);
-        if (r < 1.5 || c < 1.5 || r > f.grid.rows - 2.5 || c > f.grid.cols - 2.5) continue;
-        const std::size_t p = flow.at(k, i, j);
-        REQUIRE_FALSE(flow.obstacle[p]);
-        const PlaneVector want = f.current(flow.times[k] - kEpoch, flow.grid.x(i), flow.grid.y(j));
-        worst = std::max({worst, std::fabs(flow.u_mps[p] - want.x), std::fabs(flow.v_mps[p] - want.y)});
-        ++checked;
-      }
+  const double worst = interior_error(f, run.flow, checked);
   INFO("worst " << worst);
   REQUIRE(checked > 1000);
   // Taking ALFAS as from true east would be off by 1.3 degrees: about 0.015 m/s here.

@@ -92,15 +92,7 @@ TEST_CASE("regrid agrees with GDAL's geolocation warp of forecast.nc away from l
   f.land = island;
   write_cf((dir / "cf.nc").string(), f);
 
-  const ModelGeometry geometry = model_geometry(f.grid);
-  ScenarioText st;
-  st.forecast = (dir / "cf.nc").string();
-  st.layout = "cf";
-  st.work_dir = (dir / "out").string();
-  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
-  st.lon_min = geometry.lon[mid] - 0.012, st.lon_max = geometry.lon[mid] + 0.012;
-  st.lat_min = geometry.lat[mid] - 0.01, st.lat_max = geometry.lat[mid] + 0.01;
-  st.target_lon = geometry.lon[mid - 6], st.target_lat = geometry.lat[mid - 6];
+  const ScenarioText st = scenario_around_middle(f, (dir / "cf.nc").string(), "cf", (dir / "out").string(), 0.012, 0.01);
   write_text(dir / "s.yaml", st.yaml());
   const Scenario s = load_scenario(dir / "s.yaml");
 

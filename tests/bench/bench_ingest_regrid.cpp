@@ -145,5 +145,6 @@ int main() {
               "\"write_flow_s\":%.3f,\"total_s\":%.3f,\"cpu_s\":%.3f,\"threads\":%d,\"target_s\":3}\n",
               spec.cols, spec.rows, a.forecast.times.size(), flow.grid.nx, flow.grid.ny, flow.grid.dx_m, ingest_s,
               write_forecast_s, read_forecast_s, regrid_s, write_flow_s, total_s, cpu_s, omp_get_max_threads());
+  std::filesystem::remove_all(dir);  // 290 MB of files nobody needs to look at
   return 0;
 }

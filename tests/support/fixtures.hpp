@@ -8,7 +8,8 @@
 
 namespace tideplan::test {
 
-// A fresh empty folder under the build tree, removed at exit of the test process.
+// A fresh empty folder under the build tree (build/test-work/NAME-PID). It stays after the
+// test process ends, for a look at a failure, and goes when a later run asks for NAME again.
 std::filesystem::path temp_dir(const std::string& name);
 void write_text(const std::filesystem::path& path, const std::string& text);
 std::string read_text(const std::filesystem::path& path);

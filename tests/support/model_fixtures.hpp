@@ -9,6 +9,7 @@
 
 #include "io/netcdf_file.hpp"
 #include "io/projection.hpp"
+#include "tests/support/scenario_text.hpp"
 
 namespace tideplan::test {
 
@@ -453,6 +454,23 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
   nc.write("zos", lf.data());
   nc.write("deptho", df.data());
   nc.close();
+}
+
+// A scenario reading `forecast` (a file of fixture `f`, in `layout`), with its target on the
+// model's middle cell and its area a lon/lat box of half-widths `half_lon`, `half_lat` around it.
+inline ScenarioText scenario_around_middle(const ModelFixture& f, const std::string& forecast, const std::string& layout,
+                                           const std::string& work_dir, double half_lon = 0.005,
+                                           double half_lat = 0.004) {
+  const ModelGeometry g = model_geometry(f.grid);
+  const std::size_t mid = std::size_t(f.grid.rows / 2) * f.grid.cols + f.grid.cols / 2;
+  ScenarioText st;
+  st.forecast = forecast;
+  st.layout = layout;
+  st.work_dir = work_dir;
+  st.lon_min = g.lon[mid] - half_lon, st.lon_max = g.lon[mid] + half_lon;
+  st.lat_min = g.lat[mid] - half_lat, st.lat_max = g.lat[mid] + half_lat;
+  st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
+  return st;
 }
 
 }  // namespace tideplan::test
