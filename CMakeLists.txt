@@ -15,6 +15,7 @@ find_package(netCDF REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
 find_package(Catch2 2 REQUIRED)
 
 # The version and commit go into every artefact's provenance.

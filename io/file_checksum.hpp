@@ -1,5 +1,5 @@
 #pragma once
-// SHA-256 checksums of input files, for the provenance of exported products (FIPS 180-4).
+// SHA-256 checksums of input files, for the provenance of exported products (OpenSSL).
 #include <cstdint>
 #include <filesystem>
 #include <string>
