@@ -8,9 +8,7 @@
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
 #include "core/parallel_times.hpp"
-#include "io/cf_variable.hpp"
-#include "io/model_file.hpp"
-#include "io/variable_names.hpp"
+#include "io/model_file_reader.hpp"
 
 namespace tideplan {
 namespace {
@@ -20,15 +18,13 @@ const std::vector<std::string> kLevelNames = {"sea_surface_height", "sea_surface
 const std::vector<std::string> kDepthNames = {"sea_floor_depth_below_geoid", "sea_floor_depth",
                                               "model_sea_floor_depth_below_geoid", "sea_floor_depth_below_mean_sea_level"};
 
-class CfGenericReader final : public ForecastReader {
+class CfGenericReader final : public ModelFileReader {
  public:
   CfGenericReader(const std::filesystem::path& path, const ForecastSpec& spec)
-      : file_(NcFile::open(path)),
-        names_("cf",
-               {{"time", ""}, {"lon", ""}, {"lat", ""}, {"u", ""}, {"v", ""}, {"angle", ""}, {"water_level", ""},
-                {"depth", ""}, {"mask", ""}},
-               spec.variables),
-        layer_(parse_current_layer(spec.current_layer)) {
+      : ModelFileReader(path, "cf",
+                        {{"time", ""}, {"lon", ""}, {"lat", ""}, {"u", ""}, {"v", ""}, {"angle", ""},
+                         {"water_level", ""}, {"depth", ""}, {"mask", ""}},
+                        spec) {
     find_currents();
     const auto dims = file_.var_dims(u_);
     if (dims.size() != 3 && dims.size() != 4)
@@ -75,14 +71,9 @@ class CfGenericReader final : public ForecastReader {
       grid_.in_domain[p] = std::isfinite(grid_.lon_deg[p]) && (m.empty() ? first.wet[p] == 1 : m[p] == 1);
   }
 
-  const std::filesystem::path& path() const override { return file_.path(); }
-  const ModelGrid& grid() const override { return grid_; }
-  const std::vector<UtcSeconds>& times() const override { return times_; }
-  bool synthetic() const override { return says_synthetic(file_); }
-
   std::vector<float> water_level_series(std::size_t cell) const override {
     if (level_.empty()) file_.fail("window.start is low_tide, but the file has no sea_surface_height variable");
-    return read_cf_floats(file_, level_, {0, cell / grid_.cols, cell % grid_.cols}, {times_.size(), 1, 1});
+    return cell_series(level_, cell);
   }
 
   void read(std::size_t first, std::size_t count, ModelState& out) const override {
@@ -92,16 +83,10 @@ class CfGenericReader final : public ForecastReader {
     const auto cnt = layered ? std::vector<std::size_t>{count, K, ny, nx} : std::vector<std::size_t>{count, ny, nx};
     const auto U = read_cf_floats(file_, u_, start, cnt), V = read_cf_floats(file_, v_, start, cnt);
     const auto L = level_.empty() ? std::vector<float>() : read_cf_floats(file_, level_, {first, 0, 0}, {count, ny, nx});
-    const std::size_t base = out.wet.size();
-    out.east_mps.resize(base + count * n);
-    out.north_mps.resize(base + count * n);
-    out.water_level_m.resize(base + count * n);
-    out.wet.resize(base + count * n);
+    const std::size_t base = out.append_times(count, n);
     parallel_times(count, [&](std::size_t k) {
       for (std::size_t p = 0; p < n; ++p) {
         const std::size_t q = base + k * n + p;
-        out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
-        out.wet[q] = 0;
         // The chosen layers' mean over the levels that hold water (z-levels end at the bed).
         double u = 0, v = 0, w = 0;
         for (std::size_t l = 0; l < K; ++l) {
@@ -240,11 +225,6 @@ class CfGenericReader final : public ForecastReader {
     }
   }
 
-  NcFile file_;
-  VariableNames names_;
-  CurrentLayer layer_;
-  ModelGrid grid_;
-  std::vector<UtcSeconds> times_;
   std::string u_, v_, angle_, time_, level_;
   std::vector<GridAxes> grid_axes_;
   std::vector<double> weights_;

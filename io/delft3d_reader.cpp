@@ -5,25 +5,21 @@
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
 #include "core/parallel_times.hpp"
-#include "io/cf_variable.hpp"
-#include "io/model_file.hpp"
-#include "io/variable_names.hpp"
+#include "io/model_file_reader.hpp"
 
 namespace tideplan {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-class Delft3dReader final : public ForecastReader {
+class Delft3dReader final : public ModelFileReader {
  public:
   Delft3dReader(const std::filesystem::path& path, const ForecastSpec& spec)
-      : file_(NcFile::open(path)),
-        names_("delft3d",
-               {{"time", "time"}, {"lon", "XZ"}, {"lat", "YZ"}, {"angle", "ALFAS"}, {"active", "KCS"},
-                {"u", "U1"}, {"v", "V1"}, {"wet_u", "KFU"}, {"wet_v", "KFV"}, {"water_level", "S1"},
-                {"depth", "DPS0"}, {"layer_thickness", "THICK"}},
-               spec.variables),
-        layer_(parse_current_layer(spec.current_layer)) {
+      : ModelFileReader(path, "delft3d",
+                        {{"time", "time"}, {"lon", "XZ"}, {"lat", "YZ"}, {"angle", "ALFAS"}, {"active", "KCS"},
+                         {"u", "U1"}, {"v", "V1"}, {"wet_u", "KFU"}, {"wet_v", "KFV"}, {"water_level", "S1"},
+                         {"depth", "DPS0"}, {"layer_thickness", "THICK"}},
+                        spec) {
     times_ = read_model_times(file_, names_["time"]);
     const auto shape = file_.var_shape(names_["lon"]);
     if (shape.size() != 2) file_.fail("variable '" + names_["lon"] + "' must be 2-D (N, M)");
@@ -46,14 +42,8 @@ class Delft3dReader final : public ForecastReader {
     read_layer_fractions();
   }
 
-  const std::filesystem::path& path() const override { return file_.path(); }
-  const ModelGrid& grid() const override { return grid_; }
-  const std::vector<UtcSeconds>& times() const override { return times_; }
-  bool synthetic() const override { return says_synthetic(file_); }
-
   std::vector<float> water_level_series(std::size_t cell) const override {
-    const std::size_t r = cell / grid_.cols, c = cell % grid_.cols;
-    return read_cf_floats(file_, names_["water_level"], {0, r, c}, {times_.size(), 1, 1});
+    return cell_series(names_["water_level"], cell);
   }
 
   void read(std::size_t first, std::size_t count, ModelState& out) const override {
@@ -68,11 +58,7 @@ class Delft3dReader final : public ForecastReader {
     const auto KFU = read_cf_floats(file_, names_["wet_u"], {first, 0, 0}, {count, nr, nc});
     const auto KFV = read_cf_floats(file_, names_["wet_v"], {first, 0, 0}, {count, nr, nc});
     const auto S1 = read_cf_floats(file_, names_["water_level"], {first, 0, 0}, {count, nr, nc});
-    const std::size_t base = out.wet.size();
-    out.east_mps.resize(base + count * n);
-    out.north_mps.resize(base + count * n);
-    out.water_level_m.resize(base + count * n);
-    out.wet.resize(base + count * n);
+    const std::size_t base = out.append_times(count, n);
     parallel_times(count, [&](std::size_t k) {
       std::vector<double> w(K);
       const UtcSeconds t = times_[first + k];
@@ -105,8 +91,6 @@ class Delft3dReader final : public ForecastReader {
       for (int r = 0; r < grid_.rows; ++r)
         for (int c = 0; c < grid_.cols; ++c) {
           const std::size_t p = grid_.index(r, c), q = base + k * n + p;
-          out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
-          out.wet[q] = 0;
           if (!grid_.in_domain[p]) continue;
           float u = 0, v = 0;
           const bool wu = centre_velocity(face(U, kfu, r, c - 1, "u"), face(U, kfu, r, c, "u"), u);
@@ -176,11 +160,6 @@ class Delft3dReader final : public ForecastReader {
       file_.fail("forecast.current_layer is a depth, but the file has no bed depth ('" + names_["depth"] + "')");
   }
 
-  NcFile file_;
-  VariableNames names_;
-  CurrentLayer layer_;
-  ModelGrid grid_;
-  std::vector<UtcSeconds> times_;
   std::vector<GridAxes> grid_axes_;
   std::size_t layers_ = 1;
   std::vector<double> fractions_;

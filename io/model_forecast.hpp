@@ -27,6 +27,17 @@ struct ModelState {
   std::vector<float> east_mps, north_mps;  // 0 where not wet
   std::vector<float> water_level_m;        // above the model's reference level; may be empty
   std::vector<std::uint8_t> wet;           // 1 = water that flows at that time
+
+  // Room for `count` more times of `cells` values each, all dry with no current; the index
+  // of the first new value.
+  std::size_t append_times(std::size_t count, std::size_t cells) {
+    const std::size_t base = wet.size(), size = base + count * cells;
+    east_mps.resize(size);
+    north_mps.resize(size);
+    water_level_m.resize(size);
+    wet.resize(size);
+    return base;
+  }
 };
 
 struct ModelForecast {

@@ -5,25 +5,21 @@
 #include "core/c_grid.hpp"
 #include "core/errors.hpp"
 #include "core/parallel_times.hpp"
-#include "io/cf_variable.hpp"
-#include "io/model_file.hpp"
-#include "io/variable_names.hpp"
+#include "io/model_file_reader.hpp"
 
 namespace tideplan {
 namespace {
 
-class RomsReader final : public ForecastReader {
+class RomsReader final : public ModelFileReader {
  public:
   RomsReader(const std::filesystem::path& path, const ForecastSpec& spec)
-      : file_(NcFile::open(path)),
-        names_("roms",
-               {{"time", "ocean_time"}, {"lon", "lon_rho"}, {"lat", "lat_rho"}, {"angle", "angle"},
-                {"mask_rho", "mask_rho"}, {"mask_u", "mask_u"}, {"mask_v", "mask_v"},
-                {"wetdry_mask_rho", "wetdry_mask_rho"}, {"wetdry_mask_u", "wetdry_mask_u"},
-                {"wetdry_mask_v", "wetdry_mask_v"}, {"u", "u"}, {"v", "v"}, {"water_level", "zeta"},
-                {"depth", "h"}, {"s_w", "s_w"}, {"Cs_w", "Cs_w"}, {"hc", "hc"}, {"Vtransform", "Vtransform"}},
-               spec.variables),
-        layer_(parse_current_layer(spec.current_layer)) {
+      : ModelFileReader(path, "roms",
+                        {{"time", "ocean_time"}, {"lon", "lon_rho"}, {"lat", "lat_rho"}, {"angle", "angle"},
+                         {"mask_rho", "mask_rho"}, {"mask_u", "mask_u"}, {"mask_v", "mask_v"},
+                         {"wetdry_mask_rho", "wetdry_mask_rho"}, {"wetdry_mask_u", "wetdry_mask_u"},
+                         {"wetdry_mask_v", "wetdry_mask_v"}, {"u", "u"}, {"v", "v"}, {"water_level", "zeta"},
+                         {"depth", "h"}, {"s_w", "s_w"}, {"Cs_w", "Cs_w"}, {"hc", "hc"}, {"Vtransform", "Vtransform"}},
+                        spec) {
     times_ = read_model_times(file_, names_["time"]);
     const auto shape = file_.var_shape(names_["lon"]);
     if (shape.size() != 2) file_.fail("variable '" + names_["lon"] + "' must be 2-D (eta_rho, xi_rho)");
@@ -69,14 +65,9 @@ class RomsReader final : public ForecastReader {
     read_layer_fractions();
   }
 
-  const std::filesystem::path& path() const override { return file_.path(); }
-  const ModelGrid& grid() const override { return grid_; }
-  const std::vector<UtcSeconds>& times() const override { return times_; }
-  bool synthetic() const override { return says_synthetic(file_); }
-
   std::vector<float> water_level_series(std::size_t cell) const override {
     if (!has_level_) file_.fail("window.start is low_tide, but the file has no water level ('" + names_["water_level"] + "')");
-    return read_cf_floats(file_, names_["water_level"], {0, cell / grid_.cols, cell % grid_.cols}, {times_.size(), 1, 1});
+    return cell_series(names_["water_level"], cell);
   }
 
   void read(std::size_t first, std::size_t count, ModelState& out) const override {
@@ -87,11 +78,7 @@ class RomsReader final : public ForecastReader {
     const auto wd_rho = wetdry("wetdry_mask_rho", first, count, er, xr);
     const auto wd_u = wetdry("wetdry_mask_u", first, count, er, xr - 1);
     const auto wd_v = wetdry("wetdry_mask_v", first, count, er - 1, xr);
-    const std::size_t base = out.wet.size();
-    out.east_mps.resize(base + count * n);
-    out.north_mps.resize(base + count * n);
-    out.water_level_m.resize(base + count * n);
-    out.wet.resize(base + count * n);
+    const std::size_t base = out.append_times(count, n);
     parallel_times(count, [&](std::size_t k) {
       std::vector<double> w(K);
       const UtcSeconds t = times_[first + k];
@@ -120,8 +107,6 @@ class RomsReader final : public ForecastReader {
       for (std::size_t r = 0; r < er; ++r)
         for (std::size_t c = 0; c < xr; ++c) {
           const std::size_t p = r * xr + c, q = base + k * n + p;
-          out.east_mps[q] = out.north_mps[q] = out.water_level_m[q] = 0;
-          out.wet[q] = 0;
           if (!grid_.in_domain[p] || (!wd_rho.empty() && wd_rho[k * n + p] != 1.0f)) continue;
           float u = 0, v = 0;
           const bool wu = centre_velocity(face(U, mask_u_, wd_u, er, xr - 1, long(r), long(c) - 1, p, "u"),
@@ -193,11 +178,6 @@ class RomsReader final : public ForecastReader {
     }
   }
 
-  NcFile file_;
-  VariableNames names_;
-  CurrentLayer layer_;
-  ModelGrid grid_;
-  std::vector<UtcSeconds> times_;
   std::vector<GridAxes> grid_axes_;
   std::vector<std::uint8_t> mask_rho_, mask_u_, mask_v_;
   std::size_t layers_ = 1;
