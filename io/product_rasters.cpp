@@ -48,16 +48,17 @@ RasterMetadata time_origin_metadata(UtcSeconds origin) {
 
 }  // namespace
 
-std::string file_stem(const std::string& plan, const std::string& vehicle) {
-  std::string s = plan + "_" + vehicle;
-  for (char& c : s)
+std::string file_name_part(std::string text) {
+  for (char& c : text)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '-';
-  return s;
+  return text;
 }
 
-ProductRaster value_raster(const ValueFunction& v, const std::string& crs_wkt) {
+std::string file_stem(const std::string& plan, const std::string& vehicle) { return file_name_part(plan + "_" + vehicle); }
+
+ProductRaster value_raster(const std::string& file, const ValueFunction& v, const std::string& crs_wkt) {
   ProductRaster p;
-  p.file = "value.tif";
+  p.file = file;
   p.raster.grid = v.grid;
   p.raster.crs_wkt = crs_wkt;
   const std::string seconds("s");  // (assigning the literal trips a GCC 12 -Wrestrict false positive)

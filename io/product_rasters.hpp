@@ -20,11 +20,13 @@ struct ProductRaster {
 };
 
 // One band per departure time (description = ISO time), seconds; NaN where V is unreachable.
-ProductRaster value_raster(const ValueFunction& v, const std::string& crs_wkt);
+ProductRaster value_raster(const std::string& file, const ValueFunction& v, const std::string& crs_wkt);
 std::vector<ProductRaster> deployment_rasters(const MapsArtefact& m, UtcSeconds time_origin);
 std::vector<ProductRaster> rendezvous_rasters(const MapsArtefact& m, UtcSeconds time_origin);
 
-// "same-time", "auv 2" -> "same-time_auv-2": file-name safe.
+// "auv 2" -> "auv-2": file-name safe.
+std::string file_name_part(std::string text);
+// "same-time", "auv 2" -> "same-time_auv-2".
 std::string file_stem(const std::string& plan, const std::string& vehicle);
 
 }  // namespace tideplan

@@ -66,8 +66,8 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
     try {
       Projection check(s.forecast.crs);
     } catch (const InputError&) {
-      f.fail("forecast.crs", "the projected CRS of the model's x/y, such as EPSG:28992 (GDAL could not read '" +
-                                 s.forecast.crs.substr(0, 60) + "')");
+      f.fail("forecast.crs", "the projected CRS of the model's x/y, such as EPSG:28992 ('" +
+                                 s.forecast.crs.substr(0, 60) + "' is not one GDAL knows)");
     }
   }
   auto& syn = s.forecast.synthetic;

@@ -1,6 +1,7 @@
 #pragma once
 // value.nc: V(speed, time, y, x), one value function per distinct vehicle speed, at every
 // departure time of the window (docs/artefacts.md).
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,6 +18,13 @@ struct ValueArtefact {
   TargetDisc target;
   std::string crs_wkt;
   SolverSettings settings;
+
+  // The value function of a vehicle speed (to 1e-6 m/s); nullptr when value.nc has none.
+  const ValueFunction* for_speed(double speed_mps) const {
+    for (const ValueFunction& v : by_speed)
+      if (std::fabs(v.speed_mps - speed_mps) < 1e-6) return &v;
+    return nullptr;
+  }
 };
 
 void write_values(const std::filesystem::path& path, const ValueArtefact& a, const Provenance& prov);

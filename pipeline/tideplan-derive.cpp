@@ -31,9 +31,7 @@ struct Inputs {
   const ValueSampler& sampler(double speed, const std::string& key) {
     for (auto& [sp, smp] : samplers)
       if (std::fabs(sp - speed) < 1e-6) return *smp;
-    for (const ValueFunction& v : values.by_speed)
-      if (std::fabs(v.speed_mps - speed) < 1e-6)
-        return *(samplers[speed] = std::make_unique<ValueSampler>(v));
+    if (const ValueFunction* v = values.for_speed(speed)) return *(samplers[speed] = std::make_unique<ValueSampler>(*v));
     throw InputError(s.artefact("value.nc").string() + ": no value function for " + key + " = " +
                      fmt("%.3f", speed) + " m/s (expected one per speed of the scenario; rerun tideplan-solve)");
   }

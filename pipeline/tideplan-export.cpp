@@ -2,6 +2,7 @@
 // Cloud-Optimized GeoTIFFs with QGIS styles, tideplan.gpkg, waypoint CSV/KML per trajectory,
 // export.json (best deployment, rendezvous plans, provenance) and the PNG figures
 // (docs/artefacts.md, "Exports").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,9 +28,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// value.tif is the main vehicle's V; every other vehicle of a rendezvous plan has its own,
+// value_<name>.tif, the V of its speed.
+std::vector<RendezvousFollower> other_vehicles(const Scenario& s) {
+  std::vector<RendezvousFollower> out;
+  for (const auto& plan : s.rendezvous)
+    for (const auto& fo : plan.followers) {
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.name == fo.name; });
+      if (!seen && fo.name != s.vehicle.name) out.push_back(fo);
+    }
+  return out;
+}
+
+std::string value_file(const std::string& vehicle) { return "value_" + file_name_part(vehicle) + ".tif"; }
+
 std::vector<std::string> raster_names(const Scenario& s) {
   std::vector<std::string> out{"value.tif", "deploy_time.tif", "time_to_target.tif", "arrival_time.tif",
                                "velocity_gain.tif"};
+  for (const auto& vehicle : other_vehicles(s)) out.push_back(value_file(vehicle.name));
   for (const auto& plan : s.rendezvous)
     for (const auto& fo : plan.followers)
       for (const char* kind : {"_band.tif", "_tr.tif"}) out.push_back(file_stem(plan.name, fo.name) + kind);
@@ -78,7 +94,14 @@ void run(const StageContext& ctx) {
   const RasterMetadata meta = prov.metadata();
   const UtcSeconds origin = main.departures.front();
 
-  write_raster(dir, value_raster(main, values.crs_wkt), meta);
+  write_raster(dir, value_raster("value.tif", main, values.crs_wkt), meta);
+  for (const auto& vehicle : other_vehicles(s)) {
+    const ValueFunction* v = values.for_speed(vehicle.speed_mps);
+    if (!v)
+      throw InputError(s.artefact("value.nc").string() + ": no value function for vehicle '" + vehicle.name +
+                       "' at " + std::to_string(vehicle.speed_mps) + " m/s (rerun tideplan-solve)");
+    write_raster(dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta);
+  }
   for (auto& p : deployment_rasters(maps, origin)) write_raster(dir, std::move(p), meta);
   for (auto& p : rendezvous_rasters(maps, origin)) write_raster(dir, std::move(p), meta);
   Log::info("wrote the GeoTIFFs and their QGIS styles");

@@ -150,6 +150,30 @@ TEST_CASE("value.tif has one COG band per departure time with the values of valu
   CHECK(read_text(s.work / "value.qml").find("singlebandpseudocolor") != std::string::npos);
 }
 
+TEST_CASE("every other vehicle has value_<name>.tif with the value function of its own speed") {
+  const TinyScenario& s = exported_tiny_scenario();
+  const ValueArtefact values = read_values(s.work / "value.nc");
+  REQUIRE(values.by_speed.size() == 2);  // 1.0 m/s (the main vehicle and auv-2) and 0.8 m/s (auv-3)
+  for (const auto& [name, speed] : {std::pair<const char*, double>{"auv-2", 1.0}, {"auv-3", 0.8}}) {
+    INFO(name);
+    const ValueFunction* v = values.for_speed(speed);
+    REQUIRE(v);
+    Dataset d = open_raster(s.work / (std::string("value_") + name + ".tif"));
+    check_common(*d, s, "s");
+    CHECK(std::stod(d->GetMetadataItem("SPEED_MPS")) == Approx(speed));
+    REQUIRE(d->GetRasterCount() == int(v->departures.size()));
+    for (std::size_t k = 0; k < v->departures.size(); k += 5) {
+      std::vector<float> want(v->layer(k), v->layer(k) + v->grid.size());
+      for (float& x : want) x = v->reachable(x) ? x : NAN;
+      check_same(read_band(*d, int(k) + 1), want, 0);
+    }
+    CHECK(fs::exists(s.work / (std::string("value_") + name + ".qml")));
+  }
+  // The slower vehicle needs longer from the same open-water cell.
+  const int i = 40, j = 16;
+  CHECK(values.for_speed(0.8)->layer(0)[s.grid.index(i, j)] > 1.1 * values.for_speed(1.0)->layer(0)[s.grid.index(i, j)]);
+}
+
 TEST_CASE("the deployment maps are COGs with the values of maps.nc") {
   const TinyScenario& s = exported_tiny_scenario();
   const MapsArtefact m = read_maps(s.work / "maps.nc");

@@ -16,7 +16,7 @@ inline const std::string kTinyRendezvous =
     "    band: 5min\n"
     "    followers:\n"
     "      - {name: auv-2, departure: same, start: {x_m: 483800, y_m: 4250600}}\n"
-    "      - {name: auv-3, departure: free, start: {x_m: 484000, y_m: 4252800}}\n";
+    "      - {name: auv-3, speed_mps: 0.8, departure: free, start: {x_m: 484000, y_m: 4252800}}\n";
 
 inline const TinyScenario& exported_tiny_scenario(bool figures = false) {
   static TinyScenario s = [&] {
