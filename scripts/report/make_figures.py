@@ -7,6 +7,7 @@ import datetime
 import json
 import os
 import sys
+import textwrap
 
 import matplotlib
 
@@ -130,7 +131,7 @@ class Figures:
         ax.set_aspect("equal")
         ax.set_xlabel("x (km, %s)" % self.crs_name(r))
         ax.set_ylabel("y (km)")
-        ax.set_title(title, fontsize=10)
+        ax.set_title("\n".join(textwrap.fill(line, 80) for line in title.split("\n")), fontsize=10)  # wrap, not clip
         return fig, ax
 
     def crs_name(self, r):
@@ -171,7 +172,7 @@ class Figures:
             band = 1 + int(np.argmin([abs((t - want).total_seconds()) for t in times]))
         r = Raster(os.path.join(self.work, "value.tif"), band)
         hours = r.data / 3600.0
-        fig, ax = self.axes(r, "Value function V(t, x) at departure %s UTC: least time to the target (h)" % r.description)
+        fig, ax = self.axes(r, "Value function V(t, x) at departure %s: least time to the target (h)" % r.description)
         finite = hours[np.isfinite(hours)]
         if finite.size:
             step = nice_step(finite.max())
@@ -221,7 +222,7 @@ class Figures:
             if not os.path.exists(band_tif):
                 continue
             mismatch = Raster(band_tif, 2)
-            fig, ax = self.axes(mismatch, "Rendezvous %s / %s: leader leaves %s, arrives %s UTC\n"
+            fig, ax = self.axes(mismatch, "Rendezvous %s / %s: leader leaves %s, arrives %s\n"
                                 "same-time set (black) and band |mismatch| <= %.0f min (red)" % (
                                     r["plan"], r["follower"], r["leader_departure"], r["leader_arrival"],
                                     r["band_s"] / 60))
@@ -243,7 +244,7 @@ class Figures:
             tr = Raster(os.path.join(self.work, stem + "_tr.tif"), 1)
             data = np.ma.masked_invalid(tr.data)
             if data.count():
-                fig, ax = self.axes(tr, "Rendezvous %s / %s: free departure t_r to arrive with the leader at %s UTC" % (
+                fig, ax = self.axes(tr, "Rendezvous %s / %s: free departure t_r to arrive with the leader at %s" % (
                     r["plan"], r["follower"], r["leader_arrival"]))
                 im = ax.imshow(data, extent=tr.extent, origin="upper", cmap="plasma", zorder=1)
                 cb = fig.colorbar(im, ax=ax, label="t_r (UTC, day hh:mm)", shrink=0.85)
@@ -253,19 +254,21 @@ class Figures:
                 self.draw_plan_paths(ax, r["plan"])
                 self.finish(fig, ax, "tr_%s.png" % stem)
 
-    def draw_plan_paths(self, ax, plan):
-        colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b"]
-        k = 0
+    def draw_plan_paths(self, ax, plan, k=0, with_plan=False):
+        """The plan's paths, a colour each from the k-th on; returns the next colour's index."""
+        colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf"]
         for a, g in layer_features(self.gpkg, "trajectories"):
             if a["plan"] != plan:
                 continue
-            label = "%s (%s, leaves %s" % (a["vehicle"], a["role"], a["departure_iso"])
+            label = "%s%s (%s, leaves %s" % (plan + ": " if with_plan else "", a["vehicle"], a["role"],
+                                            a["departure_iso"])
             label += ", arrives %s)" % a["arrival_iso"] if a.get("arrival_iso") else ")"
             for n, s in enumerate(lines(g)):
                 ax.plot(s[:, 0], s[:, 1], color=colours[k % len(colours)], linewidth=1.6, zorder=6,
                         label=label if n == 0 else None)
                 ax.plot(s[0, 0], s[0, 1], "o", color=colours[k % len(colours)], zorder=6)
             k += 1
+        return k
 
     def trajectories(self):
         plans = sorted({r["plan"] for r in self.summary["rendezvous"]})
@@ -274,8 +277,9 @@ class Figures:
         r = Raster(os.path.join(self.work, "time_to_target.tif"))
         fig, ax = self.axes(r, "Rendezvous trajectories (%s)" % ", ".join(plans))
         ax.imshow(np.ma.masked_invalid(r.data), extent=r.extent, origin="upper", cmap="Greys", alpha=0.35, zorder=1)
-        for p in plans:
-            self.draw_plan_paths(ax, p)
+        k = 0
+        for p in plans:  # one colour per path across the plans, each labelled with its plan
+            k = self.draw_plan_paths(ax, p, k, with_plan=len(plans) > 1)
         self.finish(fig, ax, "rendezvous_trajectories.png")
 
 
