@@ -78,15 +78,18 @@ void write_forecast(const fs::path& path, const ForecastArtefact& a, const Prove
     nc.write("lon", f.grid.lon_deg.data());
     nc.write("lat", f.grid.lat_deg.data());
     nc.write("in_domain", f.grid.in_domain.data());
-    // Currents where the cell is dry are missing data, not zero.
-    std::vector<float> buf(n * nt);
-    auto masked = [&](const std::vector<float>& src) {
-      for (std::size_t p = 0; p < n * nt; ++p) buf[p] = f.state.wet[p] && std::isfinite(src[p]) ? src[p] : kFill;
-      return buf.data();
+    // Currents where the cell is dry are missing data, not zero; masked a time at a time, so
+    // that writing needs no second copy of the fields.
+    std::vector<float> buf(n);
+    auto write_masked = [&](const std::string& var, const std::vector<float>& src) {
+      for (std::size_t k = 0; k < nt; ++k) {
+        for (std::size_t p = 0, q = k * n; p < n; ++p, ++q) buf[p] = f.state.wet[q] && std::isfinite(src[q]) ? src[q] : kFill;
+        nc.write_slab(var, {k, 0, 0}, {1, std::size_t(f.grid.rows), std::size_t(f.grid.cols)}, buf.data());
+      }
     };
-    nc.write("eastward_velocity", masked(f.state.east_mps));
-    nc.write("northward_velocity", masked(f.state.north_mps));
-    if (!f.state.water_level_m.empty()) nc.write("water_level", masked(f.state.water_level_m));
+    write_masked("eastward_velocity", f.state.east_mps);
+    write_masked("northward_velocity", f.state.north_mps);
+    if (!f.state.water_level_m.empty()) write_masked("water_level", f.state.water_level_m);
     if (!f.grid.bed_depth_m.empty()) {
       std::vector<float> d(f.grid.bed_depth_m);
       for (auto& x : d)

@@ -93,6 +93,12 @@ ForecastArtefact ingest_forecast(const Scenario& s) {
       break;
   }
   const UtcSeconds end = start + s.window.duration_s + s.window.arrival_margin_s;
+  // Refused before reading, like a solver grid too big: the span is held whole in memory.
+  const std::size_t times = series.times_in_span(start, end);
+  s.check_memory(double(times) * double(series.grid().size()) * ModelState::kBytesPerValue,
+                 s.forecast.path + ": the span of " + std::to_string(times) + " forecast times of " +
+                     std::to_string(series.grid().rows) + " x " + std::to_string(series.grid().cols) + " model cells",
+                 "shorten window.duration or window.arrival_margin");
   a.forecast = series.read_span(start, end, keys);
   a.forecast.layout = s.forecast.layout;
   Log::info("read " + std::to_string(a.forecast.times.size()) + " times, " + format_iso8601(a.forecast.times.front()) +

@@ -99,6 +99,12 @@ FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
     Log::warn("vehicle.min_depth_m is set but the forecast has no bed depth: shallow water is not an obstacle");
 
   const std::size_t n = g.size(), m = f.grid.size(), nt = f.times.size();
+  // The forecast is in memory already; the flow field comes on top (u, v and an obstacle flag).
+  char grid_text[120];
+  std::snprintf(grid_text, sizeof grid_text, "a grid of %d x %d nodes at %.0f m over %zu times, with the forecast,",
+                g.nx, g.ny, g.dx_m, nt);
+  s.check_memory(double(n) * double(nt) * (2 * sizeof(float) + 1) + double(m) * double(nt) * ModelState::kBytesPerValue,
+                 s.file.string() + ": key 'area': " + grid_text, "use a coarser area.resolution_m or a smaller area");
   flow.u_mps.resize(n * nt);
   flow.v_mps.resize(n * nt);
   flow.obstacle.resize(n * nt);

@@ -10,6 +10,7 @@ namespace tideplan {
 namespace {
 
 constexpr std::size_t kTimesPerRead = 8;
+constexpr double kTimeTolerance_s = 1.0;  // times are written rounded to the second
 
 bool same_grid(const ModelGrid& a, const ModelGrid& b) {
   if (a.rows != b.rows || a.cols != b.cols) return false;
@@ -46,20 +47,30 @@ ForecastSeries::ForecastSeries(std::vector<std::unique_ptr<ForecastReader>> file
   }
 }
 
+void ForecastSeries::span_indices(UtcSeconds from, UtcSeconds to, std::size_t& first, std::size_t& last) const {
+  first = std::upper_bound(times_.begin(), times_.end(), from + kTimeTolerance_s) - times_.begin();
+  first = first == 0 ? 0 : first - 1;
+  last = std::lower_bound(times_.begin(), times_.end(), to - kTimeTolerance_s) - times_.begin();
+  last = std::min(last, times_.size() - 1);
+}
+
+std::size_t ForecastSeries::times_in_span(UtcSeconds from, UtcSeconds to) const {
+  std::size_t first, last;
+  span_indices(from, to, first, last);
+  return last >= first ? last - first + 1 : 0;
+}
+
 std::string ForecastSeries::covered_text() const {
   return format_iso8601(times_.front()) + " to " + format_iso8601(times_.back());
 }
 
 ModelForecast ForecastSeries::read_span(UtcSeconds from, UtcSeconds to, const std::string& needed_by) const {
-  const double tolerance = 1.0;  // s: times are written rounded to the second
-  if (from < times_.front() - tolerance || to > times_.back() + tolerance)
+  if (from < times_.front() - kTimeTolerance_s || to > times_.back() + kTimeTolerance_s)
     throw InputError(files_.front()->path().string() + (files_.size() > 1 ? " and the other forecast files" : "") +
                      ": the forecast covers " + covered_text() + ", but the scenario needs " +
                      format_iso8601(from) + " to " + format_iso8601(to) + " (" + needed_by + ")");
-  std::size_t first = std::upper_bound(times_.begin(), times_.end(), from + tolerance) - times_.begin();
-  first = first == 0 ? 0 : first - 1;
-  std::size_t last = std::lower_bound(times_.begin(), times_.end(), to - tolerance) - times_.begin();
-  last = std::min(last, times_.size() - 1);
+  std::size_t first, last;
+  span_indices(from, to, first, last);
   ModelForecast out;
   out.grid = grid();
   for (const auto& f : files_) {

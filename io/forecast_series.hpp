@@ -23,10 +23,14 @@ class ForecastSeries {
   // InputError when the files do not cover [from, to], saying which span they cover;
   // `needed_by` names the scenario keys behind the span.
   ModelForecast read_span(UtcSeconds from, UtcSeconds to, const std::string& needed_by) const;
+  // How many forecast times read_span(from, to) reads: the samples covering [from, to].
+  std::size_t times_in_span(UtcSeconds from, UtcSeconds to) const;
   // The water level of one cell over the joined times (NaN where that cell is dry or has none).
   std::vector<float> water_level_series(std::size_t cell) const;
 
  private:
+  void span_indices(UtcSeconds from, UtcSeconds to, std::size_t& first, std::size_t& last) const;
+
   std::vector<std::unique_ptr<ForecastReader>> files_;
   std::vector<UtcSeconds> times_;
   std::vector<std::size_t> file_of_, index_in_file_;  // per joined time

@@ -24,6 +24,8 @@ struct ModelGrid {
 
 // Fields at a run of forecast times, [time][row][col].
 struct ModelState {
+  static constexpr double kBytesPerValue = 3 * sizeof(float) + 1;  // east, north, level, wet
+
   std::vector<float> east_mps, north_mps;  // 0 where not wet
   std::vector<float> water_level_m;        // above the model's reference level; may be empty
   std::vector<std::uint8_t> wet;           // 1 = water that flows at that time

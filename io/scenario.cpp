@@ -45,6 +45,15 @@ void check_keys(const ScenarioFile& f, const std::string& key, const std::vector
     }
 }
 
+// "122 kB", "3.8 MB", "1.2 GiB": sizes a person reads at a glance.
+std::string size_text(double bytes) {
+  char buf[32];
+  if (bytes >= 1073741824.0) std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / 1073741824.0);
+  else if (bytes >= 1e6) std::snprintf(buf, sizeof buf, "%.1f MB", bytes / 1e6);
+  else std::snprintf(buf, sizeof buf, "%.0f kB", std::ceil(bytes / 1e3));
+  return buf;
+}
+
 double physical_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
   return pages > 0 && size > 0 ? double(pages) * double(size) : 8e9;
@@ -218,6 +227,12 @@ std::optional<double> parse_depth_m(const std::string& text) {
   } catch (const std::logic_error&) {
     return std::nullopt;
   }
+}
+
+void Scenario::check_memory(double need_bytes, const std::string& what, const std::string& remedy) const {
+  if (need_bytes > max_memory_bytes)
+    throw InputError(what + " needs " + size_text(need_bytes) + ", more than the " + size_text(max_memory_bytes) +
+                     " allowed (solver.max_memory_gib); " + remedy);
 }
 
 std::vector<double> Scenario::speeds() const {

@@ -121,6 +121,9 @@ struct Scenario {
 
   // Distinct vehicle speeds, the main vehicle's first: one value function each.
   std::vector<double> speeds() const;
+  // InputError "<what> needs 1.2 GiB, more than the 0.8 GiB allowed (solver.max_memory_gib);
+  // <remedy>" when `need_bytes` exceeds the limit: every stage refuses before it allocates.
+  void check_memory(double need_bytes, const std::string& what, const std::string& remedy) const;
   std::filesystem::path artefact(const std::string& file_name) const { return work_dir / file_name; }
 };
 

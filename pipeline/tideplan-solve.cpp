@@ -35,16 +35,10 @@ void run(const StageContext& ctx) {
   const auto flow_path = s.artefact("flow.nc");
   const FlowHeader header = read_flow_header(flow_path);
   const std::size_t departures = static_cast<std::size_t>(s.window.duration_s / s.window.departure_step_s) + 1;
-  const double need = solver_memory_bytes(header.grid, header.times, departures, s.speeds().size());
-  if (need > s.max_memory_bytes) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "%s: grid %d x %d x %zu times needs %.1f GiB, more than the %.1f GiB allowed "
-                  "(solver.max_memory_gib); use a coarser area.resolution_m or a shorter window",
-                  flow_path.c_str(), header.grid.nx, header.grid.ny, header.times, need / 1073741824.0,
-                  s.max_memory_bytes / 1073741824.0);
-    throw InputError(buf);
-  }
+  s.check_memory(solver_memory_bytes(header.grid, header.times, departures, s.speeds().size()),
+                 flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
+                     std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
+                 "use a coarser area.resolution_m or a shorter window");
   const FlowField flow = read_flow(flow_path);
   const DepartureWindow window =
       resolve_window(s, flow.times, read_flow_window_start(flow_path), flow_path.string());

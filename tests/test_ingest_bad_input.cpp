@@ -29,13 +29,7 @@ Case make_case(const std::string& name, const ModelFixture& f) {
   if (fx.times_s.empty())
     for (double s = 0; s <= 4 * 3600; s += 600) fx.times_s.push_back(s);
   write_delft3d(c.model.string(), fx);
-  const ModelGeometry g = model_geometry(fx.grid);
-  const std::size_t mid = std::size_t(fx.grid.rows / 2) * fx.grid.cols + fx.grid.cols / 2;
-  c.text.forecast = c.model.string();
-  c.text.work_dir = (c.dir / "out").string();
-  c.text.lon_min = g.lon[mid] - 0.005, c.text.lon_max = g.lon[mid] + 0.005;
-  c.text.lat_min = g.lat[mid] - 0.004, c.text.lat_max = g.lat[mid] + 0.004;
-  c.text.target_lon = g.lon[mid], c.text.target_lat = g.lat[mid];
+  c.text = scenario_around_middle(fx, c.model.string(), "delft3d", (c.dir / "out").string());
   c.scenario = c.dir / "s.yaml";
   write_text(c.scenario, c.text.yaml());
   return c;
@@ -177,4 +171,20 @@ TEST_CASE("target on land") {
   const Case c = make_case("bad-target", f);
   REQUIRE(run_stage_exe("tideplan-ingest", "--scenario " + c.scenario.string()).status == 0);
   require_refused(c, "tideplan-regrid", {c.scenario.string(), "key 'target'", "land"}, "flow.nc");
+}
+
+TEST_CASE("a forecast span or a grid too big for memory is refused before it is read or allocated") {
+  // 13 times of 24 x 30 cells hold 122 kB; 0.00001 GiB is 10.7 kB.
+  Case c = make_case("bad-memory-ingest");
+  c.text.extra = "solver: {max_memory_gib: 0.00001}\n";
+  write_text(c.scenario, c.text.yaml());
+  require_ingest_refused(c, {c.model.string(), "13 forecast times of 24 x 30 model cells", "solver.max_memory_gib",
+                             "window.duration"});
+  // The forecast fits in 1 MiB, the flow field at 5 m over the area (3.8 MB) does not.
+  Case d = make_case("bad-memory-regrid");
+  d.text.extra = "solver: {max_memory_gib: 0.001}\n";
+  d.text.resolution_m = 5;
+  write_text(d.scenario, d.text.yaml());
+  REQUIRE(run_stage_exe("tideplan-ingest", "--scenario " + d.scenario.string()).status == 0);
+  require_refused(d, "tideplan-regrid", {d.scenario.string(), "key 'area'", "at 5 m", "solver.max_memory_gib"}, "flow.nc");
 }
