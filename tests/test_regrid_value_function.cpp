@@ -1,6 +1,6 @@
 // End to end through the model layouts: V of exact case 2 (a spatially uniform tidal current,
-// docs: reference exact solutions) computed through a rotated ROMS fixture and a Delft3D
-// fixture, ingested and regridded, stays within 1.5 x the error of the same case written
+// docs: reference exact solutions) computed through a ROMS fixture rotated by 30 degrees and a Delft3D
+// fixture rotated by -20 degrees, ingested and regridded, stays within 1.5 x the error of the same case written
 // directly as flow.nc.
 #include <catch2/catch.hpp>
 
@@ -112,9 +112,9 @@ Pipeline through_layout(const std::string& layout, double rotation_deg) {
 
 }  // namespace
 
-TEST_CASE("V of a uniform tidal current through ROMS (rotated) and Delft3D fixtures is as good as flow.nc written directly") {
+TEST_CASE("V of a uniform tidal current through rotated ROMS and Delft3D fixtures is as good as flow.nc written directly") {
   const Pipeline roms = through_layout("roms", 30);
-  const Pipeline d3d = through_layout("delft3d", 0);
+  const Pipeline d3d = through_layout("delft3d", -20);
   REQUIRE(roms.flow.grid.same_as(d3d.flow.grid));
   for (const auto* run : {&roms, &d3d})
     for (auto o : run->flow.obstacle) REQUIRE(o == 0);  // the box lies inside both models
