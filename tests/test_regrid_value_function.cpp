@@ -1,7 +1,7 @@
 // End to end through the model layouts: V of exact case 2 (a spatially uniform tidal current,
-// docs: reference exact solutions) computed through a ROMS fixture rotated by 30 degrees and a Delft3D
-// fixture rotated by -20 degrees, ingested and regridded, stays within 1.5 x the error of the same case written
-// directly as flow.nc.
+// docs: reference exact solutions) computed through a ROMS fixture rotated by 30 degrees and
+// a Delft3D fixture rotated by -20 degrees, ingested and regridded, stays within 1.5 x the
+// error of the same case written directly as flow.nc.
 #include <catch2/catch.hpp>
 
 #include <cmath>
