@@ -31,20 +31,6 @@ Scenario cf_scenario(const std::filesystem::path& dir, const std::string& model,
   return load_scenario(dir / "s.yaml");
 }
 
-double centre_error(const ModelFixture& f, const ModelForecast& m, double scale = 1) {
-  const ModelGeometry g = model_geometry(f.grid);
-  const Projection p(f.grid.crs);
-  double worst = 0;
-  for (std::size_t k = 0; k < m.times.size(); ++k)
-    for (std::size_t q = 0; q < m.grid.size(); ++q) {
-      const std::size_t i = k * m.grid.size() + q;
-      if (!m.state.wet[i]) continue;
-      const PlaneVector en = plane_to_east_north(p, g.x[q], g.y[q], f.current(m.times[k] - kFixtureEpoch, g.x[q], g.y[q]));
-      worst = std::max({worst, std::fabs(m.state.east_mps[i] - scale * en.x), std::fabs(m.state.north_mps[i] - scale * en.y)});
-    }
-  return worst;
-}
-
 // Nodes whose quadrilateral of model centres touches land (rows 9-11, cols 12-14) are left
 // out: there the mean over the wet corners is not exact for a linear current.
 double flow_error(const FlowField& flow, const ModelGridSpec& spec, std::size_t& checked) {
@@ -77,7 +63,7 @@ TEST_CASE("CF: packed east/north currents on a rotated curvilinear grid with lan
   write_cf((dir / "cf.nc").string(), f);
   const Scenario s = cf_scenario(dir, (dir / "cf.nc").string(), f);
   const ForecastArtefact a = ingest_forecast(s);
-  REQUIRE(centre_error(f, a.forecast) < 1e-4);  // packing quantises to 1e-4
+  REQUIRE(centre_current_error(f, a.forecast) < 1e-4);  // packing quantises to 1e-4
   REQUIRE_FALSE(a.forecast.grid.in_domain[a.forecast.grid.index(10, 13)]);
   REQUIRE(a.forecast.grid.bed_depth_m[a.forecast.grid.index(5, 5)] == 10);
   const FlowField flow = regrid_forecast(s, a.forecast);
@@ -97,7 +83,7 @@ TEST_CASE("CF: grid-relative x/y currents with a grid angle in degrees") {
   write_cf((dir / "cf.nc").string(), f, {true, {}});
   const Scenario s = cf_scenario(dir, (dir / "cf.nc").string(), f, "cf", "  variables:\n    angle: grid_angle\n");
   const ForecastArtefact a = ingest_forecast(s);
-  REQUIRE(centre_error(f, a.forecast) < 1e-5);
+  REQUIRE(centre_current_error(f, a.forecast) < 1e-5);
 }
 
 TEST_CASE("CF: valid_range and missing_value mark missing data like _FillValue") {
@@ -128,7 +114,7 @@ TEST_CASE("CF: valid_range and missing_value mark missing data like _FillValue")
   REQUIRE_FALSE(m.grid.in_domain[m.grid.index(6, 7)]);
   REQUIRE_FALSE(m.state.wet[m.grid.index(3, 4)]);
   REQUIRE(m.state.wet[m.grid.index(3, 5)]);
-  REQUIRE(centre_error(f, m) < 1e-5);
+  REQUIRE(centre_current_error(f, m) < 1e-5);
 }
 
 TEST_CASE("CF: a depth axis and forecast.current_layer") {
@@ -138,16 +124,16 @@ TEST_CASE("CF: a depth axis and forecast.current_layer") {
   const CfOptions levels{false, {0, 5, 10}};  // factors 1, 2/3, 1/2
   const auto d1 = temp_dir("cf-surface");
   write_cf((d1 / "cf.nc").string(), f, levels);
-  REQUIRE(centre_error(f, ingest_forecast(cf_scenario(d1, (d1 / "cf.nc").string(), f)).forecast) < 1e-5);
+  REQUIRE(centre_current_error(f, ingest_forecast(cf_scenario(d1, (d1 / "cf.nc").string(), f)).forecast) < 1e-5);
   const auto d2 = temp_dir("cf-depth");
   write_cf((d2 / "cf.nc").string(), f, levels);
   const auto s2 = cf_scenario(d2, (d2 / "cf.nc").string(), f, "cf", "  current_layer: 2.5m\n");
-  REQUIRE(centre_error(f, ingest_forecast(s2).forecast, 0.5 * (1 + 2.0 / 3)) < 1e-5);
+  REQUIRE(centre_current_error(f, ingest_forecast(s2).forecast, 0.5 * (1 + 2.0 / 3)) < 1e-5);
   const auto d3 = temp_dir("cf-average");
   write_cf((d3 / "cf.nc").string(), f, levels);
   const auto s3 = cf_scenario(d3, (d3 / "cf.nc").string(), f, "cf", "  current_layer: depth_average\n");
   // Levels stand for 0-2.5, 2.5-7.5 and 7.5-10 m.
-  REQUIRE(centre_error(f, ingest_forecast(s3).forecast, (2.5 * 1 + 5 * 2.0 / 3 + 2.5 * 0.5) / 10) < 1e-5);
+  REQUIRE(centre_current_error(f, ingest_forecast(s3).forecast, (2.5 * 1 + 5 * 2.0 / 3 + 2.5 * 0.5) / 10) < 1e-5);
 }
 
 TEST_CASE("CF: 1-D longitude and latitude coordinate variables") {

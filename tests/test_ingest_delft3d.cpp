@@ -37,27 +37,6 @@ Scenario scenario_for(const std::filesystem::path& dir, const std::string& forec
   return load_scenario(dir / "s.yaml");
 }
 
-// East/north at every wet centre whose four neighbours are wet (centre values are face
-// means, exact for a linear current only when both faces are open) against the analytic current.
-double max_centre_error(const ModelFixture& f, const ModelForecast& m) {
-  const ModelGeometry g = model_geometry(f.grid);
-  const Projection p(f.grid.crs);
-  double worst = 0;
-  for (std::size_t k = 0; k < m.times.size(); ++k)
-    for (std::size_t q = 0; q < m.grid.size(); ++q) {
-      const std::size_t i = k * m.grid.size() + q;
-      const int r = int(q) / m.grid.cols, c = int(q) % m.grid.cols;
-      if (r == 0 || c == 0 || r == m.grid.rows - 1 || c == m.grid.cols - 1) continue;
-      const std::size_t base = k * m.grid.size();
-      if (!m.state.wet[i] || !m.state.wet[base + q - 1] || !m.state.wet[base + q + 1] ||
-          !m.state.wet[base + q - m.grid.cols] || !m.state.wet[base + q + m.grid.cols])
-        continue;
-      const PlaneVector en = plane_to_east_north(p, g.x[q], g.y[q], f.current(m.times[k] - kEpoch, g.x[q], g.y[q]));
-      worst = std::max({worst, std::fabs(m.state.east_mps[i] - en.x), std::fabs(m.state.north_mps[i] - en.y)});
-    }
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("a linear current on uniform and 30-degree-rotated Delft3D grids comes back east/north at the centres") {
@@ -71,7 +50,7 @@ TEST_CASE("a linear current on uniform and 30-degree-rotated Delft3D grids comes
     const ForecastArtefact a = ingest_forecast(scenario_for(dir, (dir / "map.nc").string(), f));
     INFO("rotation " << rotation);
     REQUIRE(a.forecast.times.size() == 13);  // 01:00 to 03:00
-    REQUIRE(max_centre_error(f, a.forecast) < 1e-4);
+    REQUIRE(centre_current_error(f, a.forecast, 1, Centres::with_wet_neighbours) < 1e-4);
     // Interior cells are wet, the outer ring too (at least one face open).
     std::size_t wet = 0;
     for (auto w : a.forecast.state.wet) wet += w;
@@ -121,7 +100,7 @@ TEST_CASE("packed currents (scale_factor, add_offset, _FillValue) and land cells
   const ForecastArtefact a = ingest_forecast(scenario_for(dir, (dir / "map.nc").string(), f));
   const ModelForecast& m = a.forecast;
   // Quantised to 1e-4 m/s; away from land every face is a number.
-  REQUIRE(max_centre_error(f, m) < 2e-4);
+  REQUIRE(centre_current_error(f, m, 1, Centres::with_wet_neighbours) < 2e-4);
   for (std::size_t k = 0; k < m.times.size(); ++k) {
     REQUIRE_FALSE(m.state.wet[k * m.grid.size() + m.grid.index(11, 13)]);
     REQUIRE(m.state.wet[k * m.grid.size() + m.grid.index(11, 11)]);
@@ -169,12 +148,7 @@ TEST_CASE("3-D runs: THICK weighs the layers of depth_average, and a depth inter
     return ingest_forecast(load_scenario(dir / "s.yaml")).forecast;
   };
   auto error = [&](const ModelForecast& m, double share) {
-    ModelFixture scaled = f;
-    scaled.current = [share](double t, double x, double y) {
-      const PlaneVector v = linear_current(t, x, y);
-      return PlaneVector{share * v.x, share * v.y};
-    };
-    return max_centre_error(scaled, m);
+    return centre_current_error(f, m, share, Centres::with_wet_neighbours);
   };
   REQUIRE(error(ingest_layer("d3d-thick-surface", "surface", true), 1.0) < 1e-5);
   // Shares 0.1, 0.2, 0.3, 0.4 of currents 1, 1/2, 1/3, 1/4: 0.1 each, 0.4 in all.

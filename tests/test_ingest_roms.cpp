@@ -31,21 +31,6 @@ Scenario roms_scenario(const std::filesystem::path& dir, const ModelFixture& f, 
   return load_scenario(dir / "s.yaml");
 }
 
-double interior_error(const ModelFixture& f, const ModelForecast& m, double scale = 1) {
-  const ModelGeometry g = model_geometry(f.grid);
-  const Projection p(f.grid.crs);
-  double worst = 0;
-  for (std::size_t k = 0; k < m.times.size(); ++k)
-    for (int r = 1; r + 1 < m.grid.rows; ++r)
-      for (int c = 1; c + 1 < m.grid.cols; ++c) {
-        const std::size_t q = m.grid.index(r, c), i = k * m.grid.size() + q;
-        if (!m.state.wet[i]) continue;
-        PlaneVector want = plane_to_east_north(p, g.x[q], g.y[q], f.current(m.times[k] - kFixtureEpoch, g.x[q], g.y[q]));
-        worst = std::max({worst, std::fabs(m.state.east_mps[i] - scale * want.x), std::fabs(m.state.north_mps[i] - scale * want.y)});
-      }
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("ROMS: a linear current on a 30-degree-rotated C-grid comes back east/north and on the Cartesian grid") {
@@ -57,7 +42,7 @@ TEST_CASE("ROMS: a linear current on a 30-degree-rotated C-grid comes back east/
   const Scenario s = roms_scenario(dir, f);
   const ForecastArtefact a = ingest_forecast(s);
   REQUIRE(a.forecast.times.size() == 13);
-  REQUIRE(interior_error(f, a.forecast) < 1e-4);
+  REQUIRE(centre_current_error(f, a.forecast, 1, Centres::off_the_edge) < 1e-4);
   const FlowField flow = regrid_forecast(s, a.forecast);
   double worst = 0;
   std::size_t checked = 0;
@@ -103,12 +88,12 @@ TEST_CASE("ROMS s-layers: surface is the last s_rho, depth_average weighs the la
   f.times_s = every_10min(3);
   f.roms_layers = 3;  // factors 0.25, 0.5, 1 from the bottom up; equal layers without s_w
   const auto d1 = temp_dir("roms-surface");
-  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d1, f, "surface")).forecast) < 1e-4);
+  REQUIRE(centre_current_error(f, ingest_forecast(roms_scenario(d1, f, "surface")).forecast, 1, Centres::off_the_edge) < 1e-4);
   const auto d2 = temp_dir("roms-average");
-  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d2, f, "depth_average")).forecast, 1.75 / 3) < 1e-4);
+  REQUIRE(centre_current_error(f, ingest_forecast(roms_scenario(d2, f, "depth_average")).forecast, 1.75 / 3, Centres::off_the_edge) < 1e-4);
   // 5 m below the surface of a 10 m column of three equal layers: the middle layer's centre.
   const auto d3 = temp_dir("roms-depth");
-  REQUIRE(interior_error(f, ingest_forecast(roms_scenario(d3, f, "5m")).forecast, 0.5) < 1e-4);
+  REQUIRE(centre_current_error(f, ingest_forecast(roms_scenario(d3, f, "5m")).forecast, 0.5, Centres::off_the_edge) < 1e-4);
 }
 
 TEST_CASE("ROMS land (mask_rho) is neither wet nor given a current") {
@@ -122,7 +107,7 @@ TEST_CASE("ROMS land (mask_rho) is neither wet nor given a current") {
   REQUIRE_FALSE(m.state.wet[m.grid.index(9, 11)]);
   REQUIRE(m.state.east_mps[m.grid.index(9, 11)] == 0);
   REQUIRE(m.state.wet[m.grid.index(9, 9)]);
-  REQUIRE(interior_error(f, m) < 0.03);  // one-sided next to land, exact elsewhere
+  REQUIRE(centre_current_error(f, m, 1, Centres::off_the_edge) < 0.03);  // one-sided next to land, exact elsewhere
 }
 
 TEST_CASE("ROMS wet/dry masks: a cell dries at those times only, its faces carry no current, and regrid closes it") {
@@ -146,7 +131,7 @@ TEST_CASE("ROMS wet/dry masks: a cell dries at those times only, its faces carry
   }
   REQUIRE(dried >= 3);
   // The zeros ROMS writes on dry faces would pull the neighbours' mean towards 0 by up to 0.27 m/s.
-  REQUIRE(interior_error(f, m) < 1e-5);
+  REQUIRE(centre_current_error(f, m, 1, Centres::off_the_edge) < 1e-5);
 
   const FlowField flow = regrid_forecast(s, m);
   const PlaneVector centre = grid_point(f.grid, 11, 12);

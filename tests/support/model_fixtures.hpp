@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/model_forecast.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/projection.hpp"
 #include "tests/support/scenario_text.hpp"
@@ -471,6 +472,40 @@ inline ScenarioText scenario_around_middle(const ModelFixture& f, const std::str
   st.lat_min = g.lat[mid] - half_lat, st.lat_max = g.lat[mid] + half_lat;
   st.target_lon = g.lon[mid], st.target_lat = g.lat[mid];
   return st;
+}
+
+// Which of the model's wet centres a comparison of ingested currents takes.
+enum class Centres {
+  wet,                  // every wet one
+  off_the_edge,         // off the model's outer ring, where centre values are one-sided
+  with_wet_neighbours,  // whose four neighbours are wet too: a face mean is exact for a linear
+                        // current only when both faces are open
+};
+
+// The largest difference between the east/north currents ingest delivered at the model's
+// centres and the fixture's current times `scale`, over the centres `which` takes.
+inline double centre_current_error(const ModelFixture& f, const ModelForecast& m, double scale = 1,
+                                   Centres which = Centres::wet) {
+  const ModelGeometry g = model_geometry(f.grid);
+  const Projection p(f.grid.crs);
+  const int rows = m.grid.rows, cols = m.grid.cols;
+  double worst = 0;
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    const std::uint8_t* wet = &m.state.wet[k * m.grid.size()];
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) {
+        const std::size_t q = m.grid.index(r, c), i = k * m.grid.size() + q;
+        if (!wet[q]) continue;
+        const bool edge = r == 0 || c == 0 || r == rows - 1 || c == cols - 1;
+        if (which != Centres::wet && edge) continue;
+        if (which == Centres::with_wet_neighbours && !(wet[q - 1] && wet[q + 1] && wet[q - cols] && wet[q + cols]))
+          continue;
+        const PlaneVector en = plane_to_east_north(p, g.x[q], g.y[q], f.current(m.times[k] - kFixtureEpoch, g.x[q], g.y[q]));
+        worst = std::max({worst, std::fabs(m.state.east_mps[i] - scale * en.x),
+                          std::fabs(m.state.north_mps[i] - scale * en.y)});
+      }
+  }
+  return worst;
 }
 
 }  // namespace tideplan::test
