@@ -12,25 +12,13 @@
 #include "io/maps_artefact.hpp"
 #include "io/projection.hpp"
 #include "tests/support/exported_scenario.hpp"
+#include "tests/support/gdal_datasets.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;
 using namespace tideplan::test;
 
 namespace {
-
-struct Closer {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-using Dataset = std::unique_ptr<GDALDataset, Closer>;
-
-Dataset open_vectors(const fs::path& p) {
-  GDALAllRegister();
-  Dataset d(static_cast<GDALDataset*>(GDALOpenEx(p.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  INFO(p);
-  REQUIRE(d);
-  return d;
-}
 
 OGRLayer& layer(GDALDataset& d, const char* name) {
   OGRLayer* l = d.GetLayerByName(name);

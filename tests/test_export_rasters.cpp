@@ -15,25 +15,13 @@
 #include "io/maps_artefact.hpp"
 #include "io/value_artefact.hpp"
 #include "tests/support/exported_scenario.hpp"
+#include "tests/support/gdal_datasets.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;
 using namespace tideplan::test;
 
 namespace {
-
-struct Closer {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-using Dataset = std::unique_ptr<GDALDataset, Closer>;
-
-Dataset open_raster(const fs::path& p) {
-  GDALAllRegister();
-  Dataset d(static_cast<GDALDataset*>(GDALOpen(p.c_str(), GA_ReadOnly)));
-  INFO(p);
-  REQUIRE(d);
-  return d;
-}
 
 // A band as tideplan's [y][x] south-to-north order.
 std::vector<float> read_band(GDALDataset& d, int b) {

@@ -16,6 +16,7 @@
 #include "io/forecast_regrid.hpp"
 #include "io/scenario.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/gdal_datasets.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"
 
@@ -34,11 +35,6 @@ PlaneVector sloping_current(double t, double x, double y) {
 
 bool island(int r, int c) { return r >= 14 && r < 19 && c >= 20 && c < 26; }
 
-struct DatasetCloser {
-  void operator()(GDALDatasetH d) const { GDALClose(d); }
-};
-using Dataset = std::unique_ptr<std::remove_pointer_t<GDALDatasetH>, DatasetCloser>;
-
 struct QuietGdal {
   QuietGdal() { CPLPushErrorHandler(CPLQuietErrorHandler); }
   ~QuietGdal() { CPLPopErrorHandler(); }
@@ -50,8 +46,7 @@ Dataset geoloc_warp(const std::filesystem::path& forecast_nc, const std::string&
   // GDAL remarks, each time it opens the file, that row and col are not lon/lat dimensions:
   // they are not, by design (curvilinear coordinates).
   const QuietGdal quiet;
-  Dataset src(GDALOpen(source.c_str(), GA_ReadOnly));
-  REQUIRE(src);
+  const Dataset src = open_raster(source);
   const PlaneGrid& g = flow.grid;
   const std::string te[4] = {std::to_string(g.x(0) - g.dx_m / 2), std::to_string(g.y(0) - g.dx_m / 2),
                              std::to_string(g.x(g.nx - 1) + g.dx_m / 2), std::to_string(g.y(g.ny - 1) + g.dx_m / 2)};
@@ -61,21 +56,21 @@ Dataset geoloc_warp(const std::filesystem::path& forecast_nc, const std::string&
                         "-dstnodata", "nan", "-ot", "Float32", "-of", "MEM", nullptr};
   GDALWarpAppOptions* options = GDALWarpAppOptionsNew(const_cast<char**>(args), nullptr);
   REQUIRE(options);
-  GDALDatasetH in = src.get();
+  GDALDatasetH in = GDALDataset::ToHandle(src.get());
   int usage_error = 0;
-  Dataset out(GDALWarp("", nullptr, 1, &in, options, &usage_error));
+  Dataset out(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &in, options, &usage_error)));
   GDALWarpAppOptionsFree(options);
   REQUIRE(out);
   REQUIRE(usage_error == 0);
-  REQUIRE(GDALGetRasterCount(out.get()) == static_cast<int>(flow.times.size()));
+  REQUIRE(out->GetRasterCount() == static_cast<int>(flow.times.size()));
   return out;
 }
 
 // Band k + 1 of a warped dataset at node (i, j): GDAL's rows run north to south.
-double warped(GDALDatasetH d, std::size_t k, int i, int j, int ny) {
+double warped(GDALDataset& d, std::size_t k, int i, int j, int ny) {
   float value = 0;
-  GDALRasterBandH band = GDALGetRasterBand(d, static_cast<int>(k) + 1);
-  REQUIRE(GDALRasterIO(band, GF_Read, i, ny - 1 - j, 1, 1, &value, 1, 1, GDT_Float32, 0, 0) == CE_None);
+  REQUIRE(d.GetRasterBand(static_cast<int>(k) + 1)->RasterIO(GF_Read, i, ny - 1 - j, 1, 1, &value, 1, 1, GDT_Float32, 0,
+                                                             0) == CE_None);
   return value;
 }
 
@@ -121,7 +116,7 @@ TEST_CASE("regrid agrees with GDAL's geolocation warp of forecast.nc away from l
         REQUIRE_FALSE(flow.obstacle[p]);
         double lon, lat;
         plane.to_geo(g.x(i), g.y(j), lon, lat);
-        const double e = warped(east.get(), k, i, j, g.ny), n = warped(north.get(), k, i, j, g.ny);
+        const double e = warped(*east, k, i, j, g.ny), n = warped(*north, k, i, j, g.ny);
         const PlaneVector by_gdal = east_north_to_plane(plane, lon, lat, {e, n});
         REQUIRE(std::isfinite(by_gdal.x));
         worst = std::max({worst, std::fabs(flow.u_mps[p] - by_gdal.x), std::fabs(flow.v_mps[p] - by_gdal.y)});
