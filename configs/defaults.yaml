@@ -10,7 +10,7 @@ forecast:
   layout: cf              # cf | roms | delft3d
   variables: {}           # per-quantity overrides of the layout's variable names
   current_layer: surface  # 3-D currents: surface | depth_average | a depth such as "5m"
-  crs: ""                 # CRS of the model's x/y when in metres (delft3d, roms), e.g. EPSG:28992; "" = lon/lat
+  crs: ""                 # CRS of the model's x/y when in metres, e.g. EPSG:28992; "" = lon/lat (cf: its grid_mapping)
   synthetic:              # generate a synthetic forecast instead of reading one (sado)
     enabled: false
     start: "2018-09-10T00:00Z"

@@ -39,7 +39,7 @@ class CfGenericReader final : public ModelFileReader {
     if (times_.size() != nt) file_.fail("variable '" + time_ + "' does not match dimension '" + dims[0] + "'");
     grid_.rows = static_cast<int>(ny);
     grid_.cols = static_cast<int>(nx);
-    read_positions(dims[dims.size() - 2], dims.back(), ny, nx);
+    read_positions(dims[dims.size() - 2], dims.back(), ny, nx, spec.crs);
     if (layers_ > 1) read_depth_axis(dims[1]);
     else weights_.assign(1, 1.0);
     if (!angle_.empty()) {
@@ -153,7 +153,8 @@ class CfGenericReader final : public ModelFileReader {
                  "found: name it in forecast.variables.angle (degrees or radians from true east to the grid x axis)");
   }
 
-  void read_positions(const std::string& ydim, const std::string& xdim, std::size_t ny, std::size_t nx) {
+  void read_positions(const std::string& ydim, const std::string& xdim, std::size_t ny, std::size_t nx,
+                      const std::string& model_crs) {
     std::vector<std::string> candidates;
     std::istringstream coords(file_.text_att(u_, "coordinates").value_or(""));
     for (std::string w; coords >> w;)
@@ -162,17 +163,32 @@ class CfGenericReader final : public ModelFileReader {
       if (file_.has_var(v)) candidates.push_back(v);
     auto is = [&](const std::string& var, const char* sn, const char* units) {
       const std::string s = file_.text_att(var, "standard_name").value_or(""), u = file_.text_att(var, "units").value_or("");
-      return s == sn || u.rfind(units, 0) == 0;
+      return s == sn || (*units && u.rfind(units, 0) == 0);
     };
     auto find = [&](const char* q, const char* sn, const char* units) {
       if (names_.overridden(q)) return std::string(names_[q]);
       for (const auto& c : candidates)
         if (is(c, sn, units)) return c;
-      file_.fail("no " + std::string(q == std::string("lon") ? "longitude" : "latitude") + " for '" + u_ +
-                 "': expected a variable in its 'coordinates' attribute, or a coordinate variable '" +
-                 (q == std::string("lon") ? xdim : ydim) + "', with standard_name " + sn);
+      return std::string();
     };
-    const std::string lon = find("lon", "longitude", "degrees_east"), lat = find("lat", "latitude", "degrees_north");
+    std::string lon = find("lon", "longitude", "degrees_east"), lat = find("lat", "latitude", "degrees_north");
+    std::string crs;
+    double to_metres = 1;
+    if (lon.empty() || lat.empty()) {  // a projected grid: x/y and the CRS they are in
+      lon = find("lon", "projection_x_coordinate", ""), lat = find("lat", "projection_y_coordinate", "");
+      if (lon.empty() || lat.empty())
+        file_.fail("no longitude/latitude for '" + u_ + "': expected variables in its 'coordinates' attribute, or "
+                   "coordinate variables '" + xdim + "'/'" + ydim + "', with standard_name longitude/latitude (or "
+                   "projection_x_coordinate/projection_y_coordinate and a grid_mapping)");
+      crs = projected_crs(model_crs);
+      const std::string units = file_.text_att(lon, "units").value_or("m");
+      if (units == "km") to_metres = 1000;
+      else if (units != "m" && units != "metre" && units != "meter" && units != "metres" && units != "meters")
+        file_.fail("variable '" + lon + "' has units '" + units + "', expected m or km");
+    } else if (!model_crs.empty()) {
+      file_.fail("variable '" + lon + "' is longitude in degrees, but forecast.crs (" + model_crs.substr(0, 40) +
+                 ") says the positions are projected; leave forecast.crs empty for this file");
+    }
     const auto lon_v = read_cf_doubles(file_, lon), lat_v = read_cf_doubles(file_, lat);
     const auto lon_dims = file_.var_dims(lon), lat_dims = file_.var_dims(lat);
     grid_.lon_deg.resize(ny * nx);
@@ -189,6 +205,25 @@ class CfGenericReader final : public ModelFileReader {
       grid_.lon_deg = lon_v;
       grid_.lat_deg = lat_v;
     }
+    if (crs.empty()) return;
+    for (auto* v : {&grid_.lon_deg, &grid_.lat_deg})
+      for (double& a : *v) a *= to_metres;
+    // No angles to turn: eastward/northward currents are east/north, and a grid angle is
+    // from true east by this reader's rule (docs/formats.md).
+    std::vector<double> no_angles;
+    model_positions_to_geographic(file_, lon, lat, crs, grid_.lon_deg, grid_.lat_deg, no_angles);
+  }
+
+  // The CRS of a projected grid: forecast.crs when set, else the WKT of the currents'
+  // grid_mapping variable (CF's crs_wkt, or GDAL's spatial_ref).
+  std::string projected_crs(const std::string& model_crs) const {
+    if (!model_crs.empty()) return model_crs;
+    const auto mapping = file_.text_att(u_, "grid_mapping");
+    if (mapping && file_.has_var(*mapping))
+      for (const char* att : {"crs_wkt", "spatial_ref"})
+        if (const auto wkt = file_.text_att(*mapping, att)) return *wkt;
+    file_.fail("'" + u_ + "' lies on projected x/y, but no CRS was found for them: expected a grid_mapping variable "
+               "with a crs_wkt attribute, or forecast.crs");
   }
 
   // Weights of the depth levels for forecast.current_layer, from the depth axis values.

@@ -98,7 +98,7 @@ void model_positions_to_geographic(const NcFile& file, const std::string& x_var,
   for (std::size_t k = 0; k < at.size(); ++k) {
     x_lon[at[k]] = lon[k];
     y_lat[at[k]] = lat[k];
-    angle_rad[at[k]] -= true_east[k];  // from the x axis to the xi axis, less x axis to true east
+    if (!angle_rad.empty()) angle_rad[at[k]] -= true_east[k];  // x axis to xi, less x axis to true east
   }
 }
 

@@ -28,7 +28,7 @@ void require_degrees(const NcFile& file, const std::string& variable, const std:
 // be lon/lat in degrees. With forecast.crs set (a model run on Cartesian coordinates, as
 // Delft3D and ROMS can be), they are metres in that CRS and the angles, which such models
 // measure from the CRS's x axis, are turned to true east by the meridian convergence.
-// NaN positions (no cell there) stay NaN.
+// NaN positions (no cell there) stay NaN; an empty `angle_rad` means there are no angles.
 void model_positions_to_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
                                    const std::string& crs, std::vector<double>& x_lon, std::vector<double>& y_lat,
                                    std::vector<double>& angle_rad);

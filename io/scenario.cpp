@@ -70,8 +70,6 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
     f.fail("forecast.current_layer", "surface, depth_average or a depth such as 5m");
   s.forecast.crs = f.text("forecast.crs");
   if (!s.forecast.crs.empty()) {
-    if (s.forecast.layout == "cf")
-      f.fail("forecast.crs", "empty for layout cf (CF files give longitude/latitude; set it for delft3d or roms models on projected x/y)");
     try {
       Projection check(s.forecast.crs);
     } catch (const InputError&) {

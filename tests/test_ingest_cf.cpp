@@ -1,6 +1,7 @@
 // CF-generic files through ingest and regrid: 2-D lon/lat found through `coordinates`,
 // east/north or grid-relative currents, packing, fill values, valid_range and missing_value
-// as missing data, a depth axis, 1-D lon/lat, and forecast.nc itself read back as CF.
+// as missing data, a depth axis, 1-D lon/lat, projected x/y with a grid_mapping, and
+// forecast.nc itself read back as CF.
 #include <catch2/catch.hpp>
 
 #include <netcdf.h>
@@ -214,4 +215,37 @@ TEST_CASE("forecast.nc describes itself: read back as a CF file it gives the sam
   const ForecastArtefact direct = read_forecast(dir / "forecast.nc");
   REQUIRE(direct.forecast.state.east_mps == x.state.east_mps);
   REQUIRE(direct.forecast.grid.in_domain == x.grid.in_domain);
+}
+
+TEST_CASE("CF on a projected grid: projection_x/y_coordinate in the grid_mapping's CRS, or in forecast.crs") {
+  ModelFixture f;
+  f.times_s = every_10min(3);
+  f.current = linear_current;
+  const ModelGeometry g = model_geometry(f.grid);
+  const Projection utm(f.grid.crs);
+  CfOptions o;
+  o.projected = true;
+  o.crs_wkt = utm.wkt();
+  const auto d1 = temp_dir("cf-projected");
+  write_cf((d1 / "cf.nc").string(), f, o);
+  const Scenario s = cf_scenario(d1, (d1 / "cf.nc").string(), f);
+  const ModelForecast m = ingest_forecast(s).forecast;
+  for (std::size_t q = 0; q < g.lon.size(); q += 37) {
+    REQUIRE(m.grid.lon_deg[q] == Approx(g.lon[q]).margin(1e-9));
+    REQUIRE(m.grid.lat_deg[q] == Approx(g.lat[q]).margin(1e-9));
+  }
+  REQUIRE(centre_current_error(f, m) < 1e-5);
+  std::size_t checked;
+  REQUIRE(flow_error(regrid_forecast(s, m), f.grid, checked) < 1e-3);
+  REQUIRE(checked > 500);
+
+  // A grid_mapping without its WKT: refused, naming forecast.crs; which then supplies it.
+  o.crs_wkt.clear();
+  const auto d2 = temp_dir("cf-projected-no-crs");
+  write_cf((d2 / "cf.nc").string(), f, o);
+  REQUIRE_THROWS_WITH(ingest_forecast(cf_scenario(d2, (d2 / "cf.nc").string(), f)),
+                      Catch::Contains("'uo' lies on projected x/y") && Catch::Contains("forecast.crs"));
+  const ModelForecast m2 = ingest_forecast(cf_scenario(d2, (d2 / "cf.nc").string(), f, "cf", "  crs: EPSG:32629\n")).forecast;
+  REQUIRE(m2.grid.lon_deg[77] == Approx(g.lon[77]).margin(1e-9));
+  REQUIRE(centre_current_error(f, m2) < 1e-5);
 }

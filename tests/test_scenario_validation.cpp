@@ -69,8 +69,8 @@ TEST_CASE("wrong types and values name the key and what was expected") {
   CHECK_THAT(e, Catch::Contains("'target.lon': expected a position"));
   e = error_of(kTarget + "forecast: {layout: delft3d, crs: EPSG:4326}\n");  // geographic, not metres
   CHECK_THAT(e, Catch::Contains("'forecast.crs': expected the projected CRS of the model's x/y"));
-  e = error_of(kTarget + "forecast: {layout: cf, crs: EPSG:32629}\n");
-  CHECK_THAT(e, Catch::Contains("'forecast.crs': expected empty for layout cf"));
+  e = error_of(kTarget + "forecast: {layout: roms, crs: EPSG:999999}\n");
+  CHECK_THAT(e, Catch::Contains("'forecast.crs'") && Catch::Contains("'EPSG:999999' is not one GDAL knows"));
 }
 
 TEST_CASE("malformed YAML is one line naming the file and line") {

@@ -365,6 +365,10 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
 struct CfOptions {
   bool grid_relative = false;
   std::vector<double> depths_m;  // a depth axis (positive down); the current shrinks by 1/(1 + depth/10)
+  // Positions as 1-D projection_x/y_coordinate in metres of the grid's CRS (rotation 0 only),
+  // with a grid_mapping variable "crs" holding its WKT (empty: a grid_mapping without one).
+  bool projected = false;
+  std::string crs_wkt = {};
 };
 
 inline void write_cf(const std::string& path, const ModelFixture& f, const CfOptions& o = {}) {
@@ -416,20 +420,33 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
     nc.put_att("depth", "positive", "down");
     nc.put_att("depth", "units", "m");
   }
-  nc.define_var("nav_lon", NC_DOUBLE, {"y", "x"});
-  nc.put_att("nav_lon", "standard_name", "longitude");
-  nc.put_att("nav_lon", "units", "degrees_east");
-  nc.define_var("nav_lat", NC_DOUBLE, {"y", "x"});
-  nc.put_att("nav_lat", "standard_name", "latitude");
-  nc.put_att("nav_lat", "units", "degrees_north");
+  if (o.projected) {
+    nc.define_var("x", NC_DOUBLE, {"x"});
+    nc.put_att("x", "standard_name", "projection_x_coordinate");
+    nc.put_att("x", "units", "m");
+    nc.define_var("y", NC_DOUBLE, {"y"});
+    nc.put_att("y", "standard_name", "projection_y_coordinate");
+    nc.put_att("y", "units", "m");
+    nc.define_var("crs", NC_INT, {});
+    if (!o.crs_wkt.empty()) nc.put_att("crs", "crs_wkt", o.crs_wkt);
+  } else {
+    nc.define_var("nav_lon", NC_DOUBLE, {"y", "x"});
+    nc.put_att("nav_lon", "standard_name", "longitude");
+    nc.put_att("nav_lon", "units", "degrees_east");
+    nc.define_var("nav_lat", NC_DOUBLE, {"y", "x"});
+    nc.put_att("nav_lat", "standard_name", "latitude");
+    nc.put_att("nav_lat", "units", "degrees_north");
+  }
   const std::vector<std::string> dims = K > 1 ? std::vector<std::string>{"time", "depth", "y", "x"}
                                               : std::vector<std::string>{"time", "y", "x"};
   define_current(nc, "uo", dims, f.pack_currents);
   define_current(nc, "vo", dims, f.pack_currents);
   nc.put_att("uo", "standard_name", o.grid_relative ? "sea_water_x_velocity" : "eastward_sea_water_velocity");
   nc.put_att("vo", "standard_name", o.grid_relative ? "sea_water_y_velocity" : "northward_sea_water_velocity");
-  nc.put_att("uo", "coordinates", "nav_lon nav_lat");
-  nc.put_att("vo", "coordinates", "nav_lon nav_lat");
+  for (const char* var : {"uo", "vo"}) {
+    if (o.projected) nc.put_att(var, "grid_mapping", "crs");
+    else nc.put_att(var, "coordinates", "nav_lon nav_lat");
+  }
   if (o.grid_relative) {
     nc.define_var("grid_angle", NC_DOUBLE, {"y", "x"});
     nc.put_att("grid_angle", "long_name", "angle from true east to the grid x axis");
@@ -442,8 +459,16 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
   nc.end_definitions();
   nc.write("time", f.times_s.data());
   if (K > 1) nc.write("depth", o.depths_m.data());
-  nc.write("nav_lon", g.lon.data());
-  nc.write("nav_lat", g.lat.data());
+  if (o.projected) {
+    std::vector<double> xs(X), ys(Y);
+    for (std::size_t i = 0; i < X; ++i) xs[i] = g.x[i];
+    for (std::size_t j = 0; j < Y; ++j) ys[j] = g.y[j * X];
+    nc.write("x", xs.data());
+    nc.write("y", ys.data());
+  } else {
+    nc.write("nav_lon", g.lon.data());
+    nc.write("nav_lat", g.lat.data());
+  }
   put_short_packed(nc, "uo", U, f.pack_currents);
   put_short_packed(nc, "vo", V, f.pack_currents);
   if (o.grid_relative) nc.write("grid_angle", angle.data());
