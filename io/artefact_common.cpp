@@ -101,4 +101,21 @@ PlaneGrid read_plane_axes(const NcFile& nc, bool& y_flipped, std::string& crs_wk
   return g;
 }
 
+double required_global_number(const NcFile& nc, const std::string& att) {
+  const auto v = nc.number_att("", att);
+  if (!v) nc.fail("missing global attribute '" + att + "'");
+  return *v;
+}
+
+void put_target_attributes(NcFile& nc, const TargetDisc& target) {
+  nc.put_att("", "target_x_m", target.x_m);
+  nc.put_att("", "target_y_m", target.y_m);
+  nc.put_att("", "target_radius_m", target.radius_m);
+}
+
+TargetDisc read_target_attributes(const NcFile& nc) {
+  return {required_global_number(nc, "target_x_m"), required_global_number(nc, "target_y_m"),
+          required_global_number(nc, "target_radius_m")};
+}
+
 }  // namespace tideplan

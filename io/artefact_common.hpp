@@ -6,6 +6,7 @@
 
 #include "core/clock.hpp"
 #include "core/plane_grid.hpp"
+#include "core/target.hpp"
 #include "io/netcdf_file.hpp"
 
 namespace tideplan {
@@ -30,5 +31,10 @@ PlaneGrid read_plane_axes(const NcFile& nc, bool& y_flipped, std::string& crs_wk
 void define_time_axis(NcFile& nc, const std::string& name, std::size_t length, const std::string& long_name);
 // Marks a data variable as living on the projected grid.
 void attach_grid_mapping(NcFile& nc, const std::string& var);
+// A numeric global attribute the artefact must have (InputError naming it when missing).
+double required_global_number(const NcFile& nc, const std::string& att);
+// The target disc as global attributes target_x_m, target_y_m, target_radius_m.
+void put_target_attributes(NcFile& nc, const TargetDisc& target);
+TargetDisc read_target_attributes(const NcFile& nc);
 
 }  // namespace tideplan

@@ -87,9 +87,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     Provenance p = prov;
     if (p.title.empty()) p.title = "tideplan deployment and rendezvous maps, optimal trajectories";
     write_global_attributes(nc, p);
-    nc.put_att("", "target_x_m", a.target.x_m);
-    nc.put_att("", "target_y_m", a.target.y_m);
-    nc.put_att("", "target_radius_m", a.target.radius_m);
+    put_target_attributes(nc, a.target);
     nc.put_att("", "vehicle_speed_mps", a.speed_mps);
     nc.put_att("", "allowed_departures", intervals_text(a.allowed));
     nc.put_att("", "reachable_cells", double(a.deployment.reachable_cells));
@@ -293,13 +291,8 @@ MapsArtefact read_maps(const fs::path& path) {
   if (flipped) nc.fail("coordinate 'y' must increase in maps.nc");
   const PlaneGrid& g = a.grid;
   const std::size_t n = g.size();
-  auto need = [&](const char* att) {
-    const auto v = nc.number_att("", att);
-    if (!v) nc.fail(std::string("missing global attribute '") + att + "'");
-    return *v;
-  };
-  a.target = {need("target_x_m"), need("target_y_m"), need("target_radius_m")};
-  a.speed_mps = need("vehicle_speed_mps");
+  a.target = read_target_attributes(nc);
+  a.speed_mps = required_global_number(nc, "vehicle_speed_mps");
   DeploymentMaps& d = a.deployment;
   d.grid = g;
   d.deploy_time = nc.read_doubles("deploy_time");
@@ -307,8 +300,8 @@ MapsArtefact read_maps(const fs::path& path) {
   d.arrival_time = nc.read_doubles("arrival_time");
   d.velocity_gain = nc.read_floats("velocity_gain");
   d.path_length_m = nc.read_floats("path_length");
-  d.reachable_cells = static_cast<std::size_t>(need("reachable_cells"));
-  d.paths_lost = static_cast<std::size_t>(need("gain_paths_lost"));
+  d.reachable_cells = static_cast<std::size_t>(required_global_number(nc, "reachable_cells"));
+  d.paths_lost = static_cast<std::size_t>(required_global_number(nc, "gain_paths_lost"));
   if (d.deploy_time.size() != n) nc.fail("variable 'deploy_time' must be (y, x)");
 
   a.isochrones.grid = g;

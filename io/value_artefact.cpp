@@ -19,9 +19,7 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     Provenance p = prov;
     if (p.title.empty()) p.title = "tideplan value function: least time to the target";
     write_global_attributes(nc, p);
-    nc.put_att("", "target_x_m", a.target.x_m);
-    nc.put_att("", "target_y_m", a.target.y_m);
-    nc.put_att("", "target_radius_m", a.target.radius_m);
+    put_target_attributes(nc, a.target);
     nc.put_att("", "unreachable_value_s", first.unreachable_s);
     nc.put_att("", "horizon_end", format_iso8601(first.horizon_end));
     nc.put_att("", "solver_method", "semi-Lagrangian dynamic programming, one backward march (docs/solver.md)");
@@ -70,13 +68,8 @@ ValueArtefact read_values(const fs::path& path) {
   if (flipped) nc.fail("coordinate 'y' must increase in value.nc");
   const std::vector<UtcSeconds> times = read_cf_times(nc, "time");
   const std::vector<double> speeds = nc.read_doubles("speed");
-  auto need = [&](const char* att) {
-    const auto v = nc.number_att("", att);
-    if (!v) nc.fail(std::string("missing global attribute '") + att + "'");
-    return *v;
-  };
-  a.target = {need("target_x_m"), need("target_y_m"), need("target_radius_m")};
-  const double M = need("unreachable_value_s");
+  a.target = read_target_attributes(nc);
+  const double M = required_global_number(nc, "unreachable_value_s");
   const UtcSeconds horizon = parse_iso8601(nc.text_att("", "horizon_end").value_or("")).value_or(times.back());
   for (std::size_t s = 0; s < speeds.size(); ++s) {
     ValueFunction v;

@@ -26,17 +26,31 @@ std::string square_geojson(double lon0, double lat0, double lon1, double lat1) {
   return buf;
 }
 
+// A 40 x 40-cell Delft3D model with 100 m cells, written into the folder, and the lon/lat of
+// its middle cell.
+struct PolygonModel {
+  ModelFixture fixture;
+  double lon = 0, lat = 0;
+};
+
+PolygonModel write_model(const std::filesystem::path& dir) {
+  PolygonModel m;
+  m.fixture.grid.rows = m.fixture.grid.cols = 40;
+  m.fixture.times_s = every_10min(3);
+  write_delft3d((dir / "map.nc").string(), m.fixture);
+  const ModelGeometry g = model_geometry(m.fixture.grid);
+  const std::size_t mid = std::size_t(20) * 40 + 20;
+  m.lon = g.lon[mid], m.lat = g.lat[mid];
+  return m;
+}
+
 }  // namespace
 
 TEST_CASE("land polygons and exclusion zones (GeoJSON in lon/lat) are rasterised onto the projected grid") {
   const auto dir = temp_dir("rg-polygons");
-  ModelFixture f;
-  f.grid.rows = 40, f.grid.cols = 40;
-  f.times_s = every_10min(3);
-  write_delft3d((dir / "map.nc").string(), f);
-  const ModelGeometry g = model_geometry(f.grid);
-  const std::size_t mid = std::size_t(20) * 40 + 20;
-  const double lon = g.lon[mid], lat = g.lat[mid];
+  const PolygonModel model = write_model(dir);
+  const ModelFixture& f = model.fixture;
+  const double lon = model.lon, lat = model.lat;
   // Land: a lon/lat box north-west of the centre; an exclusion zone south-east of it.
   const double land[4] = {lon - 0.012, lat + 0.002, lon - 0.004, lat + 0.010};
   const double zone[4] = {lon + 0.003, lat - 0.009, lon + 0.011, lat - 0.003};
@@ -88,13 +102,8 @@ namespace {
 // lon/lat, or in UTM metres with the GeoJSON (2008) "crs" member.
 void area_polygon_case(bool projected) {
   const auto dir = temp_dir(projected ? "rg-area-polygon-utm" : "rg-area-polygon");
-  ModelFixture f;
-  f.grid.rows = 40, f.grid.cols = 40;
-  f.times_s = every_10min(3);
-  write_delft3d((dir / "map.nc").string(), f);
-  const ModelGeometry g = model_geometry(f.grid);
-  const std::size_t mid = std::size_t(20) * 40 + 20;
-  const double lon = g.lon[mid], lat = g.lat[mid];
+  const PolygonModel model = write_model(dir);
+  const double lon = model.lon, lat = model.lat;
   double corner[4][2] = {{lon - 0.01, lat - 0.008}, {lon + 0.01, lat - 0.008}, {lon - 0.01, lat + 0.008},
                          {lon - 0.01, lat - 0.008}};
   const Projection utm("EPSG:32629");
