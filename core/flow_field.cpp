@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/water_clearance.hpp"
+
 namespace tideplan {
 
 FlowField::Bracket FlowField::bracket(UtcSeconds t) const {
@@ -30,13 +32,37 @@ void FlowField::currents_at(UtcSeconds t, std::vector<float>& u, std::vector<flo
   }
 }
 
-void FlowField::obstacles_at(UtcSeconds t, std::vector<std::uint8_t>& mask) const {
+void FlowField::clearances_at(UtcSeconds t, std::vector<float>& c) const {
   const Bracket b = bracket(t);
   const std::size_t n = grid.size();
-  mask.resize(n);
-  const std::uint8_t* m0 = &obstacle[b.k0 * n];
-  const std::uint8_t* m1 = &obstacle[(b.w1 > 0 ? b.k1 : b.k0) * n];
-  for (std::size_t p = 0; p < n; ++p) mask[p] = (m0[p] | m1[p]) ? 1 : 0;
+  if (clearance_m.empty()) {
+    // Flags only: each layer's implied clearance, linear in time like a given one.
+    clearance_from_flags(grid, &obstacle[b.k0 * n], kFlagClearanceCells, c);
+    if (b.w1 > 0 && !std::equal(&obstacle[b.k0 * n], &obstacle[b.k0 * n] + n, &obstacle[b.k1 * n])) {
+      std::vector<float> c1;
+      clearance_from_flags(grid, &obstacle[b.k1 * n], kFlagClearanceCells, c1);
+      for (std::size_t p = 0; p < n; ++p) c[p] = static_cast<float>((1 - b.w1) * c[p] + b.w1 * c1[p]);
+    }
+    return;
+  }
+  c.resize(n);
+  const float w1 = static_cast<float>(b.w1), w0 = 1.0f - w1;
+  const float* c0 = &clearance_m[b.k0 * n];
+  const float* c1 = &clearance_m[b.k1 * n];
+  for (std::size_t p = 0; p < n; ++p) c[p] = w0 * c0[p] + w1 * c1[p];
+}
+
+void FlowField::obstacles_at(UtcSeconds t, std::vector<std::uint8_t>& mask) const {
+  std::vector<float> c;
+  clearances_at(t, c);
+  mask.resize(c.size());
+  for (std::size_t p = 0; p < c.size(); ++p) mask[p] = c[p] <= 0;
+}
+
+void FlowField::flags_from_clearance() {
+  if (clearance_m.empty()) return;
+  obstacle.resize(clearance_m.size());
+  for (std::size_t p = 0; p < clearance_m.size(); ++p) obstacle[p] = clearance_m[p] <= 0;
 }
 
 double FlowField::max_speed_mps() const {

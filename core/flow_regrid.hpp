@@ -15,20 +15,30 @@ struct RegridRules {
 };
 
 struct RegridPlan {
+  PlaneGrid grid;
   const CurvilinearInterpolation* interpolation = nullptr;
   // Per node, cosine and sine of the angle (counter-clockwise) from the projected x axis to
   // true east: an east/north vector is rotated by +this angle to get x/y components.
   std::vector<float> east_cos, east_sin;
-  std::vector<std::uint8_t> fixed_obstacle;  // polygons, outside the area: at every time
+  // Obstacles at every time (polygons, outside the area or the model) as a water clearance
+  // (core/water_clearance.hpp); empty: none.
+  std::vector<float> fixed_clearance;
   RegridRules rules;
 };
 
 // Model fields of one time (model cells; `level` and `bed_depth` may be null) to node
-// currents u, v (m/s along x, y) and obstacle flags. A node is water when the model cell
-// nearest to it (largest bilinear weight) is wet, so land and dry areas keep the model's
-// footprint, a single dry cell included; its current is then the weighted mean over the wet
-// cells only, so water velocities are never smeared into land, nor land's zeros into water.
+// currents u, v (m/s along x, y), the water clearance and the obstacle flags it implies.
+// With model_land, the model's shoreline runs along the edges of its dry cells (a single
+// dry cell included); with min_depth_m, where the
+// interpolated water depth equals it; both placed between nodes (core/water_clearance.hpp).
+// A node's current is the weighted mean over the wet cells only, so water velocities are
+// never smeared into land, nor land's zeros into water; obstacle nodes next to water keep
+// the current of the wet cells around them, which water points between nodes interpolate.
 void regrid_time(const RegridPlan& plan, const float* east, const float* north, const std::uint8_t* wet,
-                 const float* level, const float* bed_depth, float* u, float* v, std::uint8_t* obstacle);
+                 const float* level, const float* bed_depth, float* u, float* v, float* clearance,
+                 std::uint8_t* obstacle);
+
+// How far (cells) regrid measures clearances; beyond, they are held at this.
+constexpr int kClearanceCells = 6;
 
 }  // namespace tideplan

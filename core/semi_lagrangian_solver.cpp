@@ -1,9 +1,10 @@
 // Backward march of the value function by a semi-Lagrangian dynamic-programming step:
 //   V(t, x) = min over headings e of [ dt + V(t + dt, foot(x, e)) ],
 // with the foot point from a midpoint (RK2) step of dx/ds = v(s, x) + r e, V(t + dt, .)
-// interpolated bilinearly, and an exact arrival time where the target is reached within the
-// step. The update is monotone and explicit in time, so one pass from the horizon back to
-// the start of the window gives the answer; docs/solver.md has the argument.
+// interpolated bilinearly, and the exact time of arrival where a step enters the target.
+// Obstacles are their true boundary, the zero of the water clearance (core/water_clearance.hpp),
+// not node sets. The update is monotone and explicit in time, so one pass from the horizon
+// back to the start of the window gives the answer; docs/solver.md has the argument.
 #include <omp.h>
 
 #include <algorithm>
@@ -16,31 +17,47 @@
 #include "core/fast_sweeping.hpp"
 #include "core/grid_masks.hpp"
 #include "core/reach_extension.hpp"
+#include "core/shore_fit.hpp"
 #include "core/value_solver.hpp"
+#include "core/water_clearance.hpp"
 
 namespace tideplan {
 namespace {
 
 constexpr float kInvalid = std::numeric_limits<float>::infinity();
 constexpr int kCoarseHeadings = 16;
+// What nodes inside the target disc hold in the working layers: V is 0 there, and the
+// negative mark tells interpolation that this cell touches the disc, where V(t + dt) is
+// taken from the local arrival time instead (its kink at the disc's edge is not bilinear).
+constexpr float kInTarget = -1.0f;
 
 // What one backward step from t + dt to t reads.
 struct Step {
   const PlaneGrid& g;
-  const float* later;  // V(t + dt, .) capped at the time left; +inf on obstacles
+  const float* later;  // V(t + dt, .) capped at the time left; +inf on obstacles, kInTarget in the disc
   const float* u0;     // current at t
   const float* v0;
   const float* uh;  // current at t + dt/2
   const float* vh;
-  const std::uint8_t* obstacle;  // at t
+  const float* clearance_now;    // water clearance at t (legs of the step)
+  const float* clearance_later;  // at t + dt (foot points)
   const std::uint8_t* near_obstacle;
   const std::uint8_t* may_reach;  // a reachable node lies within one step
   double dt, r;
+  double vmax;  // strongest current anywhere: how far a step can carry the vehicle
   TargetDisc target;
   double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
   double cap;             // time left until the horizon (+inf with hold_last)
   double tolerance;       // values within this of `cap` mean "not reachable in time"
   int step = 0;           // index of the step, to stagger periodic work over the grid
+};
+
+// One node's update: where it is and which checks its steps need.
+struct Node {
+  std::size_t p;
+  double x, y;
+  bool check_legs;   // land lies within a step: legs must stay in water
+  bool near_target;  // the disc lies within a step: a step may end in it
 };
 
 // A heading as a unit vector: rotations by fixed angles need no trigonometry.
@@ -81,9 +98,25 @@ inline bool sample_current(const Step& s, double x, double y, double& u, double&
   return true;
 }
 
-// Bilinear interpolation over the water corners only, renormalised, so that values of water
-// next to land are not polluted by obstacles; a point closer to obstacle corners than to
-// water ones (weight < 1/2) is itself in the obstacle.
+// V(t + dt) at a water point of a cell that the shoreline crosses (core/shore_fit.hpp).
+inline float shore_value(const Step& s, std::size_t p, double x, double y) {
+  const PlaneGrid& g = s.g;
+  const double v = shore_fit(g, static_cast<int>(p % g.nx), static_cast<int>(p / g.nx), x, y,
+                             [&](int i, int j, double& out) {
+                               out = s.later[g.index(i, j)];
+                               return out < kInvalid && out >= 0;
+                             });
+  return std::isnan(v) ? kInvalid : static_cast<float>(v);  // NaN: a channel narrower than a cell
+}
+
+// V(t + dt) at a point (x, y) that is not inside the disc:
+// - four ordinary corners: bilinear (the common case, kept cheap);
+// - a corner inside the disc: the exact arrival time from the point for the current there,
+//   since V's kink at the disc's edge would make any interpolation across it wrong, and
+//   the marks inside the disc are no times at all;
+// - obstacle corners: the point is in water when its clearance is positive (the true
+//   shoreline, not the nodes); V is then fitted to the water nodes around (shore_value),
+//   so values of water next to land are not polluted by obstacles.
 inline float sample_later(const Step& s, double x, double y) {
   std::size_t p;
   double a, b;
@@ -91,46 +124,57 @@ inline float sample_later(const Step& s, double x, double y) {
   const std::size_t n = s.g.nx;
   const float c[4] = {s.later[p], s.later[p + 1], s.later[p + n], s.later[p + n + 1]};
   const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-  if (c[0] + c[1] + c[2] + c[3] < kInvalid)  // all four reachable: the common case
+  const float lowest = std::min(std::min(c[0], c[1]), std::min(c[2], c[3]));
+  if (lowest >= 0 && c[0] + c[1] + c[2] + c[3] < kInvalid)
     return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
-  double sum = 0, wsum = 0;
-  for (int k = 0; k < 4; ++k)
-    if (c[k] < kInvalid) {
-      sum += w[k] * c[k];
-      wsum += w[k];
-    }
-  if (wsum < 0.5) return kInvalid;
-  return static_cast<float>(sum / wsum);
-}
-
-// A straight leg must not cross an obstacle node: samples every half cell, nearest node.
-inline bool leg_is_clear(const Step& s, double x0, double y0, double x1, double y1) {
-  const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
-  const int n = 1 + static_cast<int>(len / (0.5 * std::min(s.g.dx_m, s.g.dy_m)));
-  for (int k = 1; k <= n; ++k) {
-    const double f = static_cast<double>(k) / n;
-    const double fi = (x0 + f * (x1 - x0) - s.g.x0_m) * s.inv_dx + 0.5;
-    const double fj = (y0 + f * (y1 - y0) - s.g.y0_m) * s.inv_dy + 0.5;
-    if (!(fi >= 0 && fj >= 0)) return false;
-    const int i = static_cast<int>(fi), j = static_cast<int>(fj);  // nearest node
-    if (i >= s.g.nx || j >= s.g.ny) return false;
-    if (s.obstacle[s.g.index(i, j)]) return false;
+  if (lowest < 0) {
+    double u, v;
+    if (!sample_current(s, x, y, u, v)) return kInvalid;
+    return static_cast<float>(
+        arrival_time_uniform(s.target.x_m - x, s.target.y_m - y, u, v, s.r, s.target.radius_m));
   }
-  return true;
+  const float* cl = s.clearance_later;
+  const double phi = w[0] * cl[p] + w[1] * cl[p + 1] + w[2] * cl[p + n] + w[3] * cl[p + n + 1];
+  if (!(phi > 0)) return kInvalid;
+  return shore_value(s, p, x, y);
 }
 
-// V(t + dt) at the foot point reached by holding heading `h` for one step from node p;
-// with `check_legs`, +inf when the step's legs cross an obstacle.
-inline float value_after_heading(const Step& s, std::size_t p, double x, double y, Heading h,
-                                 bool check_legs) {
+// Fraction of the straight move (x, y) -> (x + mx, y + my) at which it enters the disc;
+// > 1 when it does not.
+inline double entry_fraction(const TargetDisc& d, double x, double y, double mx, double my) {
+  const double fx = x - d.x_m, fy = y - d.y_m;
+  const double c = fx * fx + fy * fy - d.radius_m * d.radius_m;
+  if (c <= 0) return 0;
+  const double a = mx * mx + my * my, b = fx * mx + fy * my;  // |f + s m|^2 = R^2, half b
+  if (b >= 0 || a <= 0) return 2;
+  const double disc = b * b - a * c;
+  if (disc < 0) return 2;
+  return (-b - std::sqrt(disc)) / a;
+}
+
+// The cost of holding heading `h` for one step from the node, less dt: V(t + dt) at the
+// foot point, or, when the step enters the target disc, its time of entry minus dt (the
+// move is straight at the step's midpoint velocity, the midpoint rule's own path);
+// +inf when a checked leg crosses an obstacle.
+inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
   const double ex = h.ex, ey = h.ey;
-  const double xm = x + 0.5 * s.dt * (s.u0[p] + s.r * ex);
-  const double ym = y + 0.5 * s.dt * (s.v0[p] + s.r * ey);
+  const double x = nd.x, y = nd.y;
+  const double xm = x + 0.5 * s.dt * (s.u0[nd.p] + s.r * ex);
+  const double ym = y + 0.5 * s.dt * (s.v0[nd.p] + s.r * ey);
   double um, vm;
   if (!sample_current(s, xm, ym, um, vm)) return kInvalid;
-  const double xf = x + s.dt * (um + s.r * ex);
-  const double yf = y + s.dt * (vm + s.r * ey);
-  if (check_legs && !(leg_is_clear(s, x, y, xm, ym) && leg_is_clear(s, xm, ym, xf, yf))) return kInvalid;
+  const double mx = s.dt * (um + s.r * ex), my = s.dt * (vm + s.r * ey);
+  const double xf = x + mx, yf = y + my;
+  if (nd.near_target) {
+    const double f = entry_fraction(s.target, x, y, mx, my);
+    if (f <= 1) {
+      if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
+      return static_cast<float>((f - 1) * s.dt);
+    }
+  }
+  if (nd.check_legs &&
+      !(leg_in_water(s.g, s.clearance_now, x, y, xm, ym) && leg_in_water(s.g, s.clearance_now, xm, ym, xf, yf)))
+    return kInvalid;
   return sample_later(s, xf, yf);
 }
 
@@ -173,15 +217,14 @@ struct HeadingSearch {
   Heading heading{1, 0};
 };
 
-// The heading minimising V(t + dt, foot): the previous step's heading and the local descent
-// direction are tried (and 16 headings where `scan`, or where neither is known), then a
-// parabola through three headings refines the best.
-HeadingSearch search_heading(const Step& s, int i, int j, double x, double y, Heading previous,
-                             bool has_previous, bool check_legs, bool scan) {
-  const std::size_t p = s.g.index(i, j);
+// The heading minimising the cost of a step from the node: the previous step's heading and
+// the local descent direction are tried (and 16 headings where `scan`, or where neither is
+// known), then a parabola through three headings refines the best.
+HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd, Heading previous, bool has_previous,
+                             bool scan) {
   float g0 = kInvalid;
   Heading h0{1, 0};
-  auto value = [&](Heading h) { return value_after_heading(s, p, x, y, h, check_legs); };
+  auto value = [&](Heading h) { return value_after_heading(s, nd, h); };
   auto consider = [&](Heading h) {
     const float v = value(h);
     if (v < g0) g0 = v, h0 = h;
@@ -238,7 +281,7 @@ HeadingSearch search_heading(const Step& s, int i, int j, double x, double y, He
 // heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
 float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
   const std::size_t p = s.g.index(i, j);
-  if (s.obstacle[p]) return kInvalid;
+  if (!(s.clearance_now[p] > 0)) return kInvalid;
   // Waiting out the horizon "costs" the time left: V is capped there, which keeps it
   // continuous across the edge of the reachable set (an infinite value would make that
   // edge stall where it meets the grid's staircase).
@@ -246,21 +289,24 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
     heading_x = std::numeric_limits<float>::quiet_NaN();
     return static_cast<float>(s.cap);
   }
-  const double x = s.g.x(i), y = s.g.y(j);
+  Node nd{p, s.g.x(i), s.g.y(j), false, false};
   double best = s.cap;
+  const bool near_land = s.near_obstacle[p];
 
-  // Arrival within this step: exact for a current uniform over the step's reach.
-  const double dcx = s.target.x_m - x, dcy = s.target.y_m - y;
+  // Arrival within this step: the closed form for the node's current held over the step,
+  // exact in a uniform current; the heading search below times the entry of each step too.
+  const double dcx = s.target.x_m - nd.x, dcy = s.target.y_m - nd.y;
   const double wx = s.uh[p], wy = s.vh[p];
   const double reach = (s.r + std::sqrt(wx * wx + wy * wy)) * s.dt + s.target.radius_m;
+  nd.near_target = dcx * dcx + dcy * dcy <= std::pow(s.r * s.dt + s.target.radius_m + s.vmax * s.dt, 2);
   if (dcx * dcx + dcy * dcy <= reach * reach) {
     const double T = arrival_time_uniform(dcx, dcy, wx, wy, s.r, s.target.radius_m);
     if (T <= s.dt) {
-      const double ax = x + wx * T, ay = y + wy * T;  // drift point; the disc is within r T of it
+      const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
       const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
       const double f = toward > 0 ? s.r * T / toward : 0;
-      if (!s.near_obstacle[p] ||
-          leg_is_clear(s, x, y, ax + f * (s.target.x_m - ax), ay + f * (s.target.y_m - ay)))
+      if (!near_land || leg_in_water(s.g, s.clearance_now, nd.x, nd.y, ax + f * (s.target.x_m - ax),
+                                     ay + f * (s.target.y_m - ay)))
         best = T;
     }
   }
@@ -270,13 +316,17 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
   // heading that does not, and the costly leg checks are paid once instead of per heading.
   const bool has_previous = std::isfinite(heading_x);
   const Heading previous{heading_x, heading_y};
-  const bool near = s.near_obstacle[p];
   // Where land is near, optimal paths may switch sides of an island: a coarse scan every
-  // few steps (staggered over the grid) lets a node find the other side.
-  const bool periodic_scan = near && (s.step + i + j) % 8 == 0;
-  HeadingSearch found = search_heading(s, i, j, x, y, previous, has_previous, false, periodic_scan);
-  if (near && found.value < kInvalid && value_after_heading(s, p, x, y, found.heading, true) == kInvalid)
-    found = search_heading(s, i, j, x, y, previous, has_previous, true, true);
+  // few steps (staggered over the grid) lets a node find the other side. Next to the target
+  // the cost jumps where steps start to enter the disc: scan there too.
+  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target;
+  HeadingSearch found = search_heading(s, i, j, nd, previous, has_previous, scan);
+  if (near_land && found.value < kInvalid) {
+    Node checked = nd;
+    checked.check_legs = true;
+    if (value_after_heading(s, checked, found.heading) == kInvalid)
+      found = search_heading(s, i, j, checked, previous, has_previous, true);
+  }
   if (found.value < kInvalid) {
     best = std::min(best, s.dt + double(found.value));
     heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
@@ -290,6 +340,12 @@ struct Schedule {
   std::vector<UtcSeconds> times;  // descending: horizon, ..., window start
 };
 
+// Internal times from the horizon back to the window start. Inside the window the step
+// divides the departure step; past the last departure it runs on at the same step from it,
+// with only the last step before the horizon shorter. Every departure's paths then take the
+// same sequence of steps until they reach the horizon, so in a steady current V is the
+// same at every departure that arrives in time (a different step over the margin would
+// change V by a few seconds there, and t* with it).
 Schedule internal_times(const DepartureWindow& w, double dt_target) {
   Schedule s;
   s.times.push_back(w.horizon_end);
@@ -299,7 +355,15 @@ Schedule internal_times(const DepartureWindow& w, double dt_target) {
     const int n = std::max(1, static_cast<int>(std::ceil(span / dt_target - 1e-9)));
     for (int k = 1; k <= n; ++k) s.times.push_back(k == n ? to : from - span * k / n);
   };
-  split(w.horizon_end, w.last_departure());
+  const double margin = w.horizon_end - w.last_departure();
+  if (margin > 0) {
+    const double dt = w.count > 1 ? w.step_s / std::max(1.0, std::ceil(w.step_s / dt_target - 1e-9)) : dt_target;
+    const int full = static_cast<int>(std::floor(margin / dt + 1e-9));
+    for (int k = full; k >= 0; --k) {
+      const UtcSeconds t = w.last_departure() + k * dt;
+      if (t < w.horizon_end - 1e-6 * dt) s.times.push_back(t);
+    }
+  }
   for (int k = w.count - 1; k > 0; --k) split(w.departure(k), w.departure(k - 1));
   return s;
 }
@@ -331,9 +395,9 @@ double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) 
 
 double solver_memory_bytes(const PlaneGrid& g, std::size_t flow_times, std::size_t departures,
                            std::size_t speeds) {
-  // Flow: u, v (4 + 4) and obstacle (1) per layer; value: 4 per departure and speed;
-  // working layers: V later/now, 4 currents, heading (7 x 4) and 3 masks.
-  return double(g.size()) * (9.0 * flow_times + 4.0 * departures * speeds + 31.0);
+  // Flow: u, v, clearance (3 x 4) and obstacle (1) per layer; value: 4 per departure and speed;
+  // working layers: V later/now, 4 currents, heading, clearance now/later (9 x 4) and 4 masks.
+  return double(g.size()) * (13.0 * flow_times + 4.0 * departures * speeds + 40.0);
 }
 
 ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target,
@@ -354,17 +418,10 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   out.horizon_end = window.horizon_end;
   out.seconds.assign(n * window.count, static_cast<float>(M));
 
-  // Inside the disc V = 0; for interpolation the nodes carry minus the time to its edge, which
-  // keeps V(t + dt) close to linear across the boundary.
+  // Inside the disc V = 0; the working layers mark its nodes (kInTarget) instead.
   std::vector<std::uint8_t> in_target(n);
-  std::vector<float> target_value(n);
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const std::size_t p = g.index(i, j);
-      const double d = target.distance_to_centre(g.x(i), g.y(j));
-      in_target[p] = d <= target.radius_m;
-      target_value[p] = static_cast<float>((d - target.radius_m) / r);
-    }
+    for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
 
   const bool capped = settings.terminal == TerminalCondition::unreachable && flow.times.size() > 1;
   auto cap_at = [&](UtcSeconds t) { return capped ? window.horizon_end - t : double(kInvalid); };
@@ -379,13 +436,15 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
 
   std::vector<float> u0, v0, uh, vh;
   std::vector<std::uint8_t> obstacle;
+  std::vector<float> steady_clearance;
   auto steady_at = [&](UtcSeconds t, SteadyReport& sr) {
     flow.currents_at(t, u0, v0);
     flow.obstacles_at(t, obstacle);
+    flow.clearances_at(t, steady_clearance);
     std::vector<float> v = solve_steady_value(g, u0.data(), v0.data(), obstacle.data(), target, r,
-                                              M, settings, &sr);
+                                              M, settings, &sr, steady_clearance.data());
     for (std::size_t p = 0; p < n; ++p) {
-      if (in_target[p]) v[p] = target_value[p];
+      if (in_target[p]) v[p] = kInTarget;
       else if (!(v[p] < 0.5 * M)) v[p] = kInvalid;
     }
     return v;
@@ -411,8 +470,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     rep.steady_sweeps = sr.sweeps;
   } else {
     flow.obstacles_at(window.horizon_end, obstacle);
-    for (std::size_t p = 0; p < n; ++p)
-      later[p] = in_target[p] ? target_value[p] : obstacle[p] ? kInvalid : 0.0f;
+    for (std::size_t p = 0; p < n; ++p) later[p] = in_target[p] ? kInTarget : obstacle[p] ? kInvalid : 0.0f;
   }
 
   const double vmax = flow.max_speed_mps();
@@ -424,7 +482,10 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   rep.internal_step_s = steps > 0 ? (schedule.times.front() - schedule.times.back()) / steps : 0;
 
   std::vector<float> heading_x(n, std::numeric_limits<float>::quiet_NaN()), heading_y(n, 0.0f);
-  std::vector<std::uint8_t> near_obstacle, may_reach, reachable(n);
+  std::vector<std::uint8_t> near_obstacle, may_reach, reachable(n), shore(n);
+  std::vector<float> clearance_now, clearance_later;
+  flow.clearances_at(schedule.times.front(), clearance_later);
+  const double cell = std::min(g.dx_m, g.dy_m);
   int next_departure = window.count - 1;
   auto publish_if_departure = [&](UtcSeconds t, const std::vector<float>& v) {
     while (next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6) {
@@ -440,10 +501,12 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     const double dt = t1 - t;
     flow.currents_at(t, u0, v0);
     flow.currents_at(t + 0.5 * dt, uh, vh);
-    flow.obstacles_at(t, obstacle);
-    const int reach_cells =
-        2 + static_cast<int>(std::ceil((r + vmax) * dt / std::min(g.dx_m, g.dy_m)));
-    dilate_mask(g, obstacle.data(), reach_cells, near_obstacle);
+    flow.clearances_at(t, clearance_now);
+    const int reach_cells = 2 + static_cast<int>(std::ceil((r + vmax) * dt / cell));
+    // Nodes whose step may touch an obstacle: within a step of a node that is in one or
+    // whose cell the shoreline may cross.
+    for (std::size_t p = 0; p < n; ++p) shore[p] = clearance_now[p] < cell;
+    dilate_mask(g, shore.data(), reach_cells, near_obstacle);
     const double later_cap = cap_at(t1);
 #pragma omp parallel for num_threads(threads)
     for (std::size_t p = 0; p < n; ++p) reachable[p] = later[p] < later_cap - tolerance;
@@ -460,16 +523,17 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
         if (target.distance_to_centre(g.x(i), g.y(j)) <= arrival_reach) may_reach[g.index(i, j)] = 1;
     if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
 
-    const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), obstacle.data(),
-                 near_obstacle.data(), may_reach.data(), dt, r, target, 1 / g.dx_m, 1 / g.dy_m,
-                 cap_at(t), tolerance, k};
+    const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), clearance_now.data(),
+                 clearance_later.data(), near_obstacle.data(), may_reach.data(), dt, r, vmax, target,
+                 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const std::size_t p = g.index(i, j);
-        now[p] = in_target[p] ? target_value[p] : update_node(s, i, j, heading_x[p], heading_y[p]);
+        now[p] = in_target[p] ? kInTarget : update_node(s, i, j, heading_x[p], heading_y[p]);
       }
     std::swap(now, later);
+    std::swap(clearance_now, clearance_later);
     publish_if_departure(t, later);
     if (progress) progress(double(k + 1) / steps);
   }
@@ -485,28 +549,32 @@ namespace tideplan {
 // min over headings of [tau + V(foot)], in place, in the 4 alternating orderings. Started
 // from the first-order fast-sweeping solution, it converges in a few sweeps to the long-step
 // scheme's answer, whose interpolation error is spread over steps of several cells.
-int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const std::uint8_t* obstacle,
+int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const float* clearance,
                                   const TargetDisc& target, double r, double step_length_m, double tolerance_s,
                                   int max_sweeps, std::vector<float>& V) {
   const std::size_t n = g.size();
   double vmax = 0;
   for (std::size_t p = 0; p < n; ++p)
-    if (!obstacle[p]) vmax = std::max(vmax, std::hypot(double(u[p]), double(v[p])));
+    if (clearance[p] > 0) vmax = std::max(vmax, std::hypot(double(u[p]), double(v[p])));
   const double tau = step_length_m / (r + vmax);
-  std::vector<std::uint8_t> near_obstacle, may_reach(n, 1);
-  const int reach_cells = 2 + static_cast<int>(std::ceil((r + vmax) * tau / std::min(g.dx_m, g.dy_m)));
-  dilate_mask(g, obstacle, reach_cells, near_obstacle);
+  const double cell = std::min(g.dx_m, g.dy_m);
+  std::vector<std::uint8_t> shore(n), near_obstacle, may_reach(n, 1);
+  for (std::size_t p = 0; p < n; ++p) shore[p] = clearance[p] < cell;
+  const int reach_cells = 2 + static_cast<int>(std::ceil((r + vmax) * tau / cell));
+  dilate_mask(g, shore.data(), reach_cells, near_obstacle);
   std::vector<float> hx(n, std::numeric_limits<float>::quiet_NaN()), hy(n, 0.0f);
   std::vector<std::uint8_t> in_target(n);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
-  const Step s{g, V.data(), u, v, u, v, obstacle, near_obstacle.data(), may_reach.data(), tau, r, target,
-               1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0};
+  for (std::size_t p = 0; p < n; ++p)
+    if (in_target[p]) V[p] = kInTarget;
+  const Step s{g, V.data(), u, v, u, v, clearance, clearance, near_obstacle.data(), may_reach.data(), tau, r, vmax,
+               target, 1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0};
   // Values only ever decrease, as in fast sweeping: the iteration is monotone and cannot
   // cycle between two headings of nearly equal cost.
   return sweep_until_converged(g, tolerance_s, max_sweeps, [&](int i, int j) {
            const std::size_t p = g.index(i, j);
-           if (in_target[p] || obstacle[p]) return 0.0;
+           if (in_target[p] || !(clearance[p] > 0)) return 0.0;
            const float updated = update_node(s, i, j, hx[p], hy[p]);
            if (!(updated < V[p])) return 0.0;
            const double change = double(V[p]) - updated;

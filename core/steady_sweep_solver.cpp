@@ -11,6 +11,7 @@
 
 #include "core/fast_sweeping.hpp"
 #include "core/value_solver.hpp"
+#include "core/water_clearance.hpp"
 
 namespace tideplan {
 namespace {
@@ -59,7 +60,7 @@ double edge_update(double ax, double ay, double va, double bx, double by, double
 std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const float* v,
                                       const std::uint8_t* obstacle, const TargetDisc& target,
                                       double r, double unreachable_s, const SolverSettings& settings,
-                                      SteadyReport* report) {
+                                      SteadyReport* report, const float* clearance) {
   const std::size_t n = g.size();
   std::vector<double> V(n, kInf);
   std::vector<std::uint8_t> fixed(n, 0);
@@ -116,14 +117,16 @@ std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const 
   // Second phase: the first-order answer seeds sweeps of the long-step semi-Lagrangian
   // update, which removes most of the first-order error (docs/solver.md).
   std::vector<float> out(n);
-  for (std::size_t p = 0; p < n; ++p) {
-    const bool inside = target.contains(g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)));
-    out[p] = V[p] < kInf ? static_cast<float>(inside ? 0.0 : V[p]) : std::numeric_limits<float>::infinity();
-    if (inside) out[p] = static_cast<float>((target.distance_to_centre(g.x(int(p % g.nx)), g.y(int(p / g.nx))) - target.radius_m) / r);
-  }
+  for (std::size_t p = 0; p < n; ++p)
+    out[p] = V[p] < kInf ? static_cast<float>(V[p]) : std::numeric_limits<float>::infinity();
   // Headings are re-optimised at every update, which leaves changes of order 1e-2 s that
   // no tolerance below that would ever see settle.
-  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, obstacle, target, r, settings.max_step_length_m,
+  std::vector<float> from_flags;
+  if (!clearance) {
+    clearance_from_flags(g, obstacle, FlowField::kFlagClearanceCells, from_flags);
+    clearance = from_flags.data();
+  }
+  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, clearance, target, r, settings.max_step_length_m,
                                               std::max(settings.steady_tolerance_s, 0.05),
                                               settings.steady_max_sweeps, out);
   for (std::size_t p = 0; p < n; ++p) {

@@ -40,16 +40,18 @@ struct SteadyReport {
 
 // Steady least time (s) to the target with the current (u, v) frozen; cells from which the
 // target cannot be reached (obstacles, cells cut off by currents stronger than the vehicle)
-// hold `unreachable_s`.
+// hold `unreachable_s`. `clearance`: the water clearance (core/water_clearance.hpp) that
+// agrees with `obstacle`; null: the one the flags imply.
 std::vector<float> solve_steady_value(const PlaneGrid& grid, const float* u_mps, const float* v_mps,
                                       const std::uint8_t* obstacle, const TargetDisc& target,
                                       double speed_mps, double unreachable_s,
-                                      const SolverSettings& settings, SteadyReport* report = nullptr);
+                                      const SolverSettings& settings, SteadyReport* report = nullptr,
+                                      const float* clearance = nullptr);
 
 // Gauss-Seidel sweeps of the semi-Lagrangian update on a steady problem, in place, from a
-// first guess V (+inf on obstacles and unreachable cells, minus the time to the edge inside
-// the target). Returns the number of sweeps.
-int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const std::uint8_t* obstacle,
+// first guess V (+inf on obstacles and unreachable cells; any value inside the target).
+// Returns the number of sweeps.
+int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const float* v, const float* clearance,
                                   const TargetDisc& target, double r, double step_length_m, double tolerance_s,
                                   int max_sweeps, std::vector<float>& V);
 

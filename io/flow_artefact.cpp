@@ -74,11 +74,26 @@ FlowField read_flow(const fs::path& path) {
   } else {
     f.obstacle.assign(n * nt, 0);
   }
+  // The obstacles' true boundary, when the file has it: the flags then follow from it.
+  if (nc.has_var("water_clearance")) {
+    check_dims(nc, "water_clearance", true);
+    std::vector<float> c = nc.read_floats("water_clearance");
+    for (const float v : c)
+      if (!std::isfinite(v)) nc.fail("variable 'water_clearance' holds a value that is not a finite distance (m)");
+    if (c.size() == n) {
+      f.clearance_m.resize(n * nt);
+      for (std::size_t k = 0; k < nt; ++k) std::copy(c.begin(), c.end(), f.clearance_m.begin() + k * n);
+    } else {
+      f.clearance_m = std::move(c);
+    }
+  }
   if (flipped) {
     flip_rows(f.u_mps, f.grid);
     flip_rows(f.v_mps, f.grid);
     flip_rows(f.obstacle, f.grid);
+    if (!f.clearance_m.empty()) flip_rows(f.clearance_m, f.grid);
   }
+  f.flags_from_clearance();
   // Currents on obstacles are never used; in water they must be numbers.
   for (std::size_t p = 0; p < n * nt; ++p) {
     if (f.obstacle[p]) {
@@ -125,12 +140,20 @@ void write_flow(const fs::path& path, const FlowField& f, const Provenance& prov
     nc.put_att("obstacle", "flag_meanings", "water obstacle");
     nc.put_att_byte("obstacle", "flag_values", {0, 1});
     attach_grid_mapping(nc, "obstacle");
+    if (!f.clearance_m.empty()) {
+      nc.define_var("water_clearance", NC_FLOAT, {"time", "y", "x"}, true);
+      nc.put_att("water_clearance", "long_name",
+                 "signed distance to the boundary of the obstacles, positive in water (its zero is the shoreline)");
+      nc.put_att("water_clearance", "units", "m");
+      attach_grid_mapping(nc, "water_clearance");
+    }
     nc.end_definitions();
     nc.write("time", f.times.data());
     write_plane_axes(nc, f.grid);
     nc.write("u", f.u_mps.data());
     nc.write("v", f.v_mps.data());
     nc.write("obstacle", f.obstacle.data());
+    if (!f.clearance_m.empty()) nc.write("water_clearance", f.clearance_m.data());
     nc.close();
   }
   out.commit();

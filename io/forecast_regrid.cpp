@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/flow_regrid.hpp"
+#include "core/water_clearance.hpp"
 #include "io/log.hpp"
 #include "io/operational_area.hpp"
 #include "io/polygon_raster.hpp"
@@ -84,30 +85,44 @@ FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
                      extent_text(extent) + " (forecast " + (f.sources.empty() ? std::string("") : f.sources.front()) + ")");
   Log::info(std::to_string(100 * in_model / g.size()) + " % of the grid lies within the model");
 
-  plan.fixed_obstacle.assign(g.size(), 0);
-  auto add = [&](const std::vector<std::uint8_t>& m) {
-    for (std::size_t n = 0; n < g.size(); ++n) plan.fixed_obstacle[n] |= m[n];
+  // Obstacles at every time, each as a water clearance; the smallest is that of their union.
+  const double far_m = kClearanceCells * std::min(g.dx_m, g.dy_m);
+  plan.grid = g;
+  plan.fixed_clearance.assign(g.size(), static_cast<float>(far_m));
+  auto add = [&](const std::vector<float>& c) {
+    for (std::size_t n = 0; n < g.size(); ++n) plan.fixed_clearance[n] = std::min(plan.fixed_clearance[n], c[n]);
   };
-  if (!area.outside.empty()) add(area.outside);
+  auto add_flags = [&](const std::vector<std::uint8_t>& flags) {
+    std::vector<float> c;
+    clearance_from_flags(g, flags.data(), kClearanceCells, c);
+    add(c);
+  };
+  if (!area.outside.empty()) add_flags(area.outside);
+  if (s.obstacles.outside_model) {
+    std::vector<std::uint8_t> outside(g.size());
+    for (std::size_t n = 0; n < g.size(); ++n) outside[n] = !interp.inside[n];
+    add_flags(outside);
+  }
   if (!s.obstacles.land_polygons.empty())
-    add(rasterize_polygons(s.obstacles.land_polygons, g, flow.crs_wkt, "obstacles.land_polygons"));
+    add(polygon_clearance(s.obstacles.land_polygons, g, flow.crs_wkt, "obstacles.land_polygons", far_m));
   for (std::size_t k = 0; k < s.obstacles.exclusion_zones.size(); ++k)
-    add(rasterize_polygons(s.obstacles.exclusion_zones[k], g, flow.crs_wkt,
-                           "obstacles.exclusion_zones[" + std::to_string(k) + "]"));
+    add(polygon_clearance(s.obstacles.exclusion_zones[k], g, flow.crs_wkt,
+                          "obstacles.exclusion_zones[" + std::to_string(k) + "]", far_m));
   const bool has_depth = !f.grid.bed_depth_m.empty();
   if (s.vehicle.min_depth_m > 0 && !has_depth)
     Log::warn("vehicle.min_depth_m is set but the forecast has no bed depth: shallow water is not an obstacle");
 
   const std::size_t n = g.size(), m = f.grid.size(), nt = f.times.size();
-  // The forecast is in memory already; the flow field comes on top (u, v and an obstacle flag).
+  // The forecast is in memory already; the flow field comes on top (u, v, clearance and an obstacle flag).
   char grid_text[120];
   std::snprintf(grid_text, sizeof grid_text, "a grid of %d x %d nodes at %.0f m over %zu times, with the forecast,",
                 g.nx, g.ny, g.dx_m, nt);
-  s.check_memory(double(n) * double(nt) * (2 * sizeof(float) + 1) + double(m) * double(nt) * ModelState::kBytesPerValue,
+  s.check_memory(double(n) * double(nt) * (3 * sizeof(float) + 1) + double(m) * double(nt) * ModelState::kBytesPerValue,
                  s.file.string() + ": key 'area': " + grid_text, "use a coarser area.resolution_m or a smaller area");
   flow.u_mps.resize(n * nt);
   flow.v_mps.resize(n * nt);
   flow.obstacle.resize(n * nt);
+  flow.clearance_m.resize(n * nt);
   const bool has_level = !f.state.water_level_m.empty();
   Progress progress("regrid");
   std::size_t done = 0;
@@ -115,7 +130,7 @@ FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
   for (std::size_t k = 0; k < nt; ++k) {
     regrid_time(plan, &f.state.east_mps[k * m], &f.state.north_mps[k * m], &f.state.wet[k * m],
                 has_level ? &f.state.water_level_m[k * m] : nullptr, has_depth ? f.grid.bed_depth_m.data() : nullptr,
-                &flow.u_mps[k * n], &flow.v_mps[k * n], &flow.obstacle[k * n]);
+                &flow.u_mps[k * n], &flow.v_mps[k * n], &flow.clearance_m[k * n], &flow.obstacle[k * n]);
 #pragma omp critical(regrid_progress)
     progress.update(double(++done) / nt);
   }

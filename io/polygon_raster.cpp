@@ -26,31 +26,83 @@ DatasetPtr open_vector(const std::filesystem::path& file, const std::string& key
   return ds;
 }
 
+// The polygons of every layer burnt (1) into a MEM raster of width x height cells whose
+// north-west corner is (west, north); GDAL reprojects each layer from its own CRS.
+DatasetPtr burn_polygons(GDALDataset& vec, int width, int height, double west, double north, double cell,
+                         const std::string& crs_wkt, const std::filesystem::path& file, const std::string& key) {
+  GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+  DatasetPtr ras(mem->Create("", width, height, 1, GDT_Byte, nullptr));
+  double transform[6] = {west, cell, 0, north, 0, -cell};
+  ras->SetGeoTransform(transform);
+  ras->SetProjection(crs_wkt.c_str());
+  std::vector<OGRLayerH> layers;
+  for (int k = 0; k < vec.GetLayerCount(); ++k) layers.push_back(OGRLayer::ToHandle(vec.GetLayer(k)));
+  int band = 1;
+  std::vector<double> burn(layers.size(), 1.0);
+  const CPLErr err = GDALRasterizeLayers(GDALDataset::ToHandle(ras.get()), 1, &band, static_cast<int>(layers.size()),
+                                         layers.data(), nullptr, nullptr, burn.data(), nullptr, nullptr, nullptr);
+  if (err != CE_None) throw InputError(key + ": " + file.string() + ": GDAL could not rasterize it (" + CPLGetLastErrorMsg() + ")");
+  return ras;
+}
+
+// Distance (m) from every cell centre to the nearest cell whose value is `value`.
+std::vector<float> proximity(GDALDataset& ras, int value, double max_distance_m) {
+  const int w = ras.GetRasterXSize(), h = ras.GetRasterYSize();
+  GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+  DatasetPtr out(mem->Create("", w, h, 1, GDT_Float32, nullptr));
+  double gt[6];
+  ras.GetGeoTransform(gt);
+  out->SetGeoTransform(gt);
+  const std::string values = "VALUES=" + std::to_string(value), maxdist = "MAXDIST=" + std::to_string(max_distance_m),
+                    nodata = "NODATA=" + std::to_string(max_distance_m);
+  const char* opts[] = {values.c_str(), "DISTUNITS=GEO", maxdist.c_str(), nodata.c_str(), nullptr};
+  if (GDALComputeProximity(ras.GetRasterBand(1), out->GetRasterBand(1), const_cast<char**>(opts), nullptr, nullptr) != CE_None)
+    throw std::runtime_error(std::string("GDAL proximity: ") + CPLGetLastErrorMsg());
+  std::vector<float> d(std::size_t(w) * h);
+  if (out->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, w, h, d.data(), w, h, GDT_Float32, 0, 0) != CE_None)
+    throw std::runtime_error("reading the proximity raster");
+  return d;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> rasterize_polygons(const std::filesystem::path& file, const PlaneGrid& g,
                                              const std::string& crs_wkt, const std::string& key) {
   DatasetPtr vec = open_vector(file, key);
-  GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
-  DatasetPtr ras(mem->Create("", g.nx, g.ny, 1, GDT_Byte, nullptr));
   // GDAL rasters run north to south: row 0 is tideplan's top row j = ny - 1.
-  double transform[6] = {g.x0_m - 0.5 * g.dx_m, g.dx_m, 0, g.y_max_m() + 0.5 * g.dy_m, 0, -g.dy_m};
-  ras->SetGeoTransform(transform);
-  ras->SetProjection(crs_wkt.c_str());
-  std::vector<OGRLayerH> layers;
-  for (int k = 0; k < vec->GetLayerCount(); ++k) layers.push_back(OGRLayer::ToHandle(vec->GetLayer(k)));
-  int band = 1;
-  std::vector<double> burn(layers.size(), 1.0);
-  // GDAL reprojects each layer from its own CRS to the raster's (the scenario CRS).
-  const CPLErr err = GDALRasterizeLayers(GDALDataset::ToHandle(ras.get()), 1, &band, static_cast<int>(layers.size()),
-                                         layers.data(), nullptr, nullptr, burn.data(), nullptr, nullptr, nullptr);
-  if (err != CE_None) throw InputError(key + ": " + file.string() + ": GDAL could not rasterize it (" + CPLGetLastErrorMsg() + ")");
+  DatasetPtr ras = burn_polygons(*vec, g.nx, g.ny, g.x0_m - 0.5 * g.dx_m, g.y_max_m() + 0.5 * g.dy_m, g.dx_m, crs_wkt,
+                                 file, key);
   std::vector<std::uint8_t> rows(g.size());
   if (ras->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, g.nx, g.ny, rows.data(), g.nx, g.ny, GDT_Byte, 0, 0) != CE_None)
     throw std::runtime_error("reading the rasterized " + key);
   std::vector<std::uint8_t> out(g.size());
   for (int j = 0; j < g.ny; ++j)
     std::copy_n(rows.begin() + std::size_t(g.ny - 1 - j) * g.nx, g.nx, out.begin() + g.index(0, j));
+  return out;
+}
+
+std::vector<float> polygon_clearance(const std::filesystem::path& file, const PlaneGrid& g, const std::string& crs_wkt,
+                                     const std::string& key, double max_distance_m) {
+  DatasetPtr vec = open_vector(file, key);
+  // An odd number of fine cells per grid cell puts every node at a fine cell's centre; 9 of
+  // them (11 m at 100 m) unless the raster would pass 40 million cells.
+  int fine = 9;
+  while (fine > 1 && double(g.nx) * g.ny * fine * fine > 4e7) fine -= 2;
+  const double cell = g.dx_m / fine;
+  const int w = g.nx * fine, h = g.ny * fine;
+  DatasetPtr ras = burn_polygons(*vec, w, h, g.x0_m - 0.5 * g.dx_m, g.y_max_m() + 0.5 * g.dy_m, cell, crs_wkt, file, key);
+  std::vector<std::uint8_t> land(std::size_t(w) * h);
+  if (ras->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, w, h, land.data(), w, h, GDT_Byte, 0, 0) != CE_None)
+    throw std::runtime_error("reading the rasterized " + key);
+  const std::vector<float> to_land = proximity(*ras, 1, max_distance_m), to_water = proximity(*ras, 0, max_distance_m);
+  // Distances run between cell centres; the boundary lies half a fine cell short of them.
+  std::vector<float> out(g.size());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = std::size_t((g.ny - 1 - j) * fine + fine / 2) * w + std::size_t(i * fine + fine / 2);
+      const double d = land[c] ? -(to_water[c] - 0.5 * cell) : to_land[c] - 0.5 * cell;
+      out[g.index(i, j)] = static_cast<float>(std::clamp(d, -max_distance_m, max_distance_m));
+    }
   return out;
 }
 

@@ -14,6 +14,13 @@ namespace tideplan {
 std::vector<std::uint8_t> rasterize_polygons(const std::filesystem::path& file, const PlaneGrid& grid,
                                              const std::string& crs_wkt, const std::string& key);
 
+// The water clearance of the polygons (core/water_clearance.hpp): signed distance (m) from
+// each node to their boundary, > 0 outside them, measured by GDAL on a raster several times
+// finer than the grid (rasterize, then GDALComputeProximity to land and to water), so the
+// shoreline lies within a fine cell of the polygons' edges. Held at +-max_distance_m beyond.
+std::vector<float> polygon_clearance(const std::filesystem::path& file, const PlaneGrid& grid,
+                                     const std::string& crs_wkt, const std::string& key, double max_distance_m);
+
 // The lon/lat extent (lon_min, lon_max, lat_min, lat_max) of a file's polygons, whatever the
 // CRS of each layer (none = lon/lat).
 void geographic_extent(const std::filesystem::path& file, const std::string& key, double extent[4]);

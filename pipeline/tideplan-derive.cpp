@@ -148,7 +148,7 @@ void run(const StageContext& ctx) {
   out.target = values.target;
   out.speed_mps = s.vehicle.speed_mps;
   out.allowed = s.deployment.allowed_departures;
-  const DepartureChoice choice(main.value_function().departures, out.allowed);
+  const DepartureChoice choice(main.value_function().departures, out.allowed, main.value_function().horizon_end);
   if (choice.empty())
     throw InputError(s.file.string() + ": key 'deployment.allowed_departures': no interval overlaps the departure window " +
                      format_iso8601(main.value_function().departures.front()) + " to " +

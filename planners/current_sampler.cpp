@@ -3,7 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/water_clearance.hpp"
+
 namespace tideplan {
+
+CurrentSampler::CurrentSampler(const FlowField& flow) : f_(flow), clearance_(flow.clearance_m.data()) {
+  if (!flow.clearance_m.empty()) return;
+  const std::size_t n = flow.grid.size();
+  flag_clearance_.resize(n * flow.times.size());
+  std::vector<float> layer;
+  for (std::size_t k = 0; k < flow.times.size(); ++k) {
+    clearance_from_flags(flow.grid, &flow.obstacle[k * n], FlowField::kFlagClearanceCells, layer);
+    std::copy(layer.begin(), layer.end(), flag_clearance_.begin() + k * n);
+  }
+  clearance_ = flag_clearance_.data();
+}
 
 bool CurrentSampler::current(UtcSeconds t, double x, double y, double& u, double& v) const {
   const PlaneGrid& g = f_.grid;
@@ -25,22 +39,16 @@ bool CurrentSampler::current(UtcSeconds t, double x, double y, double& u, double
   return true;
 }
 
-bool CurrentSampler::blocked(UtcSeconds t, double x, double y) const {
-  const PlaneGrid& g = f_.grid;
-  const int i = static_cast<int>(std::lround(g.fi(x))), j = static_cast<int>(std::lround(g.fj(y)));
-  if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return true;
+double CurrentSampler::clearance(UtcSeconds t, double x, double y) const {
   const FlowField::Bracket br = f_.bracket(t);
-  return f_.obstacle[f_.at(br.k0, i, j)] || (br.w1 > 0 && f_.obstacle[f_.at(br.k1, i, j)]);
+  const std::size_t n = f_.grid.size();
+  const double c0 = clearance_at_point(f_.grid, clearance_ + br.k0 * n, x, y);
+  if (!(br.w1 > 0)) return c0;
+  return (1 - br.w1) * c0 + br.w1 * clearance_at_point(f_.grid, clearance_ + br.k1 * n, x, y);
 }
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const {
-  const double len = std::hypot(x1 - x0, y1 - y0);
-  const int n = 1 + static_cast<int>(len / (0.5 * std::min(f_.grid.dx_m, f_.grid.dy_m)));
-  for (int k = 1; k <= n; ++k) {
-    const double f = static_cast<double>(k) / n;
-    if (blocked(t, x0 + f * (x1 - x0), y0 + f * (y1 - y0))) return false;
-  }
-  return true;
+  return leg_in_water(f_.grid, [&](double x, double y) { return clearance(t, x, y); }, x0, y0, x1, y1);
 }
 
 }  // namespace tideplan

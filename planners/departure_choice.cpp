@@ -6,8 +6,9 @@
 
 namespace tideplan {
 
-DepartureChoice::DepartureChoice(std::vector<UtcSeconds> layers, const std::vector<DepartureInterval>& allowed)
-    : layers_(std::move(layers)) {
+DepartureChoice::DepartureChoice(std::vector<UtcSeconds> layers, const std::vector<DepartureInterval>& allowed,
+                                 UtcSeconds horizon_end)
+    : layers_(std::move(layers)), horizon_end_(horizon_end) {
   if (layers_.empty()) return;
   std::vector<DepartureInterval> wanted = allowed;
   if (wanted.empty()) wanted.push_back({layers_.front(), layers_.back()});
@@ -23,8 +24,12 @@ DepartureChoice::DepartureChoice(std::vector<UtcSeconds> layers, const std::vect
 }
 
 bool DepartureChoice::usable(const float* values, std::size_t stride, double limit_s, int k) const {
-  auto reachable = [&](int m) { return values[static_cast<std::size_t>(m) * stride] < limit_s; };
-  return reachable(k) && (k + 1 == static_cast<int>(layers_.size()) || reachable(k + 1));
+  auto value = [&](int m) { return static_cast<double>(values[static_cast<std::size_t>(m) * stride]); };
+  if (!(value(k) < limit_s)) return false;
+  const int K = static_cast<int>(layers_.size());
+  if (k + 1 < K) return value(k + 1) < limit_s;
+  if (K < 2 || !std::isfinite(horizon_end_)) return true;
+  return layers_[k] + (layers_[k] - layers_[k - 1]) + value(k) <= horizon_end_;
 }
 
 void DepartureChoice::samples(const Span& s, const float* values, std::size_t stride, double limit_s,
@@ -57,35 +62,53 @@ void DepartureChoice::samples(const Span& s, const float* values, std::size_t st
 }
 
 BestDeparture DepartureChoice::best(const float* values, std::size_t stride, double limit_s) const {
-  BestDeparture best;
-  const Span* best_span = nullptr;
-  int best_layer = -1;
+  // All usable samples, in time order within each span; the least V (the earliest of equal).
+  struct Candidate {
+    Sample s;
+    const Span* span;
+  };
+  std::vector<Candidate> all;
   std::vector<Sample> ss;
   for (const Span& s : spans_) {
     samples(s, values, stride, limit_s, ss);
-    for (const Sample& a : ss)
-      if (!best.found || a.v < best.value_s) {  // strict: the earliest of equal minima
-        best = {true, a.t, a.v};
-        best_span = &s;
-        best_layer = a.layer;
-      }
+    for (const Sample& a : ss) all.push_back({a, &s});
   }
-  // Between layers: the vertex of the parabola through the minimum and its neighbours, when
-  // both are usable layers of the same span (it lies within half a step of the minimum).
-  if (best.found && best_layer > best_span->first && best_layer < best_span->last) {
-    const double vm = values[static_cast<std::size_t>(best_layer - 1) * stride];
-    const double vp = values[static_cast<std::size_t>(best_layer + 1) * stride];
-    if (usable(values, stride, limit_s, best_layer - 1) && usable(values, stride, limit_s, best_layer + 1)) {
-      const double b = 0.5 * (vp - vm), c = 0.5 * (vm - 2 * best.value_s + vp);
-      if (c > 0) {
-        const double delta = std::clamp(-b / (2 * c), -0.5, 0.5);
-        const double h = delta < 0 ? layers_[best_layer] - layers_[best_layer - 1]
-                                   : layers_[best_layer + 1] - layers_[best_layer];
-        best.time = layers_[best_layer] + delta * h;
-        best.value_s = best.value_s + b * delta + c * delta * delta;
-      }
+  if (all.empty()) return {};
+  const Candidate* least = &all.front();
+  for (const Candidate& c : all)
+    if (c.s.v < least->s.v || (c.s.v == least->s.v && c.s.t < least->s.t)) least = &c;
+
+  // Between layers: the vertex of the parabola through the least layer and its neighbours,
+  // when both are usable layers of the same span (it lies within half a step of the layer). A
+  // minimum at an interval end, or next to an unusable layer, is not refined.
+  const int k = least->s.layer;
+  bool refined = false;
+  BestDeparture vertex{true, least->s.t, least->s.v};
+  if (k > least->span->first && k < least->span->last && usable(values, stride, limit_s, k - 1) &&
+      usable(values, stride, limit_s, k + 1)) {
+    const double vm = values[static_cast<std::size_t>(k - 1) * stride];
+    const double vp = values[static_cast<std::size_t>(k + 1) * stride];
+    const double b = 0.5 * (vp - vm), c = 0.5 * (vm - 2 * least->s.v + vp);
+    if (c > 0) {
+      const double delta = std::clamp(-b / (2 * c), -0.5, 0.5);
+      const double h = delta < 0 ? layers_[k] - layers_[k - 1] : layers_[k + 1] - layers_[k];
+      vertex = {true, layers_[k] + delta * h, std::min(least->s.v, least->s.v + b * delta + c * delta * delta)};
+      refined = true;
     }
   }
+
+  // Ties. The least V is the vertex's where it lies more than the tolerance below the least
+  // layer (a genuine minimum between layers), else the least sample's: a vertex fitted to
+  // noise does not narrow the ties. t* is the earliest candidate (samples, and the vertex)
+  // within the tolerance of it: so the vertex moves t* earlier than its layer whenever it lies
+  // before it, but later only for a gain beyond the tolerance, and never past an earlier tie.
+  const double least_v = least->s.v - vertex.value_s > departure_tie_tolerance_s(vertex.value_s)
+                             ? vertex.value_s : least->s.v;
+  const double within = least_v + departure_tie_tolerance_s(least_v);
+  BestDeparture best;
+  if (refined) best = vertex;
+  for (const Candidate& c : all)
+    if (c.s.v <= within && (!best.found || c.s.t < best.time)) best = {true, c.s.t, c.s.v};
   return best;
 }
 

@@ -56,7 +56,7 @@ DeploymentMaps deployment_maps(const ValueSampler& value, const CurrentSampler& 
   m.deploy_time.assign(n, nan);
   m.arrival_time.assign(n, nan);
   m.time_to_target_s.assign(n, std::numeric_limits<float>::quiet_NaN());
-  const DepartureChoice choice(vf.departures, options.allowed);
+  const DepartureChoice choice(vf.departures, options.allowed, vf.horizon_end);
   const double limit = 0.5 * vf.unreachable_s;
   std::size_t reachable = 0;
 #pragma omp parallel for schedule(static) reduction(+ : reachable)

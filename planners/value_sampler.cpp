@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/shore_fit.hpp"
+
 namespace tideplan {
 namespace {
 
@@ -83,23 +85,34 @@ std::optional<double> ValueSampler::sample(UtcSeconds t, double x, double y, boo
   const std::size_t p = g.index(i0, j0), n = g.nx;
   const std::size_t corner[4] = {p, p + 1, p + n, p + n + 1};
   const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-  double sum = 0, wsum = 0;
-  for (int c = 0; c < 4; ++c) {
-    if (w[c] == 0) continue;
-    auto v = node_value(t, corner[c]);
+  // With `lend`, a node reachable in only one of the bracketing layers lends that value.
+  auto known = [&](std::size_t q) {
+    std::optional<double> v = node_value(t, q);
     if (!v && lend) {
       const Bracket br = bracket(t);
-      const float a = v_.layer(br.k0)[corner[c]], b = v_.layer(br.k1)[corner[c]];
+      const float a = v_.layer(br.k0)[q], b = v_.layer(br.k1)[q];
       if (v_.reachable(a)) v = a;
       else if (v_.reachable(b)) v = b;
     }
-    if (v) {
+    return v;
+  };
+  double sum = 0, wsum = 0;
+  for (int c = 0; c < 4; ++c) {
+    if (w[c] == 0) continue;
+    if (const auto v = known(corner[c])) {
       sum += w[c] * *v;
       wsum += w[c];
     }
   }
-  if (wsum < 0.5) return std::nullopt;
-  return sum / wsum;
+  if (!(wsum > 0)) return std::nullopt;
+  if (wsum > 1 - 1e-9) return sum / wsum;
+  // A cell the shoreline (or the reachable front) crosses: whether the point is in water is
+  // the current sampler's to say; its value is fitted to the known nodes around.
+  return shore_fit(g, i0, j0, x, y, [&](int i, int j, double& out) {
+    const auto v = known(g.index(i, j));
+    if (v) out = *v;
+    return v.has_value();
+  });
 }
 
 bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double& ey) const {

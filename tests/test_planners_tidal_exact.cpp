@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/value_solver.hpp"
+#include "planners/departure_choice.hpp"
 #include "planners/deployment_maps.hpp"
 #include "planners/rendezvous.hpp"
 #include "tests/support/fixtures.hpp"
@@ -100,6 +101,13 @@ TEST_CASE("case 2: t*, time to target and arrival time agree with the exact brut
       if (in) width = std::max(width, std::fabs(ts[k] - tmin));
     }
     const bool distinct = pieces == 1 && width <= 3000;
+    // Departures whose V ties with the least (docs/planners.md): the earliest of them wins.
+    double t_tie = tmin;
+    for (std::size_t k = 0; k < ts.size(); ++k)
+      if (vs[k] <= vmin + departure_tie_tolerance_s(vmin)) {
+        t_tie = ts[k];
+        break;
+      }
     const std::size_t p = g.index(i, j);
     INFO("cell (" << x << ", " << y << "): exact t* " << tmin << " V " << vmin);
     if (!std::isfinite(vmin)) {
@@ -117,7 +125,8 @@ TEST_CASE("case 2: t*, time to target and arrival time agree with the exact brut
     CHECK(std::fabs(m.arrival_time[p] - (m.deploy_time[p] + v_at)) <= 0.01 * vmin);
     if (!distinct) continue;
     ++distinct_cells;
-    CHECK(std::fabs(m.deploy_time[p] - tmin) <= kStep);
+    CHECK(m.deploy_time[p] >= t_tie - kStep);
+    CHECK(m.deploy_time[p] <= tmin + kStep);
     // The unrefined choice: the layer of least V.
     int kbest = 0;
     for (std::size_t k = 1; k < fast_v.departures.size(); ++k)

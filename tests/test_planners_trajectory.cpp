@@ -34,10 +34,14 @@ FlowField island_flow(double u) {
   FlowField f = test::uniform_flow(101, 101, 100.0, {0.0, 8 * 3600.0}, [u](double) {
     return std::pair<double, double>{u, 0.0};
   });
+  // The island by its true outline: the clearance is the distance to the circle.
   for (std::size_t k = 0; k < 2; ++k)
     for (int j = 0; j < 101; ++j)
-      for (int i = 0; i < 101; ++i)
-        if (std::hypot(f.grid.x(i) - 5000, f.grid.y(j) - 5000) <= 1000) f.obstacle[f.at(k, i, j)] = 1;
+      for (int i = 0; i < 101; ++i) {
+        const double d = std::hypot(f.grid.x(i) - 5000, f.grid.y(j) - 5000) - 1000;
+        f.clearance_m.push_back(static_cast<float>(d));
+      }
+  f.flags_from_clearance();
   return f;
 }
 
@@ -122,21 +126,19 @@ TEST_CASE("paths from either side of the splitting line pass on different sides 
     CHECK(crossing_y(south) < 4000);
     CHECK(crossing_y(north) > 6000);
     for (const Trajectory* t : {&south, &north}) {
+      CAPTURE(t->travel_time_s(), t->expected_time_s);
       CHECK(std::fabs(t->travel_time_s() - t->expected_time_s) < 0.01 * t->expected_time_s);
-      for (const TrajectoryPoint& q : t->points) {  // never on land
-        const int i = static_cast<int>(std::lround(q.x_m / 100)), j = static_cast<int>(std::lround(q.y_m / 100));
-        CHECK(flow.obstacle[flow.at(0, i, j)] == 0);
-      }
+      // Never on the island: the bilinear clearance's zero lies inside a circle of radius a
+      // by about h^2 / 8a (1.25 m here), the outline's accuracy at this grid.
+      for (const TrajectoryPoint& q : t->points) CHECK(std::hypot(q.x_m - 5000, q.y_m - 5000) > 1000 - 1.5);
     }
     if (u == 0.0) {
-      // Case 4: the shortest way round; the obstacle is the set of nodes within 1000 m, so
-      // its outline lies between 1000 m and 1050 m from the centre.
+      // Case 4: the shortest way round the circle itself.
       for (const Trajectory* t : {&south, &north}) {
         const auto& p0 = t->points.front();
-        const double lo = around_disc(p0.x_m, p0.y_m, 5000, 5000, 1000);
-        const double hi = around_disc(p0.x_m, p0.y_m, 5000, 5000, 1050);
-        CHECK(t->travel_time_s() >= 0.995 * lo);
-        CHECK(t->travel_time_s() <= 1.01 * hi);
+        const double exact = around_disc(p0.x_m, p0.y_m, 5000, 5000, 1000);
+        CHECK(t->travel_time_s() >= 0.999 * exact);
+        CHECK(t->travel_time_s() <= 1.01 * exact);
         CHECK(t->path_length_m == Approx(t->travel_time_s()).epsilon(0.01));
       }
     }

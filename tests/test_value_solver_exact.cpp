@@ -111,30 +111,59 @@ TEST_CASE("case 3: solid-body rotation, current stronger than the vehicle far fr
   CHECK(e.max_abs_s < 60);
 }
 
-TEST_CASE("case 4: no current, disc obstacle") {
+// The obstacle as its true boundary: the clearance is the exact distance to the circle.
+FlowField disc_obstacle_flow(bool exact_boundary) {
   const int n = 201;
   FlowField flow = uniform_flow(n, n, 50, every(3600, 4 * 3600.0), [](double) { return std::pair{0.0, 0.0}; });
   const double ox = 5000, oy = 5000, rho = 1000;
   for (std::size_t k = 0; k < flow.times.size(); ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        if (std::hypot(flow.grid.x(i) - ox, flow.grid.y(j) - oy) <= rho) flow.obstacle[flow.at(k, i, j)] = 1;
+      for (int i = 0; i < n; ++i) {
+        const double d = std::hypot(flow.grid.x(i) - ox, flow.grid.y(j) - oy) - rho;
+        if (exact_boundary) flow.clearance_m.push_back(static_cast<float>(d));
+        if (d <= 0) flow.obstacle[flow.at(k, i, j)] = 1;
+      }
+  return flow;
+}
+
+ErrorStats disc_obstacle_errors(const ValueFunction& V) {
+  return measure(V, [&](std::size_t, int i, int j) {
+    const double x = V.grid.x(i), y = V.grid.y(j);
+    if (std::hypot(x - 5000, y - 5000) < 1000 + 100) return -1.0;  // the obstacle's own cells and their edge
+    return exact_disc_obstacle(x, y, 8000, 5000, 100, 1.0, 5000, 5000, 1000);
+  });
+}
+
+TEST_CASE("case 4: no current, disc obstacle given by its true boundary") {
+  const FlowField flow = disc_obstacle_flow(true);
   const TargetDisc target{8000, 5000, 100};
   const DepartureWindow w = DepartureWindow::from_duration(0, 0, 600, 4 * 3600);
   const ValueFunction V = solve_value_function(flow, target, 1.0, w, SolverSettings{});
-  const ErrorStats e = measure(V, [&](std::size_t, int i, int j) {
-    const double x = V.grid.x(i), y = V.grid.y(j);
-    if (std::hypot(x - ox, y - oy) < rho + 100) return -1.0;  // the obstacle's own cells and their edge
-    return exact_disc_obstacle(x, y, 8000, 5000, 100, 1.0, ox, oy, rho);
-  });
+  const ErrorStats e = disc_obstacle_errors(V);
   INFO(e.str());
   CHECK(e.count > 30000);
-  CHECK(e.mean_rel < kCase4MeanRel);
-  CHECK(e.max_abs_s < kCase4MaxS);
+  CHECK(e.mean_rel < 0.001);
+  CHECK(e.max_abs_s <= 30);
   // Behind the obstacle the exact answer is the way round, never the straight line through it.
   const int i = 40, j = 100;  // (2000, 5000) m
-  CHECK(V.at(0, i, j) == Approx(exact_disc_obstacle(2000, 5000, 8000, 5000, 100, 1.0, ox, oy, rho)).epsilon(0.01));
+  CHECK(V.at(0, i, j) == Approx(exact_disc_obstacle(2000, 5000, 8000, 5000, 100, 1.0, 5000, 5000, 1000)).epsilon(0.005));
   CHECK(V.at(0, i, j) > (6000 - 100) * 1.02);
+  const BoundCheck b = check_lower_bound(V, target, 0.0);
+  INFO(b.str());
+  CHECK(b.below_bound == 0);
+  CHECK(b.nonzero_in_target == 0);
+}
+
+TEST_CASE("case 4: the same obstacle known only as node flags") {
+  // Without a clearance the boundary lies halfway between obstacle and water nodes, on
+  // average a quarter cell outside the circle: paths round it are a little long (safe side).
+  const FlowField flow = disc_obstacle_flow(false);
+  const DepartureWindow w = DepartureWindow::from_duration(0, 0, 600, 4 * 3600);
+  const ValueFunction V = solve_value_function(flow, TargetDisc{8000, 5000, 100}, 1.0, w, SolverSettings{});
+  const ErrorStats e = disc_obstacle_errors(V);
+  INFO(e.str());
+  CHECK(e.mean_rel < kCase4MeanRel);
+  CHECK(e.max_abs_s < kCase4MaxS);
 }
 
 TEST_CASE("the target cannot be reached after the horizon: V = M there, finite and local") {

@@ -1,11 +1,20 @@
 """PNG quicklooks of a scenario's exported products, in the manner of the reference study's
 figures: value-function contours at a departure time with an optimal path, t*, time to target,
 velocity gain, same-time and eps rendezvous sets, t_r and the rendezvous trajectories. Reads
-only the exported GeoTIFFs, tideplan.gpkg and export.json (Debian's python3-gdal and
-matplotlib: run with /usr/bin/python3). Usage: make_figures.py WORK_DIR"""
+the exported GeoTIFFs, tideplan.gpkg and export.json, and flow.nc for the obstacles at each
+figure's time (Debian's python3-gdal and matplotlib: run with /usr/bin/python3).
+
+Obstacles change with the tide. A figure of one departure time draws the obstacle of the
+forecast time nearest it (flow.nc's water_clearance <= 0 as a filled contour when flow.nc has
+it, else its obstacle flags cell by cell); a figure over all departures (t*, time to target,
+arrival, gain, t_r) fills what is an obstacle at every departure and hatches, lightly, what is
+one at some departures only (intertidal flats), so that values mapped there stay visible.
+The GeoPackage's land layer (the obstacles at the window start) is drawn as an outline only.
+Usage: make_figures.py WORK_DIR"""
 import datetime
 import json
 import os
+import re
 import sys
 import textwrap
 
@@ -14,7 +23,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, PathPatch  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Circle, Patch, PathPatch  # noqa: E402
 from matplotlib.path import Path  # noqa: E402
 from osgeo import gdal, ogr  # noqa: E402
 
@@ -22,6 +32,8 @@ gdal.UseExceptions()
 ogr.UseExceptions()
 
 LAND = "#d9c8a9"
+LAND_EDGE = "#8a7a5a"
+FLATS = "#e9dcc3"
 
 
 class Raster:
@@ -110,6 +122,108 @@ def draw_polygons(ax, geoms, **kw):
         ax.add_patch(PathPatch(Path(verts, codes), **kw))
 
 
+def cf_time_origin(units):
+    """(seconds per unit, origin) of CF time units '<unit> since <date>'."""
+    m = re.match(r"\s*(\w+)\s+since\s+(\d{4}-\d{1,2}-\d{1,2})(?:[T ](\d{1,2}):(\d{2})(?::(\d{2}(?:\.\d*)?))?)?", units or "")
+    if not m:
+        raise ValueError("time units %r" % units)
+    per = {"seconds": 1, "second": 1, "s": 1, "minutes": 60, "minute": 60, "min": 60, "hours": 3600,
+           "hour": 3600, "h": 3600, "days": 86400, "day": 86400, "d": 86400}[m.group(1).lower()]
+    origin = datetime.datetime.strptime(m.group(2), "%Y-%m-%d")
+    origin += datetime.timedelta(hours=int(m.group(3) or 0), minutes=int(m.group(4) or 0),
+                                 seconds=float(m.group(5) or 0))
+    return per, origin
+
+
+class Obstacles:
+    """flow.nc's obstacles at its forecast times (docs/artefacts.md): `water_clearance` (m to
+    the nearest obstacle boundary, > 0 in water) when flow.nc has it, else the `obstacle`
+    flags (1 = obstacle). Rows north to south, as the GeoTIFFs (GDAL's netCDF driver flips
+    flow.nc's south-to-north rows)."""
+
+    def __init__(self, path):
+        self.clearance = None  # (time, y, x) float, or None
+        self.closed = None  # (time, y, x) bool: an obstacle at that forecast time
+        self.times = []  # forecast times (datetime); [None] for a static obstacle
+        if not os.path.exists(path):
+            return
+        names = {name.rsplit(":", 1)[-1]: name for name, _ in gdal.Open(path).GetSubDatasets()}
+        var = next((v for v in ("water_clearance", "obstacle") if v in names), None)
+        if var is None:
+            return  # all water
+        ds = gdal.Open(names[var])
+        meta = ds.GetMetadata()
+        data = ds.ReadAsArray()
+        if data.ndim == 2:
+            data = data[np.newaxis]
+        if var == "water_clearance":
+            fill = ds.GetRasterBand(1).GetNoDataValue()
+            self.clearance = data.astype(float)
+            if fill is not None:
+                self.clearance[data == fill] = np.nan
+            self.closed = ~(self.clearance > 0)  # NaN counts as closed
+        else:
+            self.closed = data == 1
+        for k in range(1, ds.RasterCount + 1):
+            t = ds.GetRasterBand(k).GetMetadataItem("NETCDF_DIM_time")
+            if t is None:
+                self.times.append(None)
+            else:
+                per, origin = cf_time_origin(meta.get("time#units"))
+                self.times.append(origin + datetime.timedelta(seconds=float(t) * per))
+        gt = ds.GetGeoTransform()
+        nx, ny = ds.RasterXSize, ds.RasterYSize
+        self.x = (gt[0] + (np.arange(nx) + 0.5) * gt[1]) / 1e3
+        self.y = (gt[3] + (np.arange(ny) + 0.5) * gt[5]) / 1e3
+        self.extent = [gt[0] / 1e3, (gt[0] + nx * gt[1]) / 1e3, (gt[3] + ny * gt[5]) / 1e3, gt[3] / 1e3]
+
+    def __bool__(self):
+        return self.closed is not None
+
+    def nearest(self, when):
+        """Index of the forecast time nearest `when` (datetime)."""
+        if self.times[0] is None or len(self.times) == 1:
+            return 0
+        return int(np.argmin([abs((t - when).total_seconds()) for t in self.times]))
+
+    def draw_at(self, ax, k, zorder=3):
+        """The obstacle at forecast time k, filled."""
+        if self.clearance is not None:
+            c = np.where(np.isnan(self.clearance[k]), -1.0, self.clearance[k])
+            if (c <= 0).any():
+                ax.contourf(self.x, self.y, c, levels=[min(float(c.min()), -1.0) - 1, 0], colors=[LAND], zorder=zorder)
+                ax.contour(self.x, self.y, c, levels=[0], colors=[LAND_EDGE], linewidths=0.4, zorder=zorder)
+        else:
+            ax.imshow(np.ma.masked_where(~self.closed[k], np.ones(self.closed[k].shape)), extent=self.extent,
+                      origin="upper", cmap=ListedColormap([LAND]), vmin=0, vmax=1, interpolation="nearest",
+                      zorder=zorder)
+
+    def draw_over(self, ax, ks, zorder=3):
+        """Over forecast times ks: filled where an obstacle at all of them; lightly shaded and
+        hatched where one at some of them only, so values mapped there stay visible."""
+        ks = sorted(set(ks))
+        always = self.closed[ks].all(axis=0)
+        sometimes = self.closed[ks].any(axis=0) & ~always
+        if self.clearance is not None:
+            c = np.where(np.isnan(self.clearance[ks]), -1.0, self.clearance[ks])
+            lowest, highest = c.min(axis=0), c.max(axis=0)  # <= 0: closed at some / all times
+        else:
+            lowest, highest = np.where(sometimes | always, -1.0, 1.0), np.where(always, -1.0, 1.0)
+        if sometimes.any():
+            with plt.rc_context({"hatch.color": LAND_EDGE, "hatch.linewidth": 0.5}):
+                ax.contourf(self.x, self.y, lowest, levels=[float(lowest.min()) - 1, 0], colors=[FLATS], alpha=0.3,
+                            hatches=["////"], zorder=zorder)
+        if always.any():
+            if self.clearance is not None:
+                ax.contourf(self.x, self.y, highest, levels=[float(highest.min()) - 1, 0], colors=[LAND],
+                            zorder=zorder + 0.1)
+                ax.contour(self.x, self.y, highest, levels=[0], colors=[LAND_EDGE], linewidths=0.4, zorder=zorder + 0.1)
+            else:
+                ax.imshow(np.ma.masked_where(~always, np.ones(always.shape)), extent=self.extent, origin="upper",
+                          cmap=ListedColormap([LAND]), vmin=0, vmax=1, interpolation="nearest", zorder=zorder + 0.1)
+        return always, sometimes
+
+
 class Figures:
     def __init__(self, work):
         self.work = work
@@ -122,6 +236,19 @@ class Figures:
         self.target = self.summary["target"]
         self.name = self.summary["scenario"]
         self.written = []
+        self.hidden = []  # (file, fraction of the mapped cells under an opaque obstacle fill)
+        self.obstacles = Obstacles(os.path.join(work, "flow.nc"))
+        # The departures the maps over all departures stand for: value.tif's layers, within
+        # the allowed departures when the scenario restricts them.
+        ds = gdal.Open(os.path.join(work, "value.tif"))
+        self.departures = [utc(ds.GetRasterBand(k).GetDescription()) for k in range(1, ds.RasterCount + 1)]
+        allowed = [(utc(a) if a else None, utc(b) if b else None) for a, b in self.summary.get("allowed_departures", [])]
+        if allowed:
+            inside = [t for t in self.departures
+                      if any((a is None or a <= t) and (b is None or t <= b) for a, b in allowed)]
+            self.allowed_departures = inside or self.departures
+        else:
+            self.allowed_departures = self.departures
 
     def axes(self, r, title):
         fig, ax = plt.subplots(figsize=(8.5, 6.2), dpi=110)
@@ -138,14 +265,50 @@ class Figures:
         srs = gdal.Open(r.path).GetSpatialRef()
         return srs.GetName() if srs else "projected"
 
-    def finish(self, fig, ax, file, legend=True):
-        draw_polygons(ax, self.land, facecolor=LAND, edgecolor="#8a7a5a", linewidth=0.4, zorder=3)
+    def draw_obstacles(self, ax, when, mapped):
+        """The obstacles at `when` (a datetime: the forecast time nearest it) or over all the
+        allowed departures (`when` = "all"); the land layer as an outline. Returns the legend
+        handles and the share of the `mapped` cells (bool array) under an opaque fill (None when
+        not known)."""
+        handles = []
+        closed = None
+        if self.obstacles:
+            if when == "all":
+                ks = [self.obstacles.nearest(t) for t in self.allowed_departures]
+                closed, sometimes = self.obstacles.draw_over(ax, ks)
+                handles.append(Patch(facecolor=LAND, edgecolor=LAND_EDGE, linewidth=0.4,
+                                     label="obstacle at every departure"))
+                if sometimes.any():
+                    handles.append(Patch(facecolor=FLATS, edgecolor=LAND_EDGE, hatch="////", linewidth=0.4,
+                                         label="obstacle at some departures only (drying flats)"))
+            else:
+                k = self.obstacles.nearest(when)
+                self.obstacles.draw_at(ax, k)
+                closed = self.obstacles.closed[k]
+                t = self.obstacles.times[k]
+                handles.append(Patch(facecolor=LAND, edgecolor=LAND_EDGE, linewidth=0.4, label="obstacle at %s" % (
+                    t.strftime("%d %H:%M") if t else "all times")))
+            draw_polygons(ax, self.land, facecolor="none", edgecolor=LAND_EDGE, linewidth=0.6, linestyle=":", zorder=4)
+            if self.land:
+                handles.append(Patch(facecolor="none", edgecolor=LAND_EDGE, linestyle=":",
+                                     label="obstacle at the window start (land layer)"))
+        else:  # no flow.nc: the land layer, filled
+            draw_polygons(ax, self.land, facecolor=LAND, edgecolor=LAND_EDGE, linewidth=0.4, zorder=3)
+        hidden = None
+        if mapped is not None and closed is not None and closed.shape == mapped.shape and mapped.any():
+            hidden = float((closed & mapped).sum()) / mapped.sum()
+        return handles, hidden
+
+    def finish(self, fig, ax, file, legend=True, when=None, mapped=None):
+        """`when`: the figure's departure time (datetime), or "all" for a map over all departures."""
+        handles, hidden = self.draw_obstacles(ax, when if when is not None else "all", mapped)
         t = self.target
         ax.add_patch(Circle((t["x_m"] / 1e3, t["y_m"] / 1e3), max(t["radius_m"] / 1e3, 0.05), facecolor="none",
                             edgecolor="red", linewidth=1.5, zorder=6))
         ax.plot(t["x_m"] / 1e3, t["y_m"] / 1e3, "r+", markersize=10, zorder=6, label="target")
         if legend:
-            ax.legend(loc="lower left", fontsize=7, framealpha=0.85)
+            ax.legend(handles=ax.get_legend_handles_labels()[0] + handles, loc="lower left", fontsize=7,
+                      framealpha=0.85)
         fig.text(0.01, 0.005, "tideplan %s, scenario %s, times UTC" % (
             self.summary["provenance"].get("TIDEPLAN_VERSION", ""), self.name), fontsize=6, color="#555")
         fig.tight_layout()
@@ -155,6 +318,8 @@ class Figures:
         plt.close(fig)
         os.replace(tmp, path)
         self.written.append(file)
+        if hidden is not None:
+            self.hidden.append((file, hidden))
 
     def path_of(self, name):
         for attrs, g in layer_features(self.gpkg, "trajectories"):
@@ -186,7 +351,7 @@ class Figures:
             ax.plot(s[:, 0], s[:, 1], color="#d62728", linewidth=1.2, zorder=5,
                     label="optimal path from %s" % attrs["departure_iso"] if k == 0 else None)
             ax.plot(s[0, 0], s[0, 1], "o", color="#d62728", zorder=6)
-        self.finish(fig, ax, "value_contours.png")
+        self.finish(fig, ax, "value_contours.png", when=utc(r.description), mapped=np.isfinite(r.data))
 
     def scalar_map(self, tif, file, title, cmap, label, symmetric=False, hours_since=False, scale=1.0):
         path = os.path.join(self.work, tif)
@@ -213,7 +378,7 @@ class Figures:
             p = best["position"]
             ax.plot(p["x_m"] / 1e3, p["y_m"] / 1e3, "*", color="white", markeredgecolor="k", markersize=13, zorder=7,
                     label="best deployment %s" % best["departure"])
-        self.finish(fig, ax, file)
+        self.finish(fig, ax, file, when="all", mapped=np.isfinite(r.data))
 
     def rendezvous(self):
         for r in self.summary["rendezvous"]:
@@ -239,7 +404,8 @@ class Figures:
                     for s in lines(g):
                         ax.plot(s[:, 0], s[:, 1], "k-", linewidth=1.4, zorder=5)
             self.draw_plan_paths(ax, r["plan"])
-            self.finish(fig, ax, "rendezvous_%s.png" % stem)
+            self.finish(fig, ax, "rendezvous_%s.png" % stem, when=utc(r["leader_departure"]),
+                        mapped=np.isfinite(mismatch.data))
 
             tr = Raster(os.path.join(self.work, stem + "_tr.tif"), 1)
             data = np.ma.masked_invalid(tr.data)
@@ -252,7 +418,7 @@ class Figures:
                 cb.set_ticks(ticks)
                 cb.set_ticklabels([hhmm(tr.meta["TIME_ORIGIN"], t) for t in ticks])
                 self.draw_plan_paths(ax, r["plan"])
-                self.finish(fig, ax, "tr_%s.png" % stem)
+                self.finish(fig, ax, "tr_%s.png" % stem, when="all", mapped=np.isfinite(tr.data))
 
     def draw_plan_paths(self, ax, plan, k=0, with_plan=False):
         """The plan's paths, a colour each from the k-th on; returns the next colour's index."""
@@ -280,7 +446,7 @@ class Figures:
         k = 0
         for p in plans:  # one colour per path across the plans, each labelled with its plan
             k = self.draw_plan_paths(ax, p, k, with_plan=len(plans) > 1)
-        self.finish(fig, ax, "rendezvous_trajectories.png")
+        self.finish(fig, ax, "rendezvous_trajectories.png", when="all", mapped=np.isfinite(r.data))
 
 
 def safe(name):
@@ -311,6 +477,9 @@ def main():
     f.rendezvous()
     f.trajectories()
     print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
+    if f.hidden:
+        print("make_figures: mapped cells under an obstacle fill: %s" % ", ".join(
+            "%s %.1f %%" % (name, 100 * h) for name, h in f.hidden), file=sys.stderr)
     return 0
 
 

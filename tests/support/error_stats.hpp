@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/target.hpp"
 #include "core/value_function.hpp"
 
 namespace tideplan::test {
@@ -39,6 +40,43 @@ ErrorStats measure(const ValueFunction& V, Exact exact, int stride = 1) {
       }
   e.mean_rel = e.count ? sum / e.count : 0;
   return e;
+}
+
+// What physics allows: no vehicle reaches the disc sooner than (distance to it) / (r + max|v|).
+// Counts the reachable node-layers below that bound (less `slack_s` for float rounding) and
+// the nodes inside the disc whose V is not 0.
+struct BoundCheck {
+  long below_bound = 0, nonzero_in_target = 0, checked = 0;
+  double worst_s = 0;  // largest shortfall below the bound
+  int worst_k = -1, worst_i = -1, worst_j = -1;
+  std::string str() const {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%ld of %ld node-layers below the bound (worst %.2f s at layer %d, node %d, %d), %ld non-zero in the disc",
+                  below_bound, checked, worst_s, worst_k, worst_i, worst_j, nonzero_in_target);
+    return buf;
+  }
+};
+
+inline BoundCheck check_lower_bound(const ValueFunction& V, const TargetDisc& target, double max_current_mps,
+                                    double slack_s = 1e-2) {
+  BoundCheck b;
+  const double speed = V.speed_mps + max_current_mps;
+  for (std::size_t k = 0; k < V.departures.size(); ++k)
+    for (int j = 0; j < V.grid.ny; ++j)
+      for (int i = 0; i < V.grid.nx; ++i) {
+        const double v = V.at(k, i, j), d = target.distance_to_centre(V.grid.x(i), V.grid.y(j)) - target.radius_m;
+        if (d <= 0) {
+          b.nonzero_in_target += v != 0;
+          continue;
+        }
+        if (!V.reachable(v)) continue;
+        ++b.checked;
+        const double shortfall = d / speed - v;
+        if (shortfall > slack_s) ++b.below_bound;
+        if (shortfall > b.worst_s) b.worst_s = shortfall, b.worst_k = int(k), b.worst_i = i, b.worst_j = j;
+      }
+  return b;
 }
 
 }  // namespace tideplan::test
