@@ -8,6 +8,9 @@
 
 #include "core/clock.hpp"
 #include "io/flow_artefact.hpp"
+#include "io/maps_artefact.hpp"
+#include "io/value_artefact.hpp"
+#include "tests/support/error_stats.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;
@@ -33,4 +36,25 @@ TEST_CASE("sado-small runs end to end on the synthetic forecast in under a minut
   REQUIRE(window_start.has_value());
   INFO("window starts " << format_iso8601(*window_start));
   REQUIRE(std::fabs(*window_start - *parse_iso8601("2018-09-13T23:27Z")) <= 600);
+
+  // What physics allows, at every node and layer of the real job: no vehicle reaches the
+  // disc sooner than its distance over r + max|v|, V is 0 inside it, and no optimal path
+  // gains more average speed from the current than max|v| / r.
+  const double vmax = read_flow(work / "flow.nc").max_speed_mps();
+  const ValueArtefact values = read_values(work / "value.nc");
+  for (const ValueFunction& V : values.by_speed) {
+    const test::BoundCheck b = test::check_lower_bound(V, values.target, vmax);
+    INFO(V.speed_mps << " m/s, max |v| " << vmax << " m/s: " << b.str());
+    CHECK(b.checked > 1000);
+    CHECK(b.below_bound == 0);
+    CHECK(b.nonzero_in_target == 0);
+  }
+  if (std::filesystem::exists(work / "maps.nc")) {
+    const MapsArtefact maps = read_maps(work / "maps.nc");
+    double highest = -INFINITY;
+    for (const float g : maps.deployment.velocity_gain)
+      if (std::isfinite(g)) highest = std::max(highest, double(g));
+    INFO("velocity gain up to " << highest << ", max |v| / r = " << vmax / maps.speed_mps);
+    CHECK(highest <= vmax / maps.speed_mps);
+  }
 }
