@@ -46,11 +46,20 @@ struct Step {
   double dt, r;
   double vmax;  // strongest current anywhere: how far a step can carry the vehicle
   TargetDisc target;
+  double disc_zone_m2;    // (radius + 3/4 cell)^2: where V(t + dt) is the local arrival time
   double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
   double cap;             // time left until the horizon (+inf with hold_last)
   double tolerance;       // values within this of `cap` mean "not reachable in time"
   int step = 0;           // index of the step, to stagger periodic work over the grid
+  // Bicubic values for the chosen step. Not in the steady sweeps: there values only ever
+  // decrease, so a cubic's undershoot would stay and spread instead of being marched away.
+  bool cubic = true;
 };
+
+double disc_zone_m2(const PlaneGrid& g, const TargetDisc& d) {
+  const double reach = d.radius_m + 0.75 * std::max(g.dx_m, g.dy_m);
+  return reach * reach;
+}
 
 // One node's update: where it is and which checks its steps need.
 struct Node {
@@ -110,10 +119,11 @@ inline float shore_value(const Step& s, std::size_t p, double x, double y) {
 }
 
 // V(t + dt) at a point (x, y) that is not inside the disc:
+// - in a cell that touches the disc, or within 3/4 of a cell of it: the exact arrival time
+//   from the point for the current there, since V is a cone there, with its kink at the
+//   disc's edge, that no interpolation follows (a disc smaller than a cell may hold no node
+//   at all), and the marks inside the disc are no times;
 // - four ordinary corners: bilinear (the common case, kept cheap);
-// - a corner inside the disc: the exact arrival time from the point for the current there,
-//   since V's kink at the disc's edge would make any interpolation across it wrong, and
-//   the marks inside the disc are no times at all;
 // - obstacle corners: the point is in water when its clearance is positive (the true
 //   shoreline, not the nodes); V is then fitted to the water nodes around (shore_value),
 //   so values of water next to land are not polluted by obstacles.
@@ -124,19 +134,56 @@ inline float sample_later(const Step& s, double x, double y) {
   const std::size_t n = s.g.nx;
   const float c[4] = {s.later[p], s.later[p + 1], s.later[p + n], s.later[p + n + 1]};
   const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-  const float lowest = std::min(std::min(c[0], c[1]), std::min(c[2], c[3]));
-  if (lowest >= 0 && c[0] + c[1] + c[2] + c[3] < kInvalid)
-    return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
-  if (lowest < 0) {
+  const bool water_corners = c[0] + c[1] + c[2] + c[3] < kInvalid;
+  auto in_water = [&] {
+    const float* cl = s.clearance_later;
+    return w[0] * cl[p] + w[1] * cl[p + 1] + w[2] * cl[p + n] + w[3] * cl[p + n + 1] > 0;
+  };
+  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
+  const bool touches_disc = std::min(std::min(c[0], c[1]), std::min(c[2], c[3])) < 0;
+  if (touches_disc || tx * tx + ty * ty <= s.disc_zone_m2) {
     double u, v;
-    if (!sample_current(s, x, y, u, v)) return kInvalid;
-    return static_cast<float>(
-        arrival_time_uniform(s.target.x_m - x, s.target.y_m - y, u, v, s.r, s.target.radius_m));
+    if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
+    return static_cast<float>(arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m));
   }
-  const float* cl = s.clearance_later;
-  const double phi = w[0] * cl[p] + w[1] * cl[p + 1] + w[2] * cl[p + n] + w[3] * cl[p + n + 1];
-  if (!(phi > 0)) return kInvalid;
+  if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
+  if (!in_water()) return kInvalid;
   return shore_value(s, p, x, y);
+}
+
+// V(t + dt) at (x, y) by bicubic (Catmull-Rom) interpolation over the 4 x 4 nodes around,
+// where all of them hold ordinary values (no obstacle, no mark of the disc); NaN elsewhere.
+// Bilinear interpolation errs by h^2/8 times V's curvature at every step, always upwards
+// where V is convex, and in narrow channels, where isochrones bend round the banks, that
+// sums to percents over a path; the cubic's error is of fourth order. The result is kept
+// within the cell's corner values, so the update stays a bounded combination of later values
+// (no new extremum, the maximum principle holds).
+inline double sample_later_cubic(const Step& s, double x, double y) {
+  const PlaneGrid& g = s.g;
+  const double fi = (x - g.x0_m) * s.inv_dx, fj = (y - g.y0_m) * s.inv_dy;
+  const int i0 = static_cast<int>(std::floor(fi)), j0 = static_cast<int>(std::floor(fj));
+  if (i0 < 1 || j0 < 1 || i0 + 2 >= g.nx || j0 + 2 >= g.ny) return std::numeric_limits<double>::quiet_NaN();
+  const double a = fi - i0, b = fj - j0;
+  auto weights = [](double t, double w[4]) {
+    const double t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
+    w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
+  };
+  double wx[4], wy[4];
+  weights(a, wx);
+  weights(b, wy);
+  double sum = 0;
+  for (int r = 0; r < 4; ++r) {
+    const float* row = s.later + g.index(i0 - 1, j0 - 1 + r);
+    const float c0 = row[0], c1 = row[1], c2 = row[2], c3 = row[3];
+    if (!(std::min(std::min(c0, c1), std::min(c2, c3)) >= 0 && c0 + c1 + c2 + c3 < kInvalid))
+      return std::numeric_limits<double>::quiet_NaN();
+    sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
+  }
+  const std::size_t p = g.index(i0, j0), n = g.nx;
+  const float lo = std::min(std::min(s.later[p], s.later[p + 1]), std::min(s.later[p + n], s.later[p + n + 1]));
+  const float hi = std::max(std::max(s.later[p], s.later[p + 1]), std::max(s.later[p + n], s.later[p + n + 1]));
+  return std::clamp(sum, double(lo), double(hi));
 }
 
 // Fraction of the straight move (x, y) -> (x + mx, y + my) at which it enters the disc;
@@ -156,14 +203,27 @@ inline double entry_fraction(const TargetDisc& d, double x, double y, double mx,
 // foot point, or, when the step enters the target disc, its time of entry minus dt (the
 // move is straight at the step's midpoint velocity, the midpoint rule's own path);
 // +inf when a checked leg crosses an obstacle.
-inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
-  const double ex = h.ex, ey = h.ey;
-  const double x = nd.x, y = nd.y;
-  const double xm = x + 0.5 * s.dt * (s.u0[nd.p] + s.r * ex);
-  const double ym = y + 0.5 * s.dt * (s.v0[nd.p] + s.r * ey);
+// The midpoint (RK2) step from the node with heading h: its midpoint and its move.
+inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, double& ym, double& mx, double& my) {
+  xm = nd.x + 0.5 * s.dt * (s.u0[nd.p] + s.r * h.ex);
+  ym = nd.y + 0.5 * s.dt * (s.v0[nd.p] + s.r * h.ey);
   double um, vm;
-  if (!sample_current(s, xm, ym, um, vm)) return kInvalid;
-  const double mx = s.dt * (um + s.r * ex), my = s.dt * (vm + s.r * ey);
+  if (!sample_current(s, xm, ym, um, vm)) return false;
+  mx = s.dt * (um + s.r * h.ex), my = s.dt * (vm + s.r * h.ey);
+  return true;
+}
+
+inline bool foot_point(const Step& s, const Node& nd, Heading h, double& xf, double& yf) {
+  double xm, ym, mx, my;
+  if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return false;
+  xf = nd.x + mx, yf = nd.y + my;
+  return true;
+}
+
+inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
+  const double x = nd.x, y = nd.y;
+  double xm, ym, mx, my;
+  if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return kInvalid;
   const double xf = x + mx, yf = y + my;
   if (nd.near_target) {
     const double f = entry_fraction(s.target, x, y, mx, my);
@@ -298,7 +358,8 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
   const double dcx = s.target.x_m - nd.x, dcy = s.target.y_m - nd.y;
   const double wx = s.uh[p], wy = s.vh[p];
   const double reach = (s.r + std::sqrt(wx * wx + wy * wy)) * s.dt + s.target.radius_m;
-  nd.near_target = dcx * dcx + dcy * dcy <= std::pow(s.r * s.dt + s.target.radius_m + s.vmax * s.dt, 2);
+  const double step_reach = (s.r + s.vmax) * s.dt + s.target.radius_m;  // with any current
+  nd.near_target = dcx * dcx + dcy * dcy <= step_reach * step_reach;
   if (dcx * dcx + dcy * dcy <= reach * reach) {
     const double T = arrival_time_uniform(dcx, dcy, wx, wy, s.r, s.target.radius_m);
     if (T <= s.dt) {
@@ -328,7 +389,19 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
       found = search_heading(s, i, j, checked, previous, has_previous, true);
   }
   if (found.value < kInvalid) {
-    best = std::min(best, s.dt + double(found.value));
+    // The heading search compares bilinear values (cheap, and the cost is flat at the
+    // optimum); the chosen step's own value is then taken from the bicubic, where it applies.
+    double value = found.value;
+    if (value >= 0 && s.cubic) {
+      double fx, fy;
+      // Not next to the disc, where V is a cone whose curvature the cubic undershoots.
+      const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
+      if (foot_point(s, nd, found.heading, fx, fy) && s.target.distance_to_centre(fx, fy) > near_disc) {
+        const double cubic = sample_later_cubic(s, fx, fy);
+        if (!std::isnan(cubic)) value = cubic;
+      }
+    }
+    best = std::min(best, s.dt + value);
     heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
                                            : std::numeric_limits<float>::quiet_NaN();
     heading_y = static_cast<float>(found.heading.ey);
@@ -387,6 +460,10 @@ void check_inputs(const FlowField& flow, const TargetDisc& target, double r,
 }
 
 }  // namespace
+
+double step_length_m(const SolverSettings& s, const PlaneGrid& g) {
+  return std::min(s.max_step_length_m, s.max_step_cells * std::min(g.dx_m, g.dy_m));
+}
 
 double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) {
   if (s.unreachable_s > 0) return s.unreachable_s;
@@ -475,7 +552,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
 
   const double vmax = flow.max_speed_mps();
   const double dt_target =
-      settings.internal_step_s > 0 ? settings.internal_step_s : settings.max_step_length_m / (r + vmax);
+      settings.internal_step_s > 0 ? settings.internal_step_s : step_length_m(settings, g) / (r + vmax);
   const Schedule schedule = internal_times(window, dt_target);
   const int steps = static_cast<int>(schedule.times.size()) - 1;
   rep.internal_steps = steps;
@@ -525,7 +602,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
 
     const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), clearance_now.data(),
                  clearance_later.data(), near_obstacle.data(), may_reach.data(), dt, r, vmax, target,
-                 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
+                 disc_zone_m2(g, target), 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
@@ -569,7 +646,7 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
   for (std::size_t p = 0; p < n; ++p)
     if (in_target[p]) V[p] = kInTarget;
   const Step s{g, V.data(), u, v, u, v, clearance, clearance, near_obstacle.data(), may_reach.data(), tau, r, vmax,
-               target, 1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0};
+               target, disc_zone_m2(g, target), 1 / g.dx_m, 1 / g.dy_m, double(kInvalid), 0.0, 0, false};
   // Values only ever decrease, as in fast sweeping: the iteration is monotone and cannot
   // cycle between two headings of nearly equal cost.
   return sweep_until_converged(g, tolerance_s, max_sweeps, [&](int i, int j) {

@@ -14,7 +14,10 @@ struct SolverSettings {
   // Internal time step of the semi-Lagrangian march; 0 = automatic: the largest step that
   // divides the departure step and moves the vehicle at most max_step_length_m per step.
   double internal_step_s = 0;
-  double max_step_length_m = 350;
+  double max_step_length_m = 500;
+  // and at most this many cells: a straight step cannot follow a shore curving within it
+  // (a 500 m chord of a 1 km island passes 31 m outside it), which shows on fine grids.
+  double max_step_cells = 7;
   // M; 0 = automatic: 10 x (horizon - window start), at least 1 day.
   double unreachable_s = 0;
   // Steady fast-sweeping solver: stop when a full set of 4 sweeps changes no value by more

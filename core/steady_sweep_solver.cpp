@@ -126,7 +126,7 @@ std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const 
     clearance_from_flags(g, obstacle, FlowField::kFlagClearanceCells, from_flags);
     clearance = from_flags.data();
   }
-  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, clearance, target, r, settings.max_step_length_m,
+  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, clearance, target, r, step_length_m(settings, g),
                                               std::max(settings.steady_tolerance_s, 0.05),
                                               settings.steady_max_sweeps, out);
   for (std::size_t p = 0; p < n; ++p) {

@@ -55,6 +55,9 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
                                   const TargetDisc& target, double r, double step_length_m, double tolerance_s,
                                   int max_sweeps, std::vector<float>& V);
 
+// Longest move of one internal step: max_step_length_m, at most max_step_cells cells.
+double step_length_m(const SolverSettings& settings, const PlaneGrid& grid);
+
 // Unreachable value M for a window when the settings leave it automatic.
 double unreachable_value_for(const DepartureWindow& window, const SolverSettings& settings);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "io/projection.hpp"
@@ -156,6 +157,7 @@ void read_solver(const ScenarioFile& f, Scenario& s) {
   if (const auto L = f.optional_number("solver.max_step_length_m")) {
     if (!(*L > 0)) f.fail("solver.max_step_length_m", "a positive length in metres");
     s.solver.max_step_length_m = *L;
+    s.solver.max_step_cells = std::numeric_limits<double>::infinity();  // a length given is the length used
   }
   if (f.text("solver.unreachable_value") != "auto")
     s.solver.unreachable_s = f.duration_s("solver.unreachable_value");

@@ -66,8 +66,8 @@ TEST_CASE("case 2: uniform tidal current, 201 x 201 x 73 (the reference table's 
   const ErrorStats e = tide_case(201, 2);
   INFO(e.str());
   CHECK(e.count > 100000);
-  CHECK(e.mean_rel <= 0.002);  // reference solver: 4.9 %
-  CHECK(e.max_abs_s <= 60);    // reference solver: 1098 s
+  CHECK(e.mean_rel <= 0.001);  // reference solver: 5.8 %
+  CHECK(e.max_abs_s <= 30);    // reference solver: 1098 s
 }
 
 TEST_CASE("case 2: observed order of convergence >= 0.8 over two refinements") {
@@ -107,8 +107,8 @@ TEST_CASE("case 3: solid-body rotation, current stronger than the vehicle far fr
   });
   INFO(e.str());
   CHECK(e.count > 5000);
-  CHECK(e.mean_rel < 0.015);  // dominated by cells next to the target, where V is small
-  CHECK(e.max_abs_s < 60);
+  CHECK(e.mean_rel < 0.005);  // dominated by cells next to the target, where V is small
+  CHECK(e.max_abs_s < 30);
 }
 
 // The obstacle as its true boundary: the clearance is the exact distance to the circle.

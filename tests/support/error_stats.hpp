@@ -43,8 +43,10 @@ ErrorStats measure(const ValueFunction& V, Exact exact, int stride = 1) {
 }
 
 // What physics allows: no vehicle reaches the disc sooner than (distance to it) / (r + max|v|).
-// Counts the reachable node-layers below that bound (less `slack_s` for float rounding) and
-// the nodes inside the disc whose V is not 0.
+// Counts the reachable node-layers below that bound and the nodes inside the disc whose V is
+// not 0. The slack, 2e-4 of the bound (1 s in 5000 s), is the bicubic interpolation's own
+// error where V is the bound itself (a straight path in still water: a cone); the failure
+// this guards against was V at 58 % of the bound.
 struct BoundCheck {
   long below_bound = 0, nonzero_in_target = 0, checked = 0;
   double worst_s = 0;  // largest shortfall below the bound
@@ -59,7 +61,7 @@ struct BoundCheck {
 };
 
 inline BoundCheck check_lower_bound(const ValueFunction& V, const TargetDisc& target, double max_current_mps,
-                                    double slack_s = 1e-2) {
+                                    double slack = 2e-4) {
   BoundCheck b;
   const double speed = V.speed_mps + max_current_mps;
   for (std::size_t k = 0; k < V.departures.size(); ++k)
@@ -73,7 +75,7 @@ inline BoundCheck check_lower_bound(const ValueFunction& V, const TargetDisc& ta
         if (!V.reachable(v)) continue;
         ++b.checked;
         const double shortfall = d / speed - v;
-        if (shortfall > slack_s) ++b.below_bound;
+        if (shortfall > slack * d / speed + 1e-2) ++b.below_bound;
         if (shortfall > b.worst_s) b.worst_s = shortfall, b.worst_k = int(k), b.worst_i = i, b.worst_j = j;
       }
   return b;
