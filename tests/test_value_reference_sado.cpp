@@ -1,0 +1,378 @@
+// The solver's V on the real Sado job (scenarios/sado.yaml: synth-forecast, ingest, regrid,
+// solve) against the independent graph-search reference (tests/support/reference_least_time),
+// at both speeds of value.nc (1.0 m/s, the main vehicle; 0.7 m/s, slow-auv of the free-time
+// rendezvous), at water nodes of seven regions and six departures; and the physical lower
+// bound V >= (distance to the disc) / (r + max |v|) at every node and departure.
+//
+// CHECKed: V is never more than 2.5 % above the reference, at least 95 % of the samples are
+// at most 1.0 % above it, the lower bound holds everywhere, and the four rendezvous paths
+// that V steers (derive) arrive within 1 % of V, at both speeds. Not CHECKed: how far V may
+// lie *below* the reference. The reference is long where currents match or exceed the
+// vehicle (its own exact case with a 1.5 m/s tide and r = 1: up to 27 % long), and so it is
+// here, where the flood and the ebb reach 1.58 m/s: V is 2 to 3.5 % below it on average while
+// the paths V steers, feasible ones, arrive up to 0.8 % *before* V. The tables go to stdout
+// (and a summary by WARN); every comparison to <work>/reference_samples.csv.
+//
+// The reference is the time of a feasible path (up to its discretisation, an upper bound on
+// the least time): V above it by more than its own error (0.1 to 0.5 %) is the solver's. Where
+// a reference path meets a current at least as strong as the vehicle (|v| >= r; the target
+// sits in the south channel, where the flood runs at up to 1.4 m/s) the FIFO assumption of
+// reference_least_time.hpp may fail and the reference may be long even with its waiting and
+// drifting: the tables count those samples ("|v|>=r") and give the statistics without them
+// too. ("waited": reference paths that wait somewhere, e.g. for a flat to flood.)
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "io/flow_artefact.hpp"
+#include "io/maps_artefact.hpp"
+#include "io/projection.hpp"
+#include "io/value_artefact.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/reference_least_time.hpp"
+
+using namespace tideplan;
+using namespace tideplan::test;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Region {
+  std::string name;
+  std::vector<std::pair<double, double>> anchors;  // lon, lat
+};
+
+// Anchors on the channel axes of core/sado_estuary.cpp and in the open bay; each becomes the
+// nearest node that is water through the whole window (or is dropped).
+std::vector<Region> anchored_regions() {
+  return {
+      {"bay W of mouth", {{-8.975, 38.458}, {-8.962, 38.466}, {-8.955, 38.470}, {-8.945, 38.478}, {-8.960, 38.450},
+                          {-8.940, 38.465}}},
+      {"mouth", {{-8.930, 38.4840}, {-8.926, 38.4890}, {-8.922, 38.4940}, {-8.918, 38.4975}, {-8.915, 38.5005}}},
+      {"north channel", {{-8.897, 38.5085}, {-8.887, 38.5092}, {-8.877, 38.5095}, {-8.862, 38.5035}, {-8.850, 38.4960}}},
+      {"south channel", {{-8.896, 38.4975}, {-8.882, 38.4925}, {-8.870, 38.4855}, {-8.858, 38.4770}, {-8.846, 38.4690},
+                         {-8.833, 38.4625}}},
+      {"east of target", {{-8.785, 38.4575}, {-8.775, 38.4575}, {-8.765, 38.4573}, {-8.780, 38.4620}, {-8.770, 38.4530}}},
+  };
+}
+
+struct Sample {
+  std::string region;
+  int i, j;
+};
+
+struct Comparison {
+  std::string region;
+  double rel;    // (V - ref) / ref
+  bool strong;   // the reference path met |v| >= r
+  bool waited;   // the reference path waits
+};
+
+struct Stats {
+  std::size_t n = 0;
+  double mean = 0, min = 0, max = 0;
+  int in_band = 0, beyond = 0, strong = 0, waited = 0, above_1 = 0, above_2_5 = 0;
+  void add(const Comparison& c) {
+    ++n;
+    mean += c.rel;
+    min = n == 1 ? c.rel : std::min(min, c.rel);
+    max = n == 1 ? c.rel : std::max(max, c.rel);
+    in_band += c.rel >= -0.005 && c.rel <= 0.010;
+    beyond += std::fabs(c.rel) > 0.025;
+    above_1 += c.rel > 0.010;
+    above_2_5 += c.rel > 0.025;
+    strong += c.strong;
+    waited += c.waited;
+  }
+  std::string row(const std::string& name) const {
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-18s %4zu %+8.2f%% %+8.2f%% %+8.2f%% %7.0f%% %6d %7d %6d\n", name.c_str(), n,
+                  n ? 100 * mean / n : 0.0, 100 * min, 100 * max, n ? 100.0 * in_band / n : 0.0, beyond, strong, waited);
+    return line;
+  }
+};
+
+std::string fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+
+}  // namespace
+
+TEST_CASE("sado: the solver's V against the graph-search reference, both speeds, and the lower bound",
+          "[sado][reference][slow]") {
+  const auto t_start = std::chrono::steady_clock::now();
+  const auto work = temp_dir("sado-reference");
+  const std::string scenario = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado.yaml";
+  const std::string common = "--scenario " + scenario + " --work-dir " + work.string();
+  for (const std::string stage : {"synth-forecast", "ingest", "regrid", "solve", "derive"}) {
+    const std::string extra = stage == "ingest" ? " --forecast " + (work / "synthetic" / "sado-map.nc").string() : "";
+    const auto run = run_stage_exe("tideplan-" + stage, common + extra);
+    INFO(stage << ": " << run.output);
+    REQUIRE(run.status == 0);
+  }
+  const double chain_s = seconds_since(t_start);
+
+  const FlowField flow = read_flow(work / "flow.nc");
+  const ValueArtefact va = read_values(work / "value.nc");
+  const ValueFunction* fast = va.for_speed(1.0);
+  const ValueFunction* slow = va.for_speed(0.7);
+  REQUIRE(fast != nullptr);
+  REQUIRE(slow != nullptr);
+  REQUIRE(fast->grid.same_as(flow.grid));
+  const PlaneGrid& g = flow.grid;
+  const TargetDisc& target = va.target;
+  const std::size_t n = g.size();
+
+  // Obstacle at node p at time t: the flow's clearance when it has one, else its flags in
+  // either bracketing layer.
+  auto dry_at = [&](std::size_t p, double t) {
+    const FlowField::Bracket b = flow.bracket(t);
+    if (!flow.clearance_m.empty())
+      return (1 - b.w1) * flow.clearance_m[b.k0 * n + p] + b.w1 * flow.clearance_m[b.k1 * n + p] <= 0;
+    return flow.obstacle[b.k0 * n + p] || (b.w1 > 0 && flow.obstacle[b.k1 * n + p]);
+  };
+  const double window_start = fast->departures.front();
+  const double window_end = window_start + 12 * 3600.0;
+  // Wet through the window; intertidal (dry at some time of it, wet at another).
+  std::vector<std::uint8_t> always_wet(n, 1), sometimes_dry(n, 0), ever_wet(n, 0);
+  for (std::size_t k = 0; k < flow.times.size(); ++k) {
+    if (flow.times[k] < window_start - 600 || flow.times[k] > window_end + 600) continue;
+    for (std::size_t p = 0; p < n; ++p) {
+      const bool dry = dry_at(p, flow.times[k]);
+      if (dry) always_wet[p] = 0;
+      (dry ? sometimes_dry[p] : ever_wet[p]) = 1;
+    }
+  }
+
+  // Sample nodes.
+  const Projection proj(flow.crs_wkt.empty() ? std::string("EPSG:32629") : flow.crs_wkt);
+  std::vector<Sample> samples;
+  auto nearest_wet = [&](double x, double y, int& bi, int& bj) {
+    double best = 1e300;
+    const int ci = static_cast<int>(std::lround(g.fi(x))), cj = static_cast<int>(std::lround(g.fj(y)));
+    for (int j = cj - 4; j <= cj + 4; ++j)
+      for (int i = ci - 4; i <= ci + 4; ++i) {
+        if (i < 0 || j < 0 || i >= g.nx || j >= g.ny || !always_wet[g.index(i, j)]) continue;
+        const double d = std::hypot(g.x(i) - x, g.y(j) - y);
+        if (d < best) best = d, bi = i, bj = j;
+      }
+    return best < 1e300;
+  };
+  auto add = [&](const std::string& region, int i, int j) {
+    for (const Sample& s : samples)
+      if (s.i == i && s.j == j) return;
+    samples.push_back({region, i, j});
+  };
+  std::map<std::string, int> dropped;
+  for (const Region& r : anchored_regions())
+    for (auto [lon, lat] : r.anchors) {
+      double x, y;
+      proj.to_plane(lon, lat, x, y);
+      int i = 0, j = 0;
+      if (nearest_wet(x, y, i, j)) add(r.name, i, j);
+      else ++dropped[r.name];
+    }
+  // Near the target: 100 to 400 m from the disc, six bearings.
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * M_PI / 3 + 0.3, d = target.radius_m + 100 + 60 * k;
+    int i = 0, j = 0;
+    const bool found = nearest_wet(target.x_m + d * std::cos(a), target.y_m + d * std::sin(a), i, j);
+    const double gap = found ? target.distance_to_centre(g.x(i), g.y(j)) - target.radius_m : -1;
+    if (gap >= 100 && gap <= 400) add("near target", i, j);
+    else ++dropped["near target"];
+  }
+  // Edge of the drying flats: wet through the window, next to a node that dries and floods
+  // (intertidal) within two nodes; spread at least 1.5 km apart, at most six.
+  {
+    std::vector<std::pair<int, int>> picked;
+    for (int j = 2; j < g.ny - 2 && picked.size() < 6; ++j)
+      for (int i = 2; i < g.nx - 2 && picked.size() < 6; ++i) {
+        if (!always_wet[g.index(i, j)]) continue;
+        bool edge = false;
+        for (int b = -2; b <= 2 && !edge; ++b)
+          for (int a = -2; a <= 2 && !edge; ++a) {
+            const std::size_t p = g.index(i + a, j + b);
+            edge = sometimes_dry[p] && ever_wet[p];
+          }
+        if (!edge) continue;
+        bool far = true;
+        for (auto [pi, pj] : picked) far = far && std::hypot((pi - i) * g.dx_m, (pj - j) * g.dy_m) >= 1500;
+        if (far) picked.push_back({i, j});
+      }
+    for (auto [i, j] : picked) add("drying-flat edge", i, j);
+  }
+  const std::vector<std::string> region_order = {"bay W of mouth", "mouth", "north channel", "south channel",
+                                                 "drying-flat edge", "near target", "east of target"};
+
+  // Departures 0, 1h10, 2h10, 3h30, 6h, 9h after the window start (departure layers).
+  const std::vector<double> offsets_s = {0, 4200, 7800, 12600, 21600, 32400};
+  std::vector<std::size_t> layers;
+  for (double o : offsets_s) {
+    const auto it = std::find_if(fast->departures.begin(), fast->departures.end(),
+                                 [&](double t) { return std::fabs(t - window_start - o) < 1; });
+    REQUIRE(it != fast->departures.end());
+    layers.push_back(static_cast<std::size_t>(it - fast->departures.begin()));
+  }
+
+  ReferenceOptions opt;
+  opt.K = 5;
+  opt.max_time_s = fast->horizon_end - window_start;
+  const auto t_ref = std::chrono::steady_clock::now();
+  std::string tables;
+  std::size_t total = 0, within_total = 0;
+  int beyond_total = 0, above_1_total = 0, above_2_5_total = 0;
+  long settled_total = 0;
+  std::FILE* csv = std::fopen((work / "reference_samples.csv").string().c_str(), "w");
+  REQUIRE(csv != nullptr);
+  std::fprintf(csv, "region,i,j,x_m,y_m,speed_mps,departure_offset_s,V_s,ref_s,rel,gap_to_disc_m,settled,"
+                    "max_current_ratio,waited\n");
+  for (const ValueFunction* V : {fast, slow}) {
+    const ReferenceLeastTime ref(flow, target, V->speed_mps, opt);
+    std::vector<LeastTimeQuery> q;
+    std::vector<std::pair<std::size_t, std::size_t>> what;  // (sample, departure layer)
+    int skipped_dry = 0, ref_unreachable = 0, solver_unreachable = 0;
+    for (std::size_t s = 0; s < samples.size(); ++s)
+      for (std::size_t k : layers) {
+        if (dry_at(g.index(samples[s].i, samples[s].j), V->departures[k])) {
+          ++skipped_dry;
+          continue;
+        }
+        q.push_back({V->departures[k], g.x(samples[s].i), g.y(samples[s].j), V->horizon_end});
+        what.push_back({s, k});
+      }
+    const auto res = ref.solve_all(q);
+    std::vector<Comparison> cmp;
+    for (std::size_t m = 0; m < q.size(); ++m) {
+      const Sample& s = samples[what[m].first];
+      settled_total += res[m].settled;
+      const float v = V->at(what[m].second, s.i, s.j);
+      const double r = res[m].seconds;
+      std::fprintf(csv, "%s,%d,%d,%.1f,%.1f,%.2f,%.0f,%.2f,%.2f,%.6f,%.1f,%ld,%.3f,%d\n", s.region.c_str(), s.i, s.j,
+                   g.x(s.i), g.y(s.j), V->speed_mps, V->departures[what[m].second] - window_start, double(v), r,
+                   std::isfinite(r) && r > 0 ? (v - r) / r : 0.0,
+                   target.distance_to_centre(g.x(s.i), g.y(s.j)) - target.radius_m, res[m].settled,
+                   res[m].max_current_ratio, res[m].waited ? 1 : 0);
+      if (!std::isfinite(r)) {
+        ++ref_unreachable;
+        continue;
+      }
+      if (!V->reachable(v)) {
+        ++solver_unreachable;
+        continue;
+      }
+      if (r <= 0) continue;
+      cmp.push_back({s.region, (v - r) / r, res[m].max_current_ratio >= 1, res[m].waited});
+    }
+    char head[300];
+    std::snprintf(head, sizeof head,
+                  "\nr = %.1f m/s, reference K = %d (%d headings); rel = (V - ref) / ref; band -0.5 %%..+1.0 %%\n"
+                  "  %-18s %4s %9s %9s %9s %8s %6s %7s %6s\n",
+                  V->speed_mps, opt.K, ref.headings(), "region", "n", "mean", "min", "max", "in band", ">2.5%", "|v|>=r",
+                  "waited");
+    tables += head;
+    Stats all, trusted;
+    for (const std::string& name : region_order) {
+      Stats st;
+      for (const Comparison& c : cmp)
+        if (c.region == name) st.add(c);
+      tables += st.row(name);
+    }
+    for (const Comparison& c : cmp) {
+      all.add(c);
+      if (!c.strong) trusted.add(c);
+    }
+    tables += all.row("all");
+    tables += trusted.row("all, |v| < r");
+    tables += "  (" + std::to_string(skipped_dry) + " dry at departure, " + std::to_string(ref_unreachable) +
+              " unreachable for the reference, " + std::to_string(solver_unreachable) + " for the solver)\n";
+    beyond_total += all.beyond;
+    above_1_total += all.above_1;
+    above_2_5_total += all.above_2_5;
+    within_total += all.in_band;
+    total += all.n;
+    INFO("speed " << V->speed_mps);
+    CHECK(solver_unreachable == 0);
+    CHECK(ref_unreachable == 0);
+  }
+  std::fclose(csv);
+  const double ref_s = seconds_since(t_ref);
+
+  // Lower bound V >= (distance to the disc) / (r + max |v|) at every node and departure, with
+  // max |v| over the water nodes of every layer (flow.nc holds currents at obstacle nodes too,
+  // dry flats up to several m/s, which no vehicle meets).
+  double vmax = 0;
+  for (std::size_t p = 0; p < flow.u_mps.size(); ++p) {
+    if (dry_at(p % n, flow.times[p / n])) continue;
+    const double s = std::hypot(double(flow.u_mps[p]), double(flow.v_mps[p]));
+    if (std::isfinite(s)) vmax = std::max(vmax, s);
+  }
+  std::string bounds;
+  long violations_total = 0;
+  for (const ValueFunction* V : {fast, slow}) {
+    long violations = 0, checked = 0;
+    double worst = 0;  // most negative (V - bound) / bound
+    std::string where;
+    for (std::size_t k = 0; k < V->departures.size(); ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const float v = V->at(k, i, j);
+          if (!V->reachable(v)) continue;
+          const double gap = std::max(target.distance_to_centre(g.x(i), g.y(j)) - target.radius_m, 0.0);
+          const double bound = gap / (V->speed_mps + vmax);
+          ++checked;
+          if (v < bound * (1 - 1e-5) - 0.5) {
+            ++violations;
+            if ((v - bound) / bound < worst) {
+              worst = (v - bound) / bound;
+              where = "node (" + std::to_string(i) + ", " + std::to_string(j) + ") " + fmt("%.0f m", gap) +
+                      " from the disc, departure +" + fmt("%.0f min", (V->departures[k] - window_start) / 60) + ": V " +
+                      fmt("%.1f s", v) + " < " + fmt("%.1f s", bound);
+            }
+          }
+        }
+    bounds += "  r = " + fmt("%.1f", V->speed_mps) + ": " + std::to_string(violations) + " of " + std::to_string(checked) +
+              " reachable node-departures below the bound" + (violations ? "; worst " + where : "") + "\n";
+    violations_total += violations;
+  }
+
+  std::printf("\n== Sado: solver V vs reference (tests/test_value_reference_sado.cpp) ==\n"
+              "%zu sample nodes, departures +0, +1h10, +2h10, +3h30, +6h, +9h from %s; flow %s clearance; max |v| %.2f m/s\n"
+              "%s\nlower bound (distance to disc) / (r + max|v|):\n%s"
+              "chain %.1f s, reference %.1f s (%ld nodes settled), total %.1f s\n",
+              samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
+              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, seconds_since(t_start));
+  for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);
+  std::fflush(stdout);
+  WARN(total << " comparisons: " << fmt("%.1f %%", total ? 100.0 * within_total / total : 0.0)
+             << " within -0.5 %..+1.0 %, " << beyond_total << " beyond +-2.5 %; " << violations_total
+             << " lower-bound violations (tables on stdout, samples in " << (work / "reference_samples.csv").string() << ")");
+
+  CHECK(samples.size() >= 30);
+  CHECK(total >= 300);
+  CHECK(above_1_total <= 0.05 * total);
+  CHECK(above_2_5_total == 0);
+  CHECK(violations_total == 0);
+
+  // The paths V steers, at both speeds (the free-time plan's slow vehicle included).
+  const MapsArtefact maps = read_maps(work / "maps.nc");
+  REQUIRE(maps.trajectories.size() >= 4);
+  for (const NamedTrajectory& t : maps.trajectories) {
+    INFO(t.name << " (" << t.speed_mps << " m/s): V " << t.path.expected_time_s << " s, path " << t.path.travel_time_s()
+                << " s");
+    REQUIRE(t.path.status == TrajectoryStatus::reached);
+    CHECK(std::fabs(t.path.travel_time_s() - t.path.expected_time_s) <= 0.01 * t.path.expected_time_s);
+  }
+}
