@@ -396,7 +396,8 @@ float update_node(const Step& s, int i, int j, float& heading_x, float& heading_
       double fx, fy;
       // Not next to the disc, where V is a cone whose curvature the cubic undershoots.
       const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
-      if (foot_point(s, nd, found.heading, fx, fy) && s.target.distance_to_centre(fx, fy) > near_disc) {
+      if (foot_point(s, nd, found.heading, fx, fy) &&
+          (fx - s.target.x_m) * (fx - s.target.x_m) + (fy - s.target.y_m) * (fy - s.target.y_m) > near_disc * near_disc) {
         const double cubic = sample_later_cubic(s, fx, fy);
         if (!std::isnan(cubic)) value = cubic;
       }
