@@ -56,10 +56,13 @@ TEST_CASE("case 1: uniform steady current, straight optimal paths") {
     const double ex = exact_uniform_steady(V.grid.x(i), V.grid.y(j), 6000, 5000, 100, 1.0, wx, wy);
     return V.departures[k] + ex < 0.9 * w.horizon_end ? ex : -1.0;
   });
-  INFO(e.str());
+  const BoundCheck b = check_lower_bound(V, target, std::hypot(wx, wy));
+  INFO(e.str() << "; " << b.str());
   CHECK(e.count > 40000);
   CHECK(e.mean_rel < kCase1MeanRel);
   CHECK(e.max_abs_s < kCase1MaxS);
+  CHECK(b.below_bound == 0);
+  CHECK(b.nonzero_in_target == 0);
 }
 
 TEST_CASE("case 2: uniform tidal current, 201 x 201 x 73 (the reference table's grid)") {
@@ -68,6 +71,21 @@ TEST_CASE("case 2: uniform tidal current, 201 x 201 x 73 (the reference table's 
   CHECK(e.count > 100000);
   CHECK(e.mean_rel <= 0.001);  // reference solver: 5.8 %
   CHECK(e.max_abs_s <= 30);    // reference solver: 1098 s
+}
+
+TEST_CASE("case 2: V respects the physical bound at every node and layer, and is 0 in the disc") {
+  const TideUniform tide;
+  const FlowField flow = uniform_flow(101, 101, 100, every(300, 43200), [&](double t) {
+    return std::pair{tide.w0 * std::sin(2 * M_PI * t / tide.period_s), tide.wy};
+  });
+  const TargetDisc target{8000, 5000, 100};
+  const ValueFunction V = solve_value_function(flow, target, 1.0, DepartureWindow::from_duration(0, 43200, 600, 0),
+                                               SolverSettings{});
+  const BoundCheck b = check_lower_bound(V, target, std::hypot(tide.w0, tide.wy));
+  INFO(b.str());
+  CHECK(b.checked > 100000);
+  CHECK(b.below_bound == 0);
+  CHECK(b.nonzero_in_target == 0);
 }
 
 TEST_CASE("case 2: observed order of convergence >= 0.8 over two refinements") {
@@ -105,7 +123,10 @@ TEST_CASE("case 3: solid-body rotation, current stronger than the vehicle far fr
     // Paths keep their distance to the centre or shrink it: inside 4.5 km they stay in the grid.
     return std::hypot(x, y) < 4500 ? exact_rotation(x, y, 100, 1.0) : -1.0;
   });
-  INFO(e.str());
+  const BoundCheck b = check_lower_bound(V, target, flow.max_speed_mps());
+  INFO(e.str() << "; " << b.str());
+  CHECK(b.below_bound == 0);
+  CHECK(b.nonzero_in_target == 0);
   CHECK(e.count > 5000);
   CHECK(e.mean_rel < 0.005);  // dominated by cells next to the target, where V is small
   CHECK(e.max_abs_s < 30);
