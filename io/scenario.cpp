@@ -46,6 +46,18 @@ void check_keys(const ScenarioFile& f, const std::string& key, const std::vector
     }
 }
 
+// The name becomes part of the output folder (out/NAME) and file names, so it is a plain word.
+const std::string kPlainName =
+    "a plain name: letters, digits, '-', '_' and '.', at most 100 characters, not starting with '.'";
+
+bool plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+           c == '.';
+  });
+}
+
 // "122 kB", "3.8 MB", "1.2 GiB": sizes a person reads at a glance.
 std::string size_text(double bytes) {
   char buf[32];
@@ -254,7 +266,14 @@ Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   Scenario s;
   s.file = scenario_file;
   s.name = f.text("name");
-  if (s.name.empty()) s.name = scenario_file.stem().string();
+  if (s.name.empty()) {
+    s.name = scenario_file.stem().string();
+    if (!plain_name(s.name))
+      throw InputError(scenario_file.string() + ": key 'name': expected " + kPlainName + "; unset, it is the file's name, " +
+                       shown_value(s.name) + " (set name: or rename the file)");
+  } else if (!plain_name(s.name)) {
+    f.fail("name", kPlainName);
+  }
   const std::string work = f.text("work_dir");
   s.work_dir = work.empty() ? fs::path("out") / s.name : fs::path(work);
   read_forecast(f, s);

@@ -1,6 +1,7 @@
 #include "io/scenario_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <regex>
 
@@ -47,9 +48,28 @@ YAML::Node walk(const YAML::Node& root, const std::string& key) {
   return cur;
 }
 
+}  // namespace
+
+std::string shown_value(const std::string& v) {
+  std::string out;
+  for (const char c : v.substr(0, 60)) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  if (v.size() > 60) out += "... (" + std::to_string(v.size()) + " characters)";
+  return "'" + out + "'";
+}
+
+namespace {
+
 std::string describe(const YAML::Node& n) {
   if (!n || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return shown_value(n.Scalar());
   if (n.IsSequence()) return "a list";
   return "a mapping";
 }

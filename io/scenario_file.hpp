@@ -12,6 +12,10 @@
 
 namespace tideplan {
 
+// A value as an error message shows it: in single quotes, on one line (control characters as
+// \xNN), at most 60 characters of it.
+std::string shown_value(const std::string& value);
+
 class ScenarioFile {
  public:
   // Reads the defaults and the scenario; throws InputError on malformed YAML or unknown keys.

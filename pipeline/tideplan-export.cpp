@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 
 #include "core/errors.hpp"
 #include "io/atomic_output.hpp"
+#include "io/child_process.hpp"
 #include "io/export_provenance.hpp"
 #include "io/export_summary.hpp"
 #include "io/flow_artefact.hpp"
@@ -75,9 +75,10 @@ NamedTrajectory deployment_path(const BestDeployment& b, const ValueFunction& v,
 void run_figures(const Scenario& s) {
   const fs::path script = ScenarioFile::default_defaults_path().parent_path().parent_path() /
                           "scripts" / "report" / "make_figures.py";
-  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + s.work_dir.string() + "'";
-  Log::info("figures: " + cmd);
-  const int st = std::system(cmd.c_str());
+  // An argument vector, not a command line: a quote or `;` in the work folder stays text.
+  const std::vector<std::string> argv{"/usr/bin/python3", script.string(), s.work_dir.string()};
+  Log::info("figures: " + shown_command(argv));
+  const int st = run_program(argv);
   if (st != 0) throw std::runtime_error("figures: " + script.string() + " failed (status " + std::to_string(st) + ")");
 }
 

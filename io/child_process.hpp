@@ -1,0 +1,18 @@
+#pragma once
+// Child processes from an argument vector, never through a shell: no text of a scenario, a
+// path or $FORECAST is ever parsed as a command line (docs/operations.md, "Threat model").
+#include <string>
+#include <vector>
+
+namespace tideplan {
+
+// Runs argv[0] (an absolute path; no PATH search) with the remaining arguments as they are,
+// sharing stdin/stdout/stderr, and waits for it. Returns its exit status, or 128 + the signal
+// that ended it. Throws std::runtime_error when it cannot be started.
+int run_program(const std::vector<std::string>& argv);
+
+// "/usr/bin/python3 script.py 'a b'" for log records: each argument that is not a plain word
+// is shown in single quotes, control characters as \xNN (only shown, never run).
+std::string shown_command(const std::vector<std::string>& argv);
+
+}  // namespace tideplan
