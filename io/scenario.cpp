@@ -73,7 +73,7 @@ double physical_memory_bytes() {
 }
 
 void read_forecast(const ScenarioFile& f, Scenario& s) {
-  s.forecast.path = f.text("forecast.path");
+  s.forecast.path = f.path_text("forecast.path");
   s.forecast.layout = f.choice("forecast.layout", {"cf", "roms", "delft3d"});
   for (const std::string& k : f.map_keys("forecast.variables"))
     s.forecast.variables[k] = f.text("forecast.variables." + k);
@@ -274,7 +274,7 @@ Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   } else if (!plain_name(s.name)) {
     f.fail("name", kPlainName);
   }
-  const std::string work = f.text("work_dir");
+  const std::string work = f.path_text("work_dir");
   s.work_dir = work.empty() ? fs::path("out") / s.name : fs::path(work);
   read_forecast(f, s);
   read_area(f, s);

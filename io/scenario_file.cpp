@@ -1,5 +1,6 @@
 #include "io/scenario_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -63,6 +64,11 @@ std::string shown_value(const std::string& v) {
   }
   if (v.size() > 60) out += "... (" + std::to_string(v.size()) + " characters)";
   return "'" + out + "'";
+}
+
+bool has_control_character(const std::string& text) {
+  return std::any_of(text.begin(), text.end(),
+                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
 }
 
 namespace {
@@ -236,8 +242,14 @@ UtcSeconds ScenarioFile::time(const std::string& key) const {
   fail(key, "an ISO 8601 UTC time such as 2018-09-13T23:27Z");
 }
 
-fs::path ScenarioFile::file_path(const std::string& key) const {
+std::string ScenarioFile::path_text(const std::string& key) const {
   const std::string s = text(key);
+  if (has_control_character(s)) fail(key, "a path without control characters (newline, tab)");
+  return s;
+}
+
+fs::path ScenarioFile::file_path(const std::string& key) const {
+  const std::string s = path_text(key);
   if (s.empty()) return {};
   const fs::path p(s);
   return p.is_absolute() ? p : scenario_path_.parent_path() / p;

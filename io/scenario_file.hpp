@@ -15,6 +15,8 @@ namespace tideplan {
 // A value as an error message shows it: in single quotes, on one line (control characters as
 // \xNN), at most 60 characters of it.
 std::string shown_value(const std::string& value);
+// True when the text holds a control character (newline, tab, escape, ...).
+bool has_control_character(const std::string& text);
 
 class ScenarioFile {
  public:
@@ -44,6 +46,9 @@ class ScenarioFile {
   bool flag(const std::string& key) const;
   double duration_s(const std::string& key) const;  // "12h", "10min", "90s"
   UtcSeconds time(const std::string& key) const;    // ISO 8601 UTC
+  // A path as written: any text without control characters (a newline in a path would break
+  // the stages' one-path-a-line --print-io and every log record).
+  std::string path_text(const std::string& key) const;
   // A path in the file, relative to the scenario file's folder unless absolute; "" stays "".
   std::filesystem::path file_path(const std::string& key) const;
   std::size_t list_size(const std::string& key) const;  // a YAML sequence

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "io/log.hpp"
@@ -35,6 +36,14 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
   }
   if (verbose) Log::set_level(LogLevel::debug);
   try {
+    if (forecast.empty())
+      if (const char* env = std::getenv("FORECAST")) forecast = env;
+    for (const auto& [what, path] : {std::pair<const char*, const std::string&>{"--scenario", scenario_file},
+                                     {"--work-dir", work_dir},
+                                     {"--forecast (or $FORECAST)", forecast}})
+      if (has_control_character(path))
+        throw InputError(std::string(what) + ": expected a path without control characters (newline, tab), got " +
+                         shown_value(path));
     StageContext ctx{load_scenario(scenario_file)};
     if (!work_dir.empty()) {
       // The generated synthetic forecast lives in the work folder, so it moves with it
@@ -44,8 +53,6 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
         s.forecast.path = (std::filesystem::path(work_dir) / kSyntheticForecastFile).string();
       s.work_dir = work_dir;
     }
-    if (forecast.empty())
-      if (const char* env = std::getenv("FORECAST")) forecast = env;
     if (!forecast.empty()) ctx.scenario.forecast.path = forecast;
     if (print_io) {
       const StageFiles io = stage.files ? stage.files(ctx.scenario) : StageFiles{};
