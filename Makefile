@@ -5,8 +5,17 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 BIN      := $(BUILD)/bin
 scenario ?=
+# scenario and FORECAST (from the command line or the environment) are text, never expanded
+# by make: a `$(shell ...)` in them stays text. They reach scripts/run-scenario through the
+# environment of its recipe only, never through a command line, and no sub-make (CMake's
+# build) sees them: a make that inherits a variable expands it.
+forecast_given := $(if $(filter undefined,$(origin FORECAST)),,1)
+override scenario := $(value scenario)
+override FORECAST := $(value FORECAST)
+unexport scenario FORECAST
+MAKEOVERRIDES :=
 
-.PHONY: all build bootstrap test bench clean scenario-run
+.PHONY: all build bootstrap test bench clean scenario-run scenario-name
 .DELETE_ON_ERROR:
 
 ifeq ($(scenario),)
@@ -15,7 +24,8 @@ else
 all: scenario-run
 endif
 
-bootstrap:
+# With scenario=, its name is checked before anything is installed or built.
+bootstrap: $(if $(scenario),scenario-name)
 	@scripts/bootstrap
 
 $(BUILD)/CMakeCache.txt: | bootstrap
@@ -37,8 +47,25 @@ clean:
 # The stage chain of a scenario; each stage reruns only when its inputs changed, and the
 # products are published as a set only when all stages succeeded (docs/operations.md).
 # FORECAST=/data/latest/*.nc replaces the scenario's forecast.path (the stages expand the glob).
-ifdef FORECAST
-export FORECAST
-endif
+# GNU make itself exits 2 whenever a recipe fails, so the last line names the runner's own
+# exit status (75: another run holds the lock); cron calls scripts/run-scenario, which exits
+# with it (docs/operations.md).
+scenario-name: private export TIDEPLAN_SCENARIO := $(scenario)
+scenario-name:
+	@case "$$TIDEPLAN_SCENARIO" in \
+	  ''|.*|*[!A-Za-z0-9._-]*) \
+	    printf 'make: scenario=%s: expected the name of a scenarios/NAME.yaml (letters, digits, -, _ and .; not starting with .); for a file elsewhere run scripts/run-scenario FILE\n' "$$TIDEPLAN_SCENARIO" >&2; \
+	    exit 2 ;; \
+	esac
+
+scenario-run: private export TIDEPLAN_SCENARIO := $(scenario)
+scenario-run: private export TIDEPLAN_FORECAST := $(FORECAST)
+scenario-run: private export TIDEPLAN_FORECAST_GIVEN := $(forecast_given)
 scenario-run: build
-	@scripts/run-scenario $(scenario)
+	@[ -z "$$TIDEPLAN_FORECAST_GIVEN" ] || export FORECAST="$$TIDEPLAN_FORECAST"; \
+	status=0; scripts/run-scenario "$$TIDEPLAN_SCENARIO" || status=$$?; \
+	if [ $$status -ne 0 ]; then \
+	  case $$status in 2) why='bad usage, scenario or input';; 75) why='another run holds the lock; try again later';; *) why='failure';; esac; \
+	  echo "make: scripts/run-scenario $$TIDEPLAN_SCENARIO exited with status $$status ($$why)" >&2; \
+	fi; \
+	exit $$status
