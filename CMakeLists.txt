@@ -30,7 +30,19 @@ configure_file(io/version.hpp.in ${CMAKE_BINARY_DIR}/generated/tideplan/version.
 add_subdirectory(core)
 add_subdirectory(planners)
 add_subdirectory(io)
+add_subdirectory(synthetic)
 add_subdirectory(pipeline)
 
 enable_testing()
 add_subdirectory(tests)
+
+# The layering rule at link level (docs/architecture.md): io writes products without the
+# planners that make them, and core links no project library.
+foreach(lower tideplan_core tideplan_io)
+  get_target_property(linked ${lower} LINK_LIBRARIES)
+  foreach(upper tideplan_planners tideplan_synthetic tideplan_stage)
+    if(upper IN_LIST linked)
+      message(FATAL_ERROR "${lower} links ${upper}: io and core must not depend on planners, synthetic or the stages")
+    endif()
+  endforeach()
+endforeach()

@@ -2,11 +2,15 @@
 // The departure times at which the value function is wanted, and the horizon: the latest time
 // by which the target must be reached (V = unreachable beyond it).
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/clock.hpp"
 
 namespace tideplan {
+
+// An interval of allowed departure times [first, last], UTC seconds.
+using DepartureInterval = std::pair<UtcSeconds, UtcSeconds>;
 
 struct DepartureWindow {
   UtcSeconds start = 0;

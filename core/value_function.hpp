@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/clock.hpp"
-#include "core/plane_grid.hpp"
+#include "core/grid/plane_grid.hpp"
 
 namespace tideplan {
 

@@ -1,7 +1,7 @@
 // Stage: model output (forecast.path, forecast.layout) -> forecast.nc. CF quantities on the
 // model's own grid, over the span the scenario's window needs.
-#include "io/forecast_files.hpp"
-#include "io/forecast_ingest.hpp"
+#include "io/readers/forecast_files.hpp"
+#include "io/stages/ingest_stage.hpp"
 #include "io/log.hpp"
 #include "pipeline/stage/stage_main.hpp"
 

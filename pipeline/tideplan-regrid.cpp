@@ -1,11 +1,11 @@
 // Stage: forecast.nc -> flow.nc. The forecast on the solver's Cartesian space-time grid over
 // the operational area, with land, dry and shallow cells and exclusion zones as obstacles.
 #include "core/errors.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/forecast_regrid.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/stages/regrid_stage.hpp"
 #include "io/log.hpp"
-#include "io/place.hpp"
-#include "io/scenario_window.hpp"
+#include "io/scenario/place.hpp"
+#include "io/scenario/scenario_window.hpp"
 #include "pipeline/stage/stage_main.hpp"
 
 using namespace tideplan;

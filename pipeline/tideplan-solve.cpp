@@ -3,12 +3,12 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
-#include "core/value_solver.hpp"
-#include "io/flow_artefact.hpp"
+#include "core/solver/value_solver.hpp"
+#include "io/artefacts/flow_artefact.hpp"
 #include "io/log.hpp"
-#include "io/place.hpp"
-#include "io/scenario_window.hpp"
-#include "io/value_artefact.hpp"
+#include "io/scenario/place.hpp"
+#include "io/scenario/scenario_window.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "pipeline/stage/stage_main.hpp"
 
 using namespace tideplan;

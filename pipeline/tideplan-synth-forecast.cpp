@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
-#include "core/synthetic_forecast.hpp"
+#include "synthetic/synthetic_forecast.hpp"
 #include "io/log.hpp"
-#include "io/sado_synthetic_model.hpp"
+#include "synthetic/sado_synthetic_model.hpp"
 #include "pipeline/stage/stage_main.hpp"
 #include "tideplan/version.hpp"
 

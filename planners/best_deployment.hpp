@@ -10,15 +10,6 @@
 
 namespace tideplan {
 
-struct BestDeployment {
-  int i = 0, j = 0;
-  double x_m = 0, y_m = 0;
-  UtcSeconds departure = 0, arrival = 0;
-  double time_to_target_s = 0;
-  double velocity_gain = 0;  // NaN when the gain path was lost
-  std::size_t candidates = 0;  // reachable candidate cells considered
-};
-
 // `candidate` [y][x]: 1 where deployment is possible; empty = every cell. Cells inside the
 // target disc are not deployments. nullopt when no candidate cell can reach the target.
 std::optional<BestDeployment> best_deployment(const DeploymentMaps& maps, const TargetDisc& target,

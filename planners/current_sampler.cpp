@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/water_clearance.hpp"
+#include "core/flow/water_clearance.hpp"
 
 namespace tideplan {
 

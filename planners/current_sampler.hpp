@@ -1,10 +1,10 @@
 #pragma once
 // The forecast current and obstacles anywhere in space and time, read the way the solver
 // reads them: bilinear in space, linear in time; a point is blocked where the water
-// clearance (core/water_clearance.hpp) is not positive.
+// clearance (core/flow/water_clearance.hpp) is not positive.
 #include <vector>
 
-#include "core/flow_field.hpp"
+#include "core/flow/flow_field.hpp"
 
 namespace tideplan {
 

@@ -16,10 +16,9 @@
 #include <vector>
 
 #include "core/clock.hpp"
+#include "core/departure_window.hpp"
 
 namespace tideplan {
-
-using DepartureInterval = std::pair<UtcSeconds, UtcSeconds>;
 
 // Departures whose V differ by at most this (s) count as ties for t*, and the earliest wins:
 // noise at the level of the solver's rounding must not move t* by hours. It covers the

@@ -6,24 +6,13 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/products/deployment.hpp"
 #include "core/target.hpp"
 #include "planners/current_sampler.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/value_sampler.hpp"
 
 namespace tideplan {
-
-struct DeploymentMaps {
-  PlaneGrid grid;
-  // [y][x]; NaN where the target cannot be reached from the cell in the allowed departures.
-  std::vector<double> deploy_time;     // t*(x), UTC seconds
-  std::vector<float> time_to_target_s;  // V(t*(x), x)
-  std::vector<double> arrival_time;    // t* + V
-  std::vector<float> velocity_gain;    // s / (r V) - 1; NaN also inside the target and where the path was lost
-  std::vector<float> path_length_m;    // s
-  std::size_t reachable_cells = 0, paths_lost = 0;
-  double gain_seconds = 0;  // wall time of the gain map
-};
 
 struct DeploymentOptions {
   std::vector<DepartureInterval> allowed;  // empty: the whole window

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/products/rendezvous_maps.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/value_sampler.hpp"
 
@@ -22,17 +23,6 @@ struct RendezvousLeader {
 
 // The leader's least time V1, nullopt when it cannot reach the target.
 std::optional<double> leader_time_to_target(const ValueSampler& leader, const RendezvousLeader& l);
-
-struct RendezvousMaps {
-  UtcSeconds leader_departure = 0, leader_arrival = 0;
-  double band_s = 0;
-  // [y][x]; NaN where the follower cannot reach the target.
-  std::vector<float> same_departure_mismatch_s;  // Vf(t1, x) - V1
-  std::vector<std::uint8_t> band;                // 1 where |mismatch| <= band_s, else 0
-  std::vector<double> free_departure;            // t_r(x)
-  std::vector<float> free_residual_s;            // t_r + Vf(t_r, x) - A1
-  std::vector<std::uint8_t> free_feasible;       // 1 where |residual| <= band_s, else 0
-};
 
 RendezvousMaps rendezvous_maps(const ValueSampler& follower, const DepartureChoice& choice,
                                UtcSeconds leader_departure, UtcSeconds leader_arrival, double band_s);

@@ -4,18 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 
 namespace tideplan {
-
-const char* to_string(TrajectoryStatus s) {
-  switch (s) {
-    case TrajectoryStatus::reached: return "reached";
-    case TrajectoryStatus::unreachable: return "unreachable";
-    case TrajectoryStatus::lost: return "lost";
-  }
-  return "?";
-}
 
 namespace {
 

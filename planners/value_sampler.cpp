@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/shore_fit.hpp"
+#include "core/solver/shore_fit.hpp"
 
 namespace tideplan {
 namespace {

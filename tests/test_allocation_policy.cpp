@@ -1,4 +1,4 @@
-// The allocation policy (core/allocation_policy.cpp) is what every program links: large
+// The allocation policy (pipeline/runtime/allocation_policy.cpp) is what every program links: large
 // arrays start on a 2 MiB boundary, where the kernel can back them with huge pages, and
 // small ones keep glibc's usual path.
 #include <catch2/catch.hpp>

@@ -9,8 +9,8 @@
 #include <memory>
 #include <sstream>
 
-#include "io/maps_artefact.hpp"
-#include "io/projection.hpp"
+#include "io/artefacts/maps_artefact.hpp"
+#include "io/geo/projection.hpp"
 #include "tests/support/exported_scenario.hpp"
 #include "tests/support/gdal_datasets.hpp"
 
@@ -46,8 +46,10 @@ TEST_CASE("tideplan.gpkg: trajectories and their time-stamped points match maps.
   Dataset d = open_vectors(s.work / "tideplan.gpkg");
   CHECK(std::string(d->GetMetadataItem("TIDEPLAN_SCENARIO")) == "tiny");
   OGRLayer& lines = layer(*d, "trajectories");
-  // The rendezvous leader and both followers, and the best deployment's own path.
-  CHECK(lines.GetFeatureCount() == int(m.trajectories.size()) + 1);
+  // The best deployment's own path (planned by derive), the rendezvous leader and both followers.
+  REQUIRE(m.best);
+  REQUIRE(m.trajectories.front().name == "deployment/" + m.vehicle_name);
+  CHECK(lines.GetFeatureCount() == int(m.trajectories.size()));
   int checked = 0;
   for (auto& f : lines) {
     const std::string name = f->GetFieldAsString("name");
@@ -76,11 +78,11 @@ TEST_CASE("tideplan.gpkg: trajectories and their time-stamped points match maps.
           Approx(s.target_radius_m).margin(5));
     ++checked;
   }
-  CHECK(checked == int(m.trajectories.size()));
+  CHECK(checked == int(m.trajectories.size()) - 1);
   OGRLayer& points = layer(*d, "trajectory_points");
   std::size_t n = 0;
   for (const auto& t : m.trajectories) n += t.path.points.size();
-  CHECK(points.GetFeatureCount() > GIntBig(n));  // and the deployment path's
+  CHECK(points.GetFeatureCount() == GIntBig(n));
   points.SetAttributeFilter("trajectory = 'meet/leader' AND seq = 0");
   auto first = std::unique_ptr<OGRFeature>(points.GetNextFeature());
   REQUIRE(first);
@@ -146,7 +148,7 @@ TEST_CASE("tideplan.gpkg: rendezvous level sets and bands, target, departures an
   CHECK(t->GetGeometryRef()->toPoint()->getX() == Approx(s.target_x_m));
   CHECK(t->GetFieldAsDouble("radius_m") == Approx(s.target_radius_m));
   OGRLayer& deps = layer(*d, "departure_points");
-  CHECK(deps.GetFeatureCount() == int(m.trajectories.size()) + 1);
+  CHECK(deps.GetFeatureCount() == int(m.trajectories.size()));  // the best deployment's is "best deployment"
   OGRLayer& land = layer(*d, "land");
   REQUIRE(land.GetFeatureCount() == 1);
   auto l = std::unique_ptr<OGRFeature>(land.GetNextFeature());

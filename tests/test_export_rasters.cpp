@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "io/file_checksum.hpp"
-#include "io/maps_artefact.hpp"
-#include "io/value_artefact.hpp"
+#include "io/artefacts/maps_artefact.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/exported_scenario.hpp"
 #include "tests/support/gdal_datasets.hpp"
 

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/value_artefact.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/background_run.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/tiny_scenario.hpp"

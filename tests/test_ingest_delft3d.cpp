@@ -9,8 +9,8 @@
 #include <cmath>
 
 #include "core/errors.hpp"
-#include "io/forecast_ingest.hpp"
-#include "io/scenario.hpp"
+#include "io/stages/ingest_stage.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"

@@ -3,12 +3,13 @@
 // current, case 1 of the reference solutions).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
-#include "core/value_solver.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/maps_artefact.hpp"
-#include "io/value_artefact.hpp"
+#include "core/solver/value_solver.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/artefacts/maps_artefact.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;
@@ -147,25 +148,42 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
   }
   CHECK(matched > 20);
 
-  // Trajectories: a leader per plan and the followers with a start.
-  REQUIRE(m.trajectories.size() == 4);
-  CHECK(m.trajectories[0].name == "same-time/leader");
-  CHECK(m.trajectories[1].name == "same-time/auv-2");
-  CHECK(m.trajectories[3].name == "free-time/slow");
+  // The best deployment: the reachable cell of least time to target outside the disc, and its
+  // own optimal path first among the trajectories.
+  REQUIRE(m.best);
+  double least = INFINITY;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const float v = m.deployment.time_to_target_s[g.index(i, j)];
+      if (std::isfinite(v) && !kTarget.contains(g.x(i), g.y(j))) least = std::min(least, double(v));
+    }
+  CHECK(m.best->time_to_target_s == Approx(least));
+  CHECK(m.deployment.time_to_target_s[g.index(m.best->i, m.best->j)] == Approx(least));
+  CHECK(m.best->departure == m.deployment.deploy_time[g.index(m.best->i, m.best->j)]);
+
+  // Trajectories: the best deployment's, then a leader per plan and the followers with a start.
+  REQUIRE(m.trajectories.size() == 5);
+  CHECK(m.trajectories[0].name == "deployment/" + m.vehicle_name);
+  CHECK(m.trajectories[0].path.departure == m.best->departure);
+  CHECK(m.trajectories[0].path.points.front().x_m == Approx(m.best->x_m));
+  CHECK(m.trajectories[1].name == "same-time/leader");
+  CHECK(m.trajectories[2].name == "same-time/auv-2");
+  CHECK(m.trajectories[4].name == "free-time/slow");
   for (const NamedTrajectory& t : m.trajectories) {
     INFO(t.name << ": travel " << t.path.travel_time_s() << " s, V " << t.path.expected_time_s << " s");
     REQUIRE(t.path.status == TrajectoryStatus::reached);
-    REQUIRE(t.path.points.size() > 10);
+    // The best deployment lies next to the disc: a path of a few points.
+    REQUIRE(t.path.points.size() > (t.plan_index < 0 ? 1u : 10u));
     // Against the solver's V and against the exact least time (the path is the more accurate).
-    CHECK(std::fabs(t.path.travel_time_s() - t.path.expected_time_s) < 0.015 * t.path.expected_time_s);
+    CHECK(std::fabs(t.path.travel_time_s() - t.path.expected_time_s) < 0.015 * t.path.expected_time_s + 1.0);
     const double exact = exact_V(t.path.points.front().x_m, t.path.points.front().y_m, t.speed_mps);
-    CHECK(std::fabs(t.path.travel_time_s() - exact) < 0.01 * exact);
+    CHECK(std::fabs(t.path.travel_time_s() - exact) < 0.01 * exact + 1.0);
     CHECK(kTarget.distance_to_centre(t.path.points.back().x_m, t.path.points.back().y_m) ==
           Approx(kTarget.radius_m).margin(1.0));
   }
-  const NamedTrajectory& slow = m.trajectories[3];
+  const NamedTrajectory& slow = m.trajectories[4];
   CHECK(std::fabs(slow.mismatch_s) < 0.01 * slow.path.expected_time_s);
-  CHECK(std::fabs(m.trajectories[1].mismatch_s -
+  CHECK(std::fabs(m.trajectories[2].mismatch_s -
                   (exact_V(2500, 4000, 1.0) - V1)) < 0.01 * V1);
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/deployment_maps.hpp"
 #include "planners/rendezvous.hpp"

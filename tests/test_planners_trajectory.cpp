@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "planners/trajectory.hpp"
 #include "tests/support/fixtures.hpp"
 

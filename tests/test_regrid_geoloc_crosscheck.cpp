@@ -11,10 +11,10 @@
 #include <cmath>
 #include <memory>
 
-#include "io/forecast_artefact.hpp"
-#include "io/forecast_ingest.hpp"
-#include "io/forecast_regrid.hpp"
-#include "io/scenario.hpp"
+#include "io/artefacts/forecast_artefact.hpp"
+#include "io/stages/ingest_stage.hpp"
+#include "io/stages/regrid_stage.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/gdal_datasets.hpp"
 #include "tests/support/model_fixtures.hpp"

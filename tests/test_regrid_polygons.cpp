@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "io/forecast_ingest.hpp"
-#include "io/forecast_regrid.hpp"
-#include "io/scenario.hpp"
+#include "io/stages/ingest_stage.hpp"
+#include "io/stages/regrid_stage.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"

@@ -6,12 +6,12 @@
 
 #include <cmath>
 
-#include "core/value_solver.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/forecast_ingest.hpp"
-#include "io/forecast_regrid.hpp"
-#include "io/place.hpp"
-#include "io/scenario.hpp"
+#include "core/solver/value_solver.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/stages/ingest_stage.hpp"
+#include "io/stages/regrid_stage.hpp"
+#include "io/scenario/place.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"

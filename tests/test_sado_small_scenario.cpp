@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "core/clock.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/maps_artefact.hpp"
-#include "io/value_artefact.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/artefacts/maps_artefact.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/error_stats.hpp"
 #include "tests/support/fixtures.hpp"
 

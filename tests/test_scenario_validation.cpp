@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.hpp"
-#include "io/scenario.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/value_solver.hpp"
-#include "io/flow_artefact.hpp"
+#include "core/solver/value_solver.hpp"
+#include "io/artefacts/flow_artefact.hpp"
 #include "io/netcdf_file.hpp"
-#include "io/value_artefact.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"
 

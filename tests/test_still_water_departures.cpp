@@ -13,7 +13,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "planners/departure_choice.hpp"
 #include "tests/support/fixtures.hpp"
 

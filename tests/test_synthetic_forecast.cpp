@@ -12,7 +12,7 @@
 
 #include "core/clock.hpp"
 #include "io/netcdf_file.hpp"
-#include "io/projection.hpp"
+#include "io/geo/projection.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;

@@ -32,10 +32,10 @@
 #include <vector>
 
 #include "core/clock.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/maps_artefact.hpp"
-#include "io/projection.hpp"
-#include "io/value_artefact.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/artefacts/maps_artefact.hpp"
+#include "io/geo/projection.hpp"
+#include "io/artefacts/value_artefact.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/reference_least_time.hpp"
 
@@ -53,7 +53,7 @@ struct Region {
   std::vector<std::pair<double, double>> anchors;  // lon, lat
 };
 
-// Anchors on the channel axes of core/sado_estuary.cpp and in the open bay; each becomes the
+// Anchors on the channel axes of synthetic/sado_estuary.cpp and in the open bay; each becomes the
 // nearest node that is water through the whole window (or is dropped).
 std::vector<Region> anchored_regions() {
   return {

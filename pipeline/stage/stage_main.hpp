@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.hpp"
+#include "io/scenario/scenario.hpp"
 
 namespace tideplan {
 

@@ -8,7 +8,7 @@
 #include <ctime>
 #include <numbers>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "planners/deployment_maps.hpp"
 
 using namespace tideplan;

@@ -8,11 +8,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/flow_artefact.hpp"
-#include "io/forecast_ingest.hpp"
-#include "io/forecast_regrid.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/stages/ingest_stage.hpp"
+#include "io/stages/regrid_stage.hpp"
 #include "io/log.hpp"
-#include "io/scenario.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"

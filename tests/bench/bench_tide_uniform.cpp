@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/value_solver.hpp"
+#include "core/solver/value_solver.hpp"
 #include "tests/support/error_stats.hpp"
 #include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/flow_field.hpp"
+#include "core/flow/flow_field.hpp"
 
 namespace tideplan::test {
 

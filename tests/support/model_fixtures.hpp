@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "io/model_forecast.hpp"
+#include "io/readers/model_forecast.hpp"
 #include "io/netcdf_file.hpp"
-#include "io/projection.hpp"
+#include "io/geo/projection.hpp"
 #include "tests/support/scenario_text.hpp"
 
 namespace tideplan::test {

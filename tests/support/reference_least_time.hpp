@@ -76,7 +76,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/flow_field.hpp"
+#include "core/flow/flow_field.hpp"
 #include "core/target.hpp"
 
 namespace tideplan::test {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "core/clock.hpp"
-#include "io/flow_artefact.hpp"
-#include "io/projection.hpp"
+#include "io/artefacts/flow_artefact.hpp"
+#include "io/geo/projection.hpp"
 #include "tests/support/fixtures.hpp"
 
 namespace tideplan::test {

@@ -1,0 +1,55 @@
+#pragma once
+// The water clearance: a signed distance (m) to the boundary of the obstacles, > 0 in water,
+// held at the nodes of a PlaneGrid. Interpolated bilinearly, its zero level is the shoreline
+// at sub-cell resolution, so a channel keeps its width however the grid falls on it, and a
+// foot point or a leg between two water nodes can still be found to touch land.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/grid/plane_grid.hpp"
+
+namespace tideplan {
+
+// Bilinear clearance at (x, y); a point off the grid is in an obstacle (returns -1).
+double clearance_at_point(const PlaneGrid& g, const float* clearance, double x, double y);
+
+// True when the straight leg (x0, y0) -> (x1, y1) stays in water (clearance(x, y) > 0):
+// marched with steps of the clearance itself (a distance cannot fall to zero sooner), at
+// least an eighth of a cell, so open water costs a few samples and shores are checked closely.
+template <class Clearance>
+bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
+  // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
+  // diagonal: steps of clearance / 1.5 cannot pass over its zero.
+  double s = 0;
+  while (true) {
+    const double f = len > 0 ? std::min(s, len) / len : 0;
+    const double phi = clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+    if (!(phi > 0)) return false;
+    if (s >= len) return true;
+    s += std::max(min_step, phi / 1.5);
+  }
+}
+
+// The same over one layer of node clearances.
+inline bool leg_in_water(const PlaneGrid& g, const float* clearance, double x0, double y0, double x1, double y1) {
+  return leg_in_water(g, [&](double x, double y) { return clearance_at_point(g, clearance, x, y); }, x0, y0, x1, y1);
+}
+
+// The clearance of a level function that is > 0 in water and <= 0 in an obstacle (a water
+// depth less the least depth allowed, a wet fraction less 1/2; NaN: no information here).
+// The boundary is placed on each grid edge whose ends differ in sign, where the level
+// interpolated linearly along the edge is 0; a node's clearance is its distance to the
+// nearest such point, signed, Euclidean up to `max_cells` cells and held at that beyond.
+// Nodes without information count as water with the largest clearance, so that the
+// smallest clearance of several sources is that of the sources that know.
+void clearance_from_level(const PlaneGrid& g, const float* level, int max_cells, std::vector<float>& out);
+
+// The clearance implied by node flags alone (1 = obstacle): the boundary halfway between an
+// obstacle node and its water neighbour.
+void clearance_from_flags(const PlaneGrid& g, const std::uint8_t* obstacle, int max_cells, std::vector<float>& out);
+
+}  // namespace tideplan

@@ -1,0 +1,65 @@
+#pragma once
+// What the derive stage makes from the value functions, and what it is asked for: maps.nc's
+// content (io/artefacts/maps_artefact.hpp) and its request (from the scenario,
+// io/scenario/derive_request.hpp). Plain data, so that io writes products without knowing
+// the planners that make them (docs/architecture.md).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/departure_window.hpp"
+#include "core/grid/plane_grid.hpp"
+#include "core/products/deployment.hpp"
+#include "core/products/isochrone_maps.hpp"
+#include "core/products/rendezvous_maps.hpp"
+#include "core/products/trajectories.hpp"
+#include "core/target.hpp"
+
+namespace tideplan {
+
+struct FollowerRequest {
+  std::string name;
+  double speed_mps = 1;
+  bool free_departure = false;      // t_r: the departure matching the leader's arrival
+  std::optional<PlanePoint> start;  // a chosen start: its trajectory is planned too
+};
+
+struct RendezvousRequest {
+  std::string name;
+  UtcSeconds leader_departure = 0;
+  PlanePoint leader_start;
+  double leader_speed_mps = 1;
+  double band_s = 900;
+  std::vector<FollowerRequest> followers;
+};
+
+// Every speed named here has a value function, every time lies in the departure window and
+// every place in the grid (io/scenario/derive_request.cpp checks).
+struct DeriveRequest {
+  std::string vehicle_name;  // the main vehicle, of the deployment maps
+  double speed_mps = 1;
+  std::vector<DepartureInterval> allowed;  // empty: the whole window
+  std::vector<std::uint8_t> candidate;     // [y][x] cells where deployment is possible; empty: all
+  std::vector<UtcSeconds> isochrone_departures;
+  double isochrone_step_s = 600;
+  std::vector<RendezvousRequest> rendezvous;
+  int threads = 0;
+};
+
+struct DerivedProducts {
+  PlaneGrid grid;
+  std::string crs_wkt;
+  TargetDisc target;
+  std::string vehicle_name;
+  double speed_mps = 1;  // the main vehicle's, of the deployment maps
+  std::vector<DepartureInterval> allowed;
+  DeploymentMaps deployment;
+  std::optional<BestDeployment> best;  // within the candidate area; none when no cell reaches
+  Isochrones isochrones;               // no departures: no isochrone variables
+  std::vector<RendezvousPair> rendezvous;
+  // The best deployment's path first ("deployment/<vehicle>"), then the rendezvous vehicles'.
+  std::vector<NamedTrajectory> trajectories;
+};
+
+}  // namespace tideplan

@@ -1,0 +1,33 @@
+#pragma once
+// value.nc: V(speed, time, y, x), one value function per distinct vehicle speed, at every
+// departure time of the window (docs/artefacts.md).
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/solver/solver_settings.hpp"
+#include "core/target.hpp"
+#include "core/value_function.hpp"
+#include "io/artefacts/artefact_common.hpp"
+
+namespace tideplan {
+
+struct ValueArtefact {
+  std::vector<ValueFunction> by_speed;  // same grid and departures
+  TargetDisc target;
+  std::string crs_wkt;
+  SolverSettings settings;
+
+  // The value function of a vehicle speed (to 1e-6 m/s); nullptr when value.nc has none.
+  const ValueFunction* for_speed(double speed_mps) const {
+    for (const ValueFunction& v : by_speed)
+      if (std::fabs(v.speed_mps - speed_mps) < 1e-6) return &v;
+    return nullptr;
+  }
+};
+
+void write_values(const std::filesystem::path& path, const ValueArtefact& a, const Provenance& prov);
+ValueArtefact read_values(const std::filesystem::path& path);
+
+}  // namespace tideplan

@@ -1,0 +1,128 @@
+#include "io/exports/export_products.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+#include "io/artefacts/artefact_names.hpp"
+#include "io/child_process.hpp"
+#include "io/exports/export_provenance.hpp"
+#include "io/exports/export_summary.hpp"
+#include "io/exports/geopackage_writer.hpp"
+#include "io/exports/product_rasters.hpp"
+#include "io/exports/waypoint_files.hpp"
+#include "io/log.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tideplan {
+namespace {
+
+// Every vehicle of a rendezvous plan other than the main one has its own V raster.
+std::vector<RendezvousFollower> other_vehicles(const Scenario& s) {
+  std::vector<RendezvousFollower> out;
+  for (const auto& plan : s.rendezvous)
+    for (const auto& fo : plan.followers) {
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.name == fo.name; });
+      if (!seen && fo.name != s.vehicle.name) out.push_back(fo);
+    }
+  return out;
+}
+
+std::string value_file(const std::string& vehicle) { return "value_" + file_name_part(vehicle) + ".tif"; }
+
+void write_raster(const fs::path& dir, ProductRaster p, const RasterMetadata& provenance) {
+  for (const auto& [k, v] : provenance) p.raster.metadata[k] = v;
+  write_cloud_optimized_geotiff(dir / p.file, p.raster);
+  write_qgis_style(dir / p.file, p.style);
+}
+
+void write_rasters(const Scenario& s, const ValueArtefact& values, const MapsArtefact& maps, const RasterMetadata& meta) {
+  const ValueFunction& main = values.by_speed.front();
+  const UtcSeconds origin = main.departures.front();
+  write_raster(s.work_dir, value_raster("value.tif", main, values.crs_wkt), meta);
+  for (const auto& vehicle : other_vehicles(s)) {
+    const ValueFunction* v = values.for_speed(vehicle.speed_mps);
+    if (!v)
+      throw InputError(s.artefact(artefacts::kValue).string() + ": no value function for vehicle '" + vehicle.name +
+                       "' at " + std::to_string(vehicle.speed_mps) + " m/s (rerun tideplan-solve)");
+    write_raster(s.work_dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta);
+  }
+  for (auto& p : deployment_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
+  for (auto& p : rendezvous_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
+  Log::info("wrote the GeoTIFFs and their QGIS styles");
+}
+
+// The vector layers: every trajectory of maps.nc, the departure points, isochrones,
+// rendezvous sets and the land at the window start.
+void write_vectors(const Scenario& s, const FlowField& flow, const MapsArtefact& maps, UtcSeconds origin,
+                   const RasterMetadata& meta) {
+  VectorProducts v;
+  v.grid = maps.grid;
+  v.crs_wkt = maps.crs_wkt;
+  v.target = maps.target;
+  v.vehicle_name = maps.vehicle_name;
+  v.trajectories = maps.trajectories;
+  if (maps.best)
+    v.departures.push_back({"best deployment", "deployment", maps.best->x_m, maps.best->y_m, maps.best->departure,
+                            maps.vehicle_name});
+  for (const NamedTrajectory& t : maps.trajectories)
+    if (t.plan_index >= 0 && !t.path.points.empty())
+      v.departures.push_back({t.name, t.role == TrajectoryRole::leader ? "leader" : "follower", t.path.points[0].x_m,
+                              t.path.points[0].y_m, t.path.departure, t.name.substr(t.name.find('/') + 1)});
+  if (!maps.isochrones.departures.empty()) v.isochrones = &maps.isochrones;
+  for (const auto& r : maps.rendezvous) v.rendezvous.push_back(&r);
+  flow.obstacles_at(origin, v.land);
+  v.provenance = meta;
+  write_geopackage(s.artefact(artefacts::kGeoPackage), v);
+  Log::info("wrote " + s.artefact(artefacts::kGeoPackage).string() + " (" + std::to_string(v.trajectories.size()) +
+            " trajectories)");
+}
+
+void write_waypoints(const Scenario& s, const MapsArtefact& maps) {
+  const Projection projection(maps.crs_wkt);
+  const fs::path dir = s.work_dir / artefacts::kWaypointFolder;
+  fs::create_directories(dir);
+  for (const NamedTrajectory& t : maps.trajectories) {
+    if (t.path.points.empty()) continue;
+    const std::string stem = file_stem(t.name.substr(0, t.name.find('/')), t.name.substr(t.name.find('/') + 1));
+    write_waypoints_csv(dir / (stem + ".csv"), t, projection);
+    write_waypoints_kml(dir / (stem + ".kml"), t, projection);
+  }
+}
+
+void run_figures(const Scenario& s) {
+  const fs::path script = ScenarioFile::default_defaults_path().parent_path().parent_path() /
+                          "scripts" / "report" / "make_figures.py";
+  // An argument vector, not a command line: a quote or `;` in the work folder stays text.
+  const std::vector<std::string> argv{"/usr/bin/python3", script.string(), s.work_dir.string()};
+  Log::info("figures: " + shown_command(argv));
+  const int st = run_program(argv);
+  if (st != 0) throw std::runtime_error("figures: " + script.string() + " failed (status " + std::to_string(st) + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> exported_rasters(const Scenario& s) {
+  std::vector<std::string> out{"value.tif", "deploy_time.tif", "time_to_target.tif", "arrival_time.tif",
+                               "velocity_gain.tif"};
+  for (const auto& vehicle : other_vehicles(s)) out.push_back(value_file(vehicle.name));
+  for (const auto& plan : s.rendezvous)
+    for (const auto& fo : plan.followers)
+      for (const char* kind : {"_band.tif", "_tr.tif"}) out.push_back(file_stem(plan.name, fo.name) + kind);
+  return out;
+}
+
+void export_products(const Scenario& s, const ValueArtefact& values, const FlowField& flow, const MapsArtefact& maps) {
+  const ValueFunction& main = values.by_speed.front();
+  if (!maps.grid.same_as(main.grid) || !flow.grid.same_as(main.grid))
+    throw InputError(s.artefact(artefacts::kMaps).string() + ": grid differs from value.nc or flow.nc (rerun tideplan-derive)");
+  const ExportProvenance prov = export_provenance(s, main.departures, main.horizon_end, s.artefact(artefacts::kFlow).string());
+  const RasterMetadata meta = prov.metadata();
+  write_rasters(s, values, maps, meta);
+  write_vectors(s, flow, maps, main.departures.front(), meta);
+  write_waypoints(s, maps);
+  write_export_summary(s.artefact(artefacts::kExportSummary), s, prov, maps, exported_rasters(s));
+  if (s.exports.figures) run_figures(s);
+}
+
+}  // namespace tideplan

@@ -1,0 +1,107 @@
+#include "io/exports/export_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "io/atomic_output.hpp"
+#include "io/geo/projection.hpp"
+
+namespace tideplan {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string time_or_null(double t) { return std::isfinite(t) ? quoted(format_iso8601(t)) : "null"; }
+
+std::string position(const Projection& p, double x, double y) {
+  double lon, lat;
+  p.to_geo(x, y, lon, lat);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "{\"x_m\": %.1f, \"y_m\": %.1f, \"lon\": %.6f, \"lat\": %.6f}", x, y, lon, lat);
+  return buf;
+}
+
+}  // namespace
+
+void write_export_summary(const std::filesystem::path& path, const Scenario& s, const ExportProvenance& prov,
+                          const MapsArtefact& maps, const std::vector<std::string>& rasters) {
+  const std::optional<BestDeployment>& best = maps.best;
+  const std::vector<NamedTrajectory>& trajectories = maps.trajectories;
+  const Projection proj(maps.crs_wkt);
+  std::ostringstream j;
+  j << "{\n  \"scenario\": " << quoted(s.name) << ",\n  \"figures\": " << (s.exports.figures ? "true" : "false")
+    << ",\n  \"report\": " << (s.exports.report ? "true" : "false") << ",\n";
+  j << "  \"provenance\": {";
+  bool first = true;
+  for (const auto& [k, v] : prov.metadata()) j << (first ? "" : ", ") << quoted(k) << ": " << quoted(v), first = false;
+  j << "},\n";
+  j << "  \"vehicle\": {\"name\": " << quoted(maps.vehicle_name) << ", \"speed_mps\": " << num(maps.speed_mps) << "},\n";
+  j << "  \"target\": " << position(proj, maps.target.x_m, maps.target.y_m).insert(1, "\"radius_m\": " + num(maps.target.radius_m) + ", ")
+    << ",\n";
+  j << "  \"candidate_area\": " << (s.deployment.candidate_area.empty() ? "null" : quoted(s.deployment.candidate_area.string()))
+    << ",\n";
+  j << "  \"allowed_departures\": [";
+  for (std::size_t k = 0; k < maps.allowed.size(); ++k)
+    j << (k ? ", " : "") << "[" << time_or_null(maps.allowed[k].first) << ", " << time_or_null(maps.allowed[k].second) << "]";
+  j << "],\n";
+  j << "  \"best_deployment\": ";
+  if (best)
+    j << "{\"position\": " << position(proj, best->x_m, best->y_m) << ", \"departure\": " << time_or_null(best->departure)
+      << ", \"arrival\": " << time_or_null(best->arrival) << ", \"time_to_target_s\": " << num(best->time_to_target_s)
+      << ", \"velocity_gain\": " << num(best->velocity_gain) << ", \"candidate_cells\": " << best->candidates << "}";
+  else
+    j << "null";
+  j << ",\n  \"rendezvous\": [";
+  for (std::size_t k = 0; k < maps.rendezvous.size(); ++k) {
+    const RendezvousPair& r = maps.rendezvous[k];
+    std::size_t band = 0, feasible = 0;
+    for (std::size_t p = 0; p < r.maps.band.size(); ++p) band += r.maps.band[p], feasible += r.maps.free_feasible[p];
+    j << (k ? ",\n    " : "\n    ") << "{\"plan\": " << quoted(r.plan) << ", \"follower\": " << quoted(r.follower)
+      << ", \"mode\": " << quoted(r.free_departure ? "free" : "same") << ", \"leader_start\": "
+      << position(proj, r.leader_x_m, r.leader_y_m) << ", \"leader_departure\": " << time_or_null(r.maps.leader_departure)
+      << ", \"leader_arrival\": " << time_or_null(r.maps.leader_arrival) << ", \"band_s\": " << num(r.maps.band_s)
+      << ", \"leader_speed_mps\": " << num(r.leader_speed_mps) << ", \"follower_speed_mps\": " << num(r.follower_speed_mps)
+      << ", \"band_cells\": " << band << ", \"free_feasible_cells\": " << feasible << "}";
+  }
+  j << "],\n  \"trajectories\": [";
+  for (std::size_t k = 0; k < trajectories.size(); ++k) {
+    const NamedTrajectory& t = trajectories[k];
+    const bool reached = t.path.status == TrajectoryStatus::reached;
+    j << (k ? ",\n    " : "\n    ") << "{\"name\": " << quoted(t.name) << ", \"status\": " << quoted(to_string(t.path.status))
+      << ", \"speed_mps\": " << num(t.speed_mps) << ", \"departure\": " << time_or_null(t.path.departure)
+      << ", \"arrival\": " << (reached ? time_or_null(t.path.arrival) : "null")
+      << ", \"duration_s\": " << (reached ? num(t.path.travel_time_s()) : "null")
+      << ", \"length_m\": " << (reached ? num(t.path.path_length_m) : "null") << ", \"mismatch_s\": " << num(t.mismatch_s)
+      << ", \"start\": "
+      << (t.path.points.empty() ? "null" : position(proj, t.path.points[0].x_m, t.path.points[0].y_m)) << "}";
+  }
+  j << "],\n  \"rasters\": [";
+  for (std::size_t k = 0; k < rasters.size(); ++k) j << (k ? ", " : "") << quoted(rasters[k]);
+  j << "]\n}\n";
+  AtomicOutput file(path);
+  {
+    std::ofstream out(file.temporary());
+    out << j.str();
+    if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  }
+  file.commit();
+}
+
+}  // namespace tideplan

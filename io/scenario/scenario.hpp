@@ -1,0 +1,137 @@
+#pragma once
+// The scenario: what operators describe in YAML (operational area, forecast, vehicle, target,
+// departure window, solver, planners), validated in full when a stage starts so that a
+// typo fails in a second rather than after the solve.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "core/solver/solver_settings.hpp"
+#include "io/scenario/scenario_file.hpp"
+
+namespace tideplan {
+
+struct GeoPoint {
+  double lon_deg = 0, lat_deg = 0;
+};
+
+// A place given either in lon/lat (WGS 84) or in metres of the scenario CRS.
+struct Place {
+  std::optional<GeoPoint> geo;
+  std::optional<double> x_m, y_m;
+  std::string key;  // where it came from, for messages ("target")
+};
+
+// Where tideplan-synth-forecast writes, under work_dir; forecast.path when that is left empty
+// with forecast.synthetic.enabled (a --work-dir override then needs --forecast too).
+inline constexpr const char* kSyntheticForecastFile = "synthetic/sado-map.nc";
+
+struct ForecastSpec {
+  std::string path;  // file or glob; may be replaced by --forecast or FORECAST
+  std::string layout;
+  std::map<std::string, std::string> variables;
+  std::string current_layer;
+  std::string crs;  // the CRS of the model's x/y when they are metres; "" = lon/lat degrees
+  struct Synthetic {
+    bool enabled = false;
+    UtcSeconds start = 0;
+    double duration_s = 0, step_s = 600, resolution_m = 100;
+    std::filesystem::path land_mask;  // GDAL raster, lon/lat, nonzero = land
+  } synthetic;
+};
+
+struct AreaSpec {
+  std::string crs;  // "auto", "EPSG:n" or WKT
+  double lon_min = 0, lon_max = 0, lat_min = 0, lat_max = 0;
+  std::filesystem::path polygon;
+  double resolution_m = 100;
+};
+
+struct ObstacleSpec {
+  bool model_land = true, outside_model = true;
+  std::filesystem::path land_polygons;
+  std::vector<std::filesystem::path> exclusion_zones;
+};
+
+struct VehicleSpec {
+  std::string name;
+  double speed_mps = 1;
+  double min_depth_m = 0;
+};
+
+struct TargetSpec {
+  Place centre;
+  double radius_m = 100;
+};
+
+struct WindowSpec {
+  enum class Start { explicit_time, first_forecast_time, low_tide };
+  Start start_kind = Start::first_forecast_time;
+  UtcSeconds start = 0;           // explicit_time
+  UtcSeconds low_tide_after = 0;  // low_tide
+  std::optional<GeoPoint> tide_station;
+  double duration_s = 12 * 3600.0, departure_step_s = 600, arrival_margin_s = 0;
+};
+
+struct DeploymentSpec {
+  std::vector<std::pair<UtcSeconds, UtcSeconds>> allowed_departures;
+  std::vector<UtcSeconds> isochrone_departures;
+  double isochrone_step_s = 3600;
+  std::filesystem::path candidate_area;
+};
+
+struct RendezvousFollower {
+  std::string name;
+  double speed_mps = 1;
+  bool free_departure = false;  // t_r map; otherwise leaves with the leader
+  std::optional<Place> start;   // a chosen start for the rendezvous trajectories
+};
+
+struct RendezvousPlan {
+  std::string name;
+  Place leader_start;
+  UtcSeconds leader_departure = 0;
+  double leader_speed_mps = 1;
+  double band_s = 900;
+  std::vector<RendezvousFollower> followers;
+};
+
+struct ExportSpec {
+  bool figures = true, report = true;
+};
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;      // the scenario YAML
+  std::filesystem::path work_dir;  // artefacts
+  ForecastSpec forecast;
+  AreaSpec area;
+  ObstacleSpec obstacles;
+  VehicleSpec vehicle;
+  TargetSpec target;
+  WindowSpec window;
+  SolverSettings solver;
+  double max_memory_bytes = 0;
+  DeploymentSpec deployment;
+  std::vector<RendezvousPlan> rendezvous;
+  ExportSpec exports;
+
+  // Distinct vehicle speeds, the main vehicle's first: one value function each.
+  std::vector<double> speeds() const;
+  // InputError "<what> needs 1.2 GiB, more than the 0.8 GiB allowed (solver.max_memory_gib);
+  // <remedy>" when `need_bytes` exceeds the limit: every stage refuses before it allocates.
+  void check_memory(double need_bytes, const std::string& what, const std::string& remedy) const;
+  std::filesystem::path artefact(const std::string& file_name) const { return work_dir / file_name; }
+};
+
+// "5m" -> 5; nullopt when not a depth in metres.
+std::optional<double> parse_depth_m(const std::string& text);
+
+// Loads and validates; throws InputError naming file, line and key on any problem.
+Scenario load_scenario(const std::filesystem::path& scenario_file,
+                       const std::filesystem::path& defaults_file = ScenarioFile::default_defaults_path());
+
+}  // namespace tideplan

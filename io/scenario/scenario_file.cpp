@@ -1,0 +1,281 @@
+#include "io/scenario/scenario_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+
+#include "core/errors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tideplan {
+namespace {
+
+struct PathStep {
+  std::string key;  // empty for an index step
+  std::size_t index = 0;
+};
+
+std::vector<PathStep> split_key(const std::string& key) {
+  std::vector<PathStep> steps;
+  static const std::regex part(R"(([A-Za-z0-9_]+)|\[(\d+)\])");
+  for (auto it = std::sregex_iterator(key.begin(), key.end(), part); it != std::sregex_iterator(); ++it) {
+    if ((*it)[1].matched) steps.push_back({(*it)[1], 0});
+    else steps.push_back({"", std::stoul((*it)[2])});
+  }
+  return steps;
+}
+
+// Walks a path; returns an undefined node when any step is missing. Always works on a
+// fresh handle so that the tree itself is never modified by a lookup.
+YAML::Node walk(const YAML::Node& root, const std::string& key) {
+  YAML::Node cur;
+  cur.reset(root);
+  for (const PathStep& s : split_key(key)) {
+    const YAML::Node& c = cur;  // const access never inserts keys
+    if (!c || !c.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node next;
+    if (s.key.empty()) {
+      if (!c.IsSequence() || s.index >= c.size()) return YAML::Node(YAML::NodeType::Undefined);
+      next.reset(c[s.index]);
+    } else {
+      if (!c.IsMap() || !c[s.key]) return YAML::Node(YAML::NodeType::Undefined);
+      next.reset(c[s.key]);
+    }
+    cur.reset(next);
+  }
+  return cur;
+}
+
+}  // namespace
+
+std::string shown_value(const std::string& v) {
+  std::string out;
+  for (const char c : v.substr(0, 60)) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  if (v.size() > 60) out += "... (" + std::to_string(v.size()) + " characters)";
+  return "'" + out + "'";
+}
+
+bool has_control_character(const std::string& text) {
+  return std::any_of(text.begin(), text.end(),
+                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+namespace {
+
+std::string describe(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return shown_value(n.Scalar());
+  if (n.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+YAML::Node load_yaml(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": scenario file not found");
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) +
+                     ": malformed YAML: " + e.msg);
+  }
+}
+
+// Lays `over` onto `base` (a clone of the defaults). A mapping in the defaults with keys is
+// closed: the scenario may only set those keys. An empty mapping is open (free keys).
+void merge(YAML::Node base, const YAML::Node& over, const std::string& prefix, const fs::path& file) {
+  for (auto it = over.begin(); it != over.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    const YAML::Node& cbase = base;
+    const YAML::Node def = cbase[key];
+    if (!def) {
+      std::string known;
+      for (auto d = base.begin(); d != base.end(); ++d)
+        known += (known.empty() ? "" : ", ") + d->first.as<std::string>();
+      throw InputError(file.string() + ":" + std::to_string(it->first.Mark().line + 1) +
+                       ": unknown key '" + path + "' (expected one of: " + known + ")");
+    }
+    if (def.IsMap() && def.size() > 0) {
+      if (!it->second.IsMap())
+        throw InputError(file.string() + ":" + std::to_string(it->second.Mark().line + 1) +
+                         ": key '" + path + "': expected a mapping of its sub-keys, got " +
+                         describe(it->second));
+      YAML::Node sub = base[key];
+      merge(sub, it->second, path, file);
+    } else {
+      base[key] = YAML::Clone(it->second);
+    }
+  }
+}
+
+}  // namespace
+
+fs::path ScenarioFile::default_defaults_path() {
+  if (const char* env = std::getenv("TIDEPLAN_DEFAULTS")) return env;
+  return fs::path(TIDEPLAN_CONFIG_DIR) / "defaults.yaml";
+}
+
+ScenarioFile ScenarioFile::load(const fs::path& scenario, const fs::path& defaults) {
+  ScenarioFile f;
+  f.scenario_path_ = scenario;
+  f.defaults_path_ = defaults;
+  f.defaults_ = load_yaml(defaults);
+  f.scenario_ = load_yaml(scenario);
+  if (f.scenario_.IsNull()) f.scenario_ = YAML::Node(YAML::NodeType::Map);
+  if (!f.scenario_.IsMap())
+    throw InputError(scenario.string() + ":1: expected a mapping of scenario keys, got " +
+                     describe(f.scenario_));
+  f.merged_ = YAML::Clone(f.defaults_);
+  merge(f.merged_, f.scenario_, "", scenario);
+  return f;
+}
+
+YAML::Node ScenarioFile::node(const std::string& key) const { return walk(merged_, key); }
+
+bool ScenarioFile::is_null(const std::string& key) const {
+  const YAML::Node n = node(key);
+  return !n || n.IsNull() || (n.IsScalar() && n.Scalar().empty());
+}
+
+std::string ScenarioFile::where(const std::string& key) const {
+  // The deepest prefix of the key that the scenario itself sets gives the line.
+  std::string probe = key;
+  while (!probe.empty()) {
+    const YAML::Node n = walk(scenario_, probe);
+    if (n && n.IsDefined()) return scenario_path_.string() + ":" + std::to_string(n.Mark().line + 1);
+    const auto cut = probe.find_last_of(".[");
+    probe = cut == std::string::npos ? "" : probe.substr(0, cut);
+  }
+  const YAML::Node d = walk(defaults_, key);
+  if (d && d.IsDefined()) return defaults_path_.string() + ":" + std::to_string(d.Mark().line + 1);
+  return scenario_path_.string();
+}
+
+void ScenarioFile::fail(const std::string& key, const std::string& expected) const {
+  throw InputError(where(key) + ": key '" + key + "': expected " + expected + ", got " +
+                   describe(node(key)));
+}
+
+std::string ScenarioFile::text(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (!n || n.IsNull()) return "";
+  if (!n.IsScalar()) fail(key, "a text value");
+  return n.Scalar();
+}
+
+std::string ScenarioFile::choice(const std::string& key, const std::vector<std::string>& allowed) const {
+  const std::string v = text(key);
+  for (const auto& a : allowed)
+    if (v == a) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
+  fail(key, "one of " + list);
+}
+
+double ScenarioFile::number(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (!n || !n.IsScalar()) fail(key, "a number");
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(n.Scalar(), &used);
+    if (used != n.Scalar().size() || !std::isfinite(v)) fail(key, "a finite number");
+    return v;
+  } catch (const std::logic_error&) {
+    fail(key, "a number");
+  }
+}
+
+double ScenarioFile::positive(const std::string& key) const {
+  const double v = number(key);
+  if (!(v > 0)) fail(key, "a positive number");
+  return v;
+}
+
+double ScenarioFile::non_negative(const std::string& key) const {
+  const double v = number(key);
+  if (!(v >= 0)) fail(key, "a number >= 0");
+  return v;
+}
+
+std::optional<double> ScenarioFile::optional_number(const std::string& key) const {
+  if (is_null(key)) return std::nullopt;
+  return number(key);
+}
+
+int ScenarioFile::integer(const std::string& key) const {
+  const double v = number(key);
+  if (v != std::floor(v) || std::fabs(v) > 1e9) fail(key, "a whole number");
+  return static_cast<int>(v);
+}
+
+bool ScenarioFile::flag(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (n && n.IsScalar()) {
+    const std::string s = n.Scalar();
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+  }
+  fail(key, "true or false");
+}
+
+double ScenarioFile::duration_s(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (n && n.IsScalar())
+    if (const auto d = parse_duration_s(n.Scalar())) return *d;
+  fail(key, "a duration such as 12h, 10min or 90s");
+}
+
+UtcSeconds ScenarioFile::time(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (n && n.IsScalar())
+    if (const auto t = parse_iso8601(n.Scalar())) return *t;
+  fail(key, "an ISO 8601 UTC time such as 2018-09-13T23:27Z");
+}
+
+std::string ScenarioFile::path_text(const std::string& key) const {
+  const std::string s = text(key);
+  if (has_control_character(s)) fail(key, "a path without control characters (newline, tab)");
+  return s;
+}
+
+fs::path ScenarioFile::file_path(const std::string& key) const {
+  const std::string s = path_text(key);
+  if (s.empty()) return {};
+  const fs::path p(s);
+  return p.is_absolute() ? p : scenario_path_.parent_path() / p;
+}
+
+std::size_t ScenarioFile::list_size(const std::string& key) const {
+  const YAML::Node n = node(key);
+  if (!n || n.IsNull()) return 0;
+  if (!n.IsSequence()) fail(key, "a list");
+  return n.size();
+}
+
+std::vector<std::string> ScenarioFile::text_list(const std::string& key) const {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < list_size(key); ++k)
+    out.push_back(text(key + "[" + std::to_string(k) + "]"));
+  return out;
+}
+
+std::vector<std::string> ScenarioFile::map_keys(const std::string& key) const {
+  const YAML::Node n = node(key);
+  std::vector<std::string> out;
+  if (!n || n.IsNull()) return out;
+  if (!n.IsMap()) fail(key, "a mapping");
+  for (auto it = n.begin(); it != n.end(); ++it) out.push_back(it->first.as<std::string>());
+  return out;
+}
+
+}  // namespace tideplan
