@@ -21,7 +21,7 @@ void run(const StageContext& ctx) {
 
 StageFiles files(const Scenario& s) {
   StageFiles io{{s.artefact(names::kValue), s.artefact(names::kFlow), s.artefact(names::kMaps)}, {}};
-  for (const auto& n : exported_rasters(s)) {
+  for (const auto& n : exported_rasters(s, map_layer_raster_names(s.artefact(names::kMaps)))) {
     io.outputs.push_back(s.artefact(n));
     io.outputs.push_back(s.artefact(fs::path(n).replace_extension(".qml").string()));
   }

@@ -1,19 +1,21 @@
 // Stage: model output (forecast.path, forecast.layout) -> forecast.nc. CF quantities on the
 // model's own grid, over the span the scenario's window needs.
+#include "io/artefacts/artefact_names.hpp"
 #include "io/readers/forecast_files.hpp"
 #include "io/stages/ingest_stage.hpp"
 #include "io/log.hpp"
 #include "pipeline/stage/stage_main.hpp"
 
 using namespace tideplan;
+namespace names = tideplan::artefacts;
 
 namespace {
 
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
   const ForecastArtefact a = ingest_forecast(s);
-  write_forecast(s.artefact("forecast.nc"), a, {"tideplan-ingest", s.name, ""});
-  Log::info("wrote " + s.artefact("forecast.nc").string());
+  write_forecast(s.artefact(names::kForecast), a, {"tideplan-ingest", s.name, ""});
+  Log::info("wrote " + s.artefact(names::kForecast).string());
 }
 
 StageFiles files(const Scenario& s) {
@@ -23,7 +25,7 @@ StageFiles files(const Scenario& s) {
   } catch (const std::exception&) {
     io.inputs.push_back(s.forecast.path);  // not there yet: the run says what is wrong
   }
-  io.outputs.push_back(s.artefact("forecast.nc"));
+  io.outputs.push_back(s.artefact(names::kForecast));
   return io;
 }
 

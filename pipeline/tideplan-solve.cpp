@@ -2,37 +2,23 @@
 #include <chrono>
 #include <cstdio>
 
-#include "core/errors.hpp"
 #include "core/solver/value_solver.hpp"
+#include "io/artefacts/artefact_names.hpp"
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/log.hpp"
-#include "io/scenario/place.hpp"
 #include "io/scenario/scenario_window.hpp"
+#include "io/stages/target_in_water.hpp"
 #include "io/artefacts/value_artefact.hpp"
 #include "pipeline/stage/stage_main.hpp"
 
 using namespace tideplan;
+namespace names = tideplan::artefacts;
 
 namespace {
 
-void check_target(const FlowField& flow, const TargetDisc& target, const std::string& source) {
-  const PlaneGrid& g = flow.grid;
-  if (!g.contains(target.x_m, target.y_m))
-    throw InputError(source + ": key 'target': the centre (" + std::to_string(target.x_m) + ", " +
-                     std::to_string(target.y_m) + ") m lies outside the grid (x " +
-                     std::to_string(g.x0_m) + " to " + std::to_string(g.x_max_m()) + ", y " +
-                     std::to_string(g.y0_m) + " to " + std::to_string(g.y_max_m()) + ")");
-  const int i = static_cast<int>(std::lround(g.fi(target.x_m)));
-  const int j = static_cast<int>(std::lround(g.fj(target.y_m)));
-  for (std::size_t k = 0; k < flow.times.size(); ++k)
-    if (flow.obstacle[flow.at(k, i, j)])
-      throw InputError(source + ": key 'target': the centre lies on an obstacle at " +
-                       format_iso8601(flow.times[k]) + " (expected a target in water)");
-}
-
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
-  const auto flow_path = s.artefact("flow.nc");
+  const auto flow_path = s.artefact(names::kFlow);
   const FlowHeader header = read_flow_header(flow_path);
   const std::size_t departures = static_cast<std::size_t>(s.window.duration_s / s.window.departure_step_s) + 1;
   s.check_memory(solver_memory_bytes(header.grid, header.times, departures, s.speeds().size()),
@@ -42,9 +28,7 @@ void run(const StageContext& ctx) {
   const FlowField flow = read_flow(flow_path);
   const DepartureWindow window =
       resolve_window(s, flow.times, read_flow_window_start(flow_path), flow_path.string());
-  const PlanePoint c = place_to_plane(s.target.centre, flow.crs_wkt);
-  const TargetDisc target{c.x_m, c.y_m, s.target.radius_m};
-  check_target(flow, target, s.file.string());
+  const TargetDisc target = target_in_water(s, flow);
   Log::info("window " + format_iso8601(window.start) + " + " + format_duration(window.last_departure() - window.start) +
             ", " + std::to_string(window.count) + " departures every " + format_duration(window.step_s) +
             ", grid " + std::to_string(flow.grid.nx) + " x " + std::to_string(flow.grid.ny) + " at " +
@@ -70,11 +54,11 @@ void run(const StageContext& ctx) {
                   100.0 * reachable / out.by_speed.back().seconds.size());
     Log::info(buf);
   }
-  write_values(s.artefact("value.nc"), out, {"tideplan-solve", s.name, ""});
-  Log::info("wrote " + s.artefact("value.nc").string());
+  write_values(s.artefact(names::kValue), out, {"tideplan-solve", s.name, ""});
+  Log::info("wrote " + s.artefact(names::kValue).string());
 }
 
-StageFiles files(const Scenario& s) { return {{s.artefact("flow.nc")}, {s.artefact("value.nc")}}; }
+StageFiles files(const Scenario& s) { return {{s.artefact(names::kFlow)}, {s.artefact(names::kValue)}}; }
 
 }  // namespace
 

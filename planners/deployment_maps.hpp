@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/products/deployment.hpp"
+#include "core/products/map_layer.hpp"
 #include "core/target.hpp"
 #include "planners/current_sampler.hpp"
 #include "planners/departure_choice.hpp"
@@ -24,6 +25,9 @@ struct DeploymentOptions {
 
 DeploymentMaps deployment_maps(const ValueSampler& value, const CurrentSampler& current,
                                const TargetDisc& target, const DeploymentOptions& options);
+
+// The deployment maps as described layers (maps.nc variables and GeoTIFFs).
+std::vector<MapLayer> deployment_layers(const DeploymentMaps& maps);
 
 // The velocity gain part alone, from given departure times and values (NaN departure = skip).
 void velocity_gain_map(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,

@@ -142,11 +142,14 @@ DerivedProducts derive_products(const DeriveRequest& request, const std::vector<
   DeploymentOptions opt;
   opt.allowed = request.allowed;
   opt.threads = request.threads;
-  out.deployment = deployment_maps(main_value, current, target, opt);
-  c.info(std::to_string(out.deployment.reachable_cells) + " cells can reach the target; gain map of their optimal paths in " +
-         fmt("%.2f s", out.deployment.gain_seconds) + " (" + std::to_string(out.deployment.paths_lost) + " paths lost)");
+  const DeploymentMaps deployment = deployment_maps(main_value, current, target, opt);
+  c.info(std::to_string(deployment.reachable_cells) + " cells can reach the target; gain map of their optimal paths in " +
+         fmt("%.2f s", deployment.gain_seconds) + " (" + std::to_string(deployment.paths_lost) + " paths lost)");
+  out.layers = deployment_layers(deployment);
+  out.reachable_cells = deployment.reachable_cells;
+  out.gain_paths_lost = deployment.paths_lost;
 
-  out.best = best_deployment(out.deployment, target, request.candidate);
+  out.best = best_deployment(deployment, target, request.candidate);
   if (out.best)
     out.trajectories.push_back(plan_path("deployment/" + request.vehicle_name, -1, TrajectoryRole::leader,
                                          request.speed_mps,

@@ -166,6 +166,14 @@ TEST_CASE("the deployment maps are COGs with the values of maps.nc") {
   const TinyScenario& s = exported_tiny_scenario();
   const MapsArtefact m = read_maps(s.work / "maps.nc");
   const double origin = s.start;
+  auto values = [&](const char* name) {
+    REQUIRE(m.layer(name));
+    return m.layer(name)->values;
+  };
+  auto floats = [&](const char* name) {
+    const std::vector<double> v = values(name);
+    return std::vector<float>(v.begin(), v.end());
+  };
   struct Case {
     const char* file;
     std::vector<float> want;
@@ -173,10 +181,10 @@ TEST_CASE("the deployment maps are COGs with the values of maps.nc") {
     double tol;
   };
   const std::vector<Case> cases = {
-      {"deploy_time.tif", hours(m.deployment.deploy_time, origin), "h", 1e-6},
-      {"time_to_target.tif", m.deployment.time_to_target_s, "s", 0},
-      {"arrival_time.tif", hours(m.deployment.arrival_time, origin), "h", 1e-6},
-      {"velocity_gain.tif", m.deployment.velocity_gain, "1", 0}};
+      {"deploy_time.tif", hours(values("deploy_time"), origin), "h", 1e-6},
+      {"time_to_target.tif", floats("time_to_target"), "s", 0},
+      {"arrival_time.tif", hours(values("arrival_time"), origin), "h", 1e-6},
+      {"velocity_gain.tif", floats("velocity_gain"), "1", 0}};
   for (const Case& c : cases) {
     INFO(c.file);
     Dataset d = open_raster(s.work / c.file);

@@ -73,6 +73,12 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
   const MapsArtefact m = read_maps(work / "maps.nc");
   const PlaneGrid& g = m.grid;
   REQUIRE(g.nx == 51);
+  for (const char* name : {"deploy_time", "time_to_target", "arrival_time", "velocity_gain", "path_length"})
+    REQUIRE(m.layer(name));
+  const std::vector<double>& deploy_time = m.layer("deploy_time")->values;
+  const std::vector<double>& time_to_target = m.layer("time_to_target")->values;
+  const std::vector<double>& arrival_time = m.layer("arrival_time")->values;
+  const std::vector<double>& velocity_gain = m.layer("velocity_gain")->values;
   const UtcSeconds t0 = *parse_iso8601("2020-01-01T00:00Z");
 
   // A steady current: V(t*) is the exact V whatever t*; the gain of the straight path to the
@@ -84,26 +90,26 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
       const double x = g.x(i), y = g.y(j);
       if (kTarget.distance_to_centre(x, y) < 1000) continue;  // relative errors of V grow near the disc
       const double V = exact_V(x, y, 1.0);
-      REQUIRE(std::isfinite(m.deployment.time_to_target_s[p]));
+      REQUIRE(std::isfinite(time_to_target[p]));
       // The maps carry the solver's V, whose own error on this 100 m grid reaches ~1.2 % at
       // 1-2 km from the disc; the trajectories below are held to 1 % of the exact answer.
-      CHECK(std::fabs(m.deployment.time_to_target_s[p] - V) <= 0.015 * V);
-      CHECK(std::fabs(m.deployment.arrival_time[p] - (m.deployment.deploy_time[p] + m.deployment.time_to_target_s[p])) < 1e-3);
+      CHECK(std::fabs(time_to_target[p] - V) <= 0.015 * V);
+      CHECK(std::fabs(arrival_time[p] - (deploy_time[p] + time_to_target[p])) < 1e-3);
       const double ax = x + kU * V, ay = y + kV * V;
       const double dd = std::hypot(kTarget.x_m - ax, kTarget.y_m - ay);
       const double px = kTarget.x_m - kTarget.radius_m * (kTarget.x_m - ax) / dd;
       const double py = kTarget.y_m - kTarget.radius_m * (kTarget.y_m - ay) / dd;
       const double gain = std::hypot(px - x, py - y) / V - 1;
-      CHECK(std::fabs(m.deployment.velocity_gain[p] - gain) < 0.02);
+      CHECK(std::fabs(velocity_gain[p] - gain) < 0.02);
       if (gain < -0.05) {  // the current opposes: the map says so too
-        CHECK(m.deployment.velocity_gain[p] < 0);
+        CHECK(velocity_gain[p] < 0);
         ++opposed;
       }
       ++checked;
     }
   CHECK(checked > 40);
   CHECK(opposed > 5);
-  CHECK(m.deployment.paths_lost == 0);
+  CHECK(m.gain_paths_lost == 0);
 
   // Isochrone raster at 01:00 with 30 min levels.
   REQUIRE(m.isochrones.departures.size() == 1);
@@ -154,12 +160,12 @@ TEST_CASE("derive writes maps.nc whose maps and trajectories match the exact uni
   double least = INFINITY;
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
-      const float v = m.deployment.time_to_target_s[g.index(i, j)];
-      if (std::isfinite(v) && !kTarget.contains(g.x(i), g.y(j))) least = std::min(least, double(v));
+      const double v = time_to_target[g.index(i, j)];
+      if (std::isfinite(v) && !kTarget.contains(g.x(i), g.y(j))) least = std::min(least, v);
     }
   CHECK(m.best->time_to_target_s == Approx(least));
-  CHECK(m.deployment.time_to_target_s[g.index(m.best->i, m.best->j)] == Approx(least));
-  CHECK(m.best->departure == m.deployment.deploy_time[g.index(m.best->i, m.best->j)]);
+  CHECK(time_to_target[g.index(m.best->i, m.best->j)] == Approx(least));
+  CHECK(m.best->departure == deploy_time[g.index(m.best->i, m.best->j)]);
 
   // Trajectories: the best deployment's, then a leader per plan and the followers with a start.
   REQUIRE(m.trajectories.size() == 5);

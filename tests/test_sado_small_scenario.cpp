@@ -52,7 +52,8 @@ TEST_CASE("sado-small runs end to end on the synthetic forecast in under a minut
   if (std::filesystem::exists(work / "maps.nc")) {
     const MapsArtefact maps = read_maps(work / "maps.nc");
     double highest = -INFINITY;
-    for (const float g : maps.deployment.velocity_gain)
+    REQUIRE(maps.layer("velocity_gain"));
+    for (const double g : maps.layer("velocity_gain")->values)
       if (std::isfinite(g)) highest = std::max(highest, double(g));
     INFO("velocity gain up to " << highest << ", max |v| / r = " << vmax / maps.speed_mps);
     CHECK(highest <= vmax / maps.speed_mps);

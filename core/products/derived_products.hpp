@@ -12,6 +12,7 @@
 #include "core/grid/plane_grid.hpp"
 #include "core/products/deployment.hpp"
 #include "core/products/isochrone_maps.hpp"
+#include "core/products/map_layer.hpp"
 #include "core/products/rendezvous_maps.hpp"
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"
@@ -54,12 +55,18 @@ struct DerivedProducts {
   std::string vehicle_name;
   double speed_mps = 1;  // the main vehicle's, of the deployment maps
   std::vector<DepartureInterval> allowed;
-  DeploymentMaps deployment;
+  // The map products on the grid: the deployment maps (t*, time to target, arrival time,
+  // velocity gain, path length) and any other described layer.
+  std::vector<MapLayer> layers;
+  std::size_t reachable_cells = 0;  // cells that can reach the target in the allowed departures
+  std::size_t gain_paths_lost = 0;  // of those, cells whose gain path was not integrated to the target
   std::optional<BestDeployment> best;  // within the candidate area; none when no cell reaches
   Isochrones isochrones;               // no departures: no isochrone variables
   std::vector<RendezvousPair> rendezvous;
   // The best deployment's path first ("deployment/<vehicle>"), then the rendezvous vehicles'.
   std::vector<NamedTrajectory> trajectories;
+
+  const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };
 
 }  // namespace tideplan

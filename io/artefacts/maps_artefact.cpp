@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "io/atomic_output.hpp"
@@ -104,6 +105,34 @@ std::optional<BestDeployment> read_best_deployment(const NcFile& nc) {
   return b;
 }
 
+// A map layer is a (y, x) variable with its description in attributes, so that maps.nc reads
+// back into the same layers whatever products it holds.
+constexpr const char* kLayerAttribute = "tideplan_map_layer";  // "utc_time" or "quantity"
+constexpr const char* kRasterTitle = "tideplan_raster_title";  // absent: no GeoTIFF
+constexpr const char* kRamp = "tideplan_colour_ramp";          // "sequential" or "diverging"
+constexpr const char* kGridVariable = "deploy_time";           // always present; georeferences the grid
+
+void define_layer(NcFile& nc, const MapLayer& l) {
+  const bool time = l.kind == LayerValues::utc_time;
+  define(nc, l.name, time ? NC_DOUBLE : NC_FLOAT, {"y", "x"}, l.long_name, time ? kArtefactTimeUnits : l.units, true);
+  nc.put_att(l.name, kLayerAttribute, time ? "utc_time" : "quantity");
+  if (!l.raster_title.empty()) nc.put_att(l.name, kRasterTitle, l.raster_title);
+  nc.put_att(l.name, kRamp, l.ramp == LayerRamp::diverging ? "diverging" : "sequential");
+}
+
+MapLayer read_layer(const NcFile& nc, const std::string& var, std::size_t n) {
+  MapLayer l;
+  l.name = var;
+  l.kind = nc.text_att(var, kLayerAttribute) == "utc_time" ? LayerValues::utc_time : LayerValues::quantity;
+  l.long_name = nc.text_att(var, "long_name").value_or("");
+  if (l.kind == LayerValues::quantity) l.units = nc.text_att(var, "units").value_or("");
+  l.raster_title = nc.text_att(var, kRasterTitle).value_or("");
+  l.ramp = nc.text_att(var, kRamp) == "diverging" ? LayerRamp::diverging : LayerRamp::sequential;
+  l.values = nc.read_doubles(var);
+  if (l.values.size() != n) nc.fail("variable '" + var + "' must be (y, x)");
+  return l;
+}
+
 }  // namespace
 
 void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& prov) {
@@ -121,15 +150,11 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     nc.put_att("", "vehicle_speed_mps", a.speed_mps);
     put_best_deployment(nc, a.best);
     nc.put_att("", "allowed_departures", intervals_text(a.allowed));
-    nc.put_att("", "reachable_cells", double(a.deployment.reachable_cells));
-    nc.put_att("", "gain_paths_lost", double(a.deployment.paths_lost));
+    nc.put_att("", "reachable_cells", double(a.reachable_cells));
+    nc.put_att("", "gain_paths_lost", double(a.gain_paths_lost));
     define_plane_axes(nc, g, a.crs_wkt);
     const std::vector<std::string> yx{"y", "x"};
-    define(nc, "deploy_time", NC_DOUBLE, yx, "best departure time t* (least time to target), refined between departure layers", kArtefactTimeUnits, true);
-    define(nc, "time_to_target", NC_FLOAT, yx, "least time to the target V(t*, x)", "s", true);
-    define(nc, "arrival_time", NC_DOUBLE, yx, "arrival time t* + V(t*, x)", kArtefactTimeUnits, true);
-    define(nc, "velocity_gain", NC_FLOAT, yx, "velocity gain s / (r V) - 1 of the optimal path from (t*, x)", "1", true);
-    define(nc, "path_length", NC_FLOAT, yx, "length over ground s of the optimal path from (t*, x)", "m", true);
+    for (const MapLayer& l : a.layers) define_layer(nc, l);
 
     if (ni > 0) {
       define_time_axis(nc, "isochrone", ni, "departure time of the isochrones");
@@ -207,12 +232,10 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     nc.end_definitions();
     write_plane_axes(nc, g);
 
-    const DeploymentMaps& d = a.deployment;
-    nc.write("deploy_time", d.deploy_time.data());
-    nc.write("time_to_target", d.time_to_target_s.data());
-    nc.write("arrival_time", d.arrival_time.data());
-    nc.write("velocity_gain", d.velocity_gain.data());
-    nc.write("path_length", d.path_length_m.data());
+    for (const MapLayer& l : a.layers) {
+      if (l.values.size() != n) throw std::logic_error("write_maps: layer '" + l.name + "' is not (y, x)");
+      nc.write(l.name, l.values.data());
+    }
 
     if (ni > 0) {
       nc.write("isochrone", a.isochrones.departures.data());
@@ -314,11 +337,20 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
   out.commit();
 }
 
+std::vector<std::string> map_layer_raster_names(const fs::path& path) {
+  std::vector<std::string> out;
+  if (!fs::exists(path)) return out;
+  const NcFile nc = NcFile::open(path);
+  for (const std::string& var : nc.var_names())
+    if (nc.text_att(var, kLayerAttribute) && nc.text_att(var, kRasterTitle)) out.push_back(var + ".tif");
+  return out;
+}
+
 MapsArtefact read_maps(const fs::path& path) {
   const NcFile nc = NcFile::open(path);
   MapsArtefact a;
   bool flipped;
-  a.grid = read_plane_axes(nc, flipped, a.crs_wkt, "deploy_time");
+  a.grid = read_plane_axes(nc, flipped, a.crs_wkt, kGridVariable);
   if (flipped) nc.fail("coordinate 'y' must increase in maps.nc");
   const PlaneGrid& g = a.grid;
   const std::size_t n = g.size();
@@ -326,16 +358,11 @@ MapsArtefact read_maps(const fs::path& path) {
   a.vehicle_name = nc.text_att("", "vehicle_name").value_or("");
   a.speed_mps = required_global_number(nc, "vehicle_speed_mps");
   a.best = read_best_deployment(nc);
-  DeploymentMaps& d = a.deployment;
-  d.grid = g;
-  d.deploy_time = nc.read_doubles("deploy_time");
-  d.time_to_target_s = nc.read_floats("time_to_target");
-  d.arrival_time = nc.read_doubles("arrival_time");
-  d.velocity_gain = nc.read_floats("velocity_gain");
-  d.path_length_m = nc.read_floats("path_length");
-  d.reachable_cells = static_cast<std::size_t>(required_global_number(nc, "reachable_cells"));
-  d.paths_lost = static_cast<std::size_t>(required_global_number(nc, "gain_paths_lost"));
-  if (d.deploy_time.size() != n) nc.fail("variable 'deploy_time' must be (y, x)");
+  a.reachable_cells = static_cast<std::size_t>(required_global_number(nc, "reachable_cells"));
+  a.gain_paths_lost = static_cast<std::size_t>(required_global_number(nc, "gain_paths_lost"));
+  for (const std::string& var : nc.var_names())
+    if (nc.text_att(var, kLayerAttribute)) a.layers.push_back(read_layer(nc, var, n));
+  if (!a.layer(kGridVariable)) nc.fail("no map layer '" + std::string(kGridVariable) + "' (expected a maps.nc from tideplan-derive)");
 
   a.isochrones.grid = g;
   if (nc.has_var("isochrone_value")) {

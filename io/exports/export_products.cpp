@@ -47,7 +47,7 @@ void write_rasters(const Scenario& s, const ValueArtefact& values, const MapsArt
                        "' at " + std::to_string(vehicle.speed_mps) + " m/s (rerun tideplan-solve)");
     write_raster(s.work_dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta);
   }
-  for (auto& p : deployment_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
+  for (auto& p : map_layer_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
   for (auto& p : rendezvous_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
   Log::info("wrote the GeoTIFFs and their QGIS styles");
 }
@@ -100,11 +100,18 @@ void run_figures(const Scenario& s) {
   if (st != 0) throw std::runtime_error("figures: " + script.string() + " failed (status " + std::to_string(st) + ")");
 }
 
+std::vector<std::string> layer_names(const MapsArtefact& maps) {
+  std::vector<std::string> out;
+  for (const MapLayer& l : maps.layers)
+    if (!l.raster_title.empty()) out.push_back(l.name + ".tif");
+  return out;
+}
+
 }  // namespace
 
-std::vector<std::string> exported_rasters(const Scenario& s) {
-  std::vector<std::string> out{"value.tif", "deploy_time.tif", "time_to_target.tif", "arrival_time.tif",
-                               "velocity_gain.tif"};
+std::vector<std::string> exported_rasters(const Scenario& s, const std::vector<std::string>& layer_rasters) {
+  std::vector<std::string> out{"value.tif"};
+  out.insert(out.end(), layer_rasters.begin(), layer_rasters.end());
   for (const auto& vehicle : other_vehicles(s)) out.push_back(value_file(vehicle.name));
   for (const auto& plan : s.rendezvous)
     for (const auto& fo : plan.followers)
@@ -121,7 +128,7 @@ void export_products(const Scenario& s, const ValueArtefact& values, const FlowF
   write_rasters(s, values, maps, meta);
   write_vectors(s, flow, maps, main.departures.front(), meta);
   write_waypoints(s, maps);
-  write_export_summary(s.artefact(artefacts::kExportSummary), s, prov, maps, exported_rasters(s));
+  write_export_summary(s.artefact(artefacts::kExportSummary), s, prov, maps, exported_rasters(s, layer_names(maps)));
   if (s.exports.figures) run_figures(s);
 }
 

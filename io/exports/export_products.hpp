@@ -14,9 +14,10 @@
 
 namespace tideplan {
 
-// The GeoTIFFs of a scenario: value.tif (the main vehicle's V), value_<vehicle>.tif for each
-// other rendezvous vehicle, the deployment maps and two per rendezvous pair.
-std::vector<std::string> exported_rasters(const Scenario& s);
+// The GeoTIFFs of a scenario: value.tif (the main vehicle's V), one per map layer with a
+// raster title (`layer_rasters`, from maps.nc), value_<vehicle>.tif for each other rendezvous
+// vehicle, and two per rendezvous pair.
+std::vector<std::string> exported_rasters(const Scenario& s, const std::vector<std::string>& layer_rasters);
 
 void export_products(const Scenario& s, const ValueArtefact& values, const FlowField& flow, const MapsArtefact& maps);
 

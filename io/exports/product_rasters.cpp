@@ -82,18 +82,19 @@ ProductRaster value_raster(const std::string& file, const ValueFunction& v, cons
   return p;
 }
 
-std::vector<ProductRaster> deployment_rasters(const MapsArtefact& m, UtcSeconds origin) {
-  const DeploymentMaps& d = m.deployment;
-  const RasterMetadata t = time_origin_metadata(origin);
+std::vector<ProductRaster> map_layer_rasters(const MapsArtefact& m, UtcSeconds origin) {
   std::vector<ProductRaster> out;
-  out.push_back(single("deploy_time.tif", m, hours_since(d.deploy_time, origin),
-                       std::string("t*: best departure time, hours since ") + format_iso8601(origin), "h", ColourRamp::sequential, t));
-  out.push_back(single("time_to_target.tif", m, d.time_to_target_s, "time to target V(t*, x)", "s",
-                       ColourRamp::sequential));
-  out.push_back(single("arrival_time.tif", m, hours_since(d.arrival_time, origin),
-                       std::string("arrival time t* + V, hours since ") + format_iso8601(origin), "h", ColourRamp::sequential, t));
-  out.push_back(single("velocity_gain.tif", m, d.velocity_gain, "velocity gain s / (r V) - 1", "1",
-                       ColourRamp::diverging));
+  for (const MapLayer& l : m.layers) {
+    if (l.raster_title.empty()) continue;
+    const ColourRamp ramp = l.ramp == LayerRamp::diverging ? ColourRamp::diverging : ColourRamp::sequential;
+    if (l.kind == LayerValues::utc_time)
+      out.push_back(single(l.name + ".tif", m, hours_since(l.values, origin),
+                           l.raster_title + ", hours since " + format_iso8601(origin), "h", ramp,
+                           time_origin_metadata(origin)));
+    else
+      out.push_back(single(l.name + ".tif", m, std::vector<float>(l.values.begin(), l.values.end()), l.raster_title,
+                           l.units, ramp));
+  }
   return out;
 }
 

@@ -21,7 +21,9 @@ struct ProductRaster {
 
 // One band per departure time (description = ISO time), seconds; NaN where V is unreachable.
 ProductRaster value_raster(const std::string& file, const ValueFunction& v, const std::string& crs_wkt);
-std::vector<ProductRaster> deployment_rasters(const MapsArtefact& m, UtcSeconds time_origin);
+// One GeoTIFF per map layer with a raster title: <name>.tif (times in hours since
+// `time_origin`).
+std::vector<ProductRaster> map_layer_rasters(const MapsArtefact& m, UtcSeconds time_origin);
 std::vector<ProductRaster> rendezvous_rasters(const MapsArtefact& m, UtcSeconds time_origin);
 
 // "auv 2" -> "auv-2": file-name safe.

@@ -1,0 +1,415 @@
+#pragma once
+// The semi-Lagrangian dynamic-programming step of one node, the method's local update:
+//   V(t, x) = min over headings e of [ dt + V(t + dt, foot(x, e)) ],
+// with the foot point from a midpoint (RK2) step of dx/ds = v(s, x) + r e, V(t + dt, .)
+// interpolated (bilinear, bicubic in open water, fitted next to land), and the exact time of
+// arrival where a step enters the target. Obstacles are their true boundary, the zero of the
+// water clearance (core/flow/water_clearance.hpp), not node sets.
+//
+// Two back ends use it: the backward march of the time-dependent problem
+// (semi_lagrangian_solver.cpp) and the Gauss-Seidel sweeps of the steady one
+// (steady_semi_lagrangian.cpp). Another state, running cost or target value changes this
+// step; another march (distributed, another time stepping) reuses it (docs/architecture.md).
+// A header so that the update inlines into each back end's loop: it runs some 10^8 times a solve.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include "core/flow/water_clearance.hpp"
+#include "core/grid/plane_grid.hpp"
+#include "core/solver/shore_fit.hpp"
+#include "core/solver/value_solver.hpp"
+#include "core/target.hpp"
+
+namespace tideplan::semi_lagrangian {
+
+constexpr float kInvalid = std::numeric_limits<float>::infinity();
+constexpr int kCoarseHeadings = 16;
+// What nodes inside the target disc hold in the working layers: V is 0 there, and the
+// negative mark tells interpolation that this cell touches the disc, where V(t + dt) is
+// taken from the local arrival time instead (its kink at the disc's edge is not bilinear).
+constexpr float kInTarget = -1.0f;
+
+// What one backward step from t + dt to t reads.
+struct Step {
+  const PlaneGrid& g;
+  const float* later;  // V(t + dt, .) capped at the time left; +inf on obstacles, kInTarget in the disc
+  const float* u0;     // current at t
+  const float* v0;
+  const float* uh;  // current at t + dt/2
+  const float* vh;
+  const float* clearance_now;    // water clearance at t (legs of the step)
+  const float* clearance_later;  // at t + dt (foot points)
+  const std::uint8_t* near_obstacle;
+  const std::uint8_t* may_reach;  // a reachable node lies within one step
+  double dt, r;
+  double vmax;  // strongest current anywhere: how far a step can carry the vehicle
+  TargetDisc target;
+  double disc_zone_m2;    // (radius + 3/4 cell)^2: where V(t + dt) is the local arrival time
+  double inv_dx, inv_dy;  // multiplications instead of divisions in the hot loop
+  double cap;             // time left until the horizon (+inf with hold_last)
+  double tolerance;       // values within this of `cap` mean "not reachable in time"
+  int step = 0;           // index of the step, to stagger periodic work over the grid
+  // Bicubic values for the chosen step. Not in the steady sweeps: there values only ever
+  // decrease, so a cubic's undershoot would stay and spread instead of being marched away.
+  bool cubic = true;
+};
+
+inline double disc_zone_m2(const PlaneGrid& g, const TargetDisc& d) {
+  const double reach = d.radius_m + 0.75 * std::max(g.dx_m, g.dy_m);
+  return reach * reach;
+}
+
+// One node's update: where it is and which checks its steps need.
+struct Node {
+  std::size_t p;
+  double x, y;
+  bool check_legs;   // land lies within a step: legs must stay in water
+  bool near_target;  // the disc lies within a step: a step may end in it
+};
+
+// A heading as a unit vector: rotations by fixed angles need no trigonometry.
+struct Heading {
+  double ex, ey;
+  Heading rotated(double c, double s) const { return {c * ex - s * ey, s * ex + c * ey}; }
+  // Rotation by a small angle a (|a| <= 0.3): Taylor series to 1e-7, then renormalised.
+  Heading rotated_small(double a) const {
+    const double a2 = a * a;
+    const double c = 1 - a2 / 2 + a2 * a2 / 24, s = a * (1 - a2 / 6 + a2 * a2 / 120);
+    Heading h = rotated(c, s);
+    const double inv = 1 / std::sqrt(h.ex * h.ex + h.ey * h.ey);
+    return {h.ex * inv, h.ey * inv};
+  }
+};
+
+inline bool bilinear_cell(const Step& s, double x, double y, std::size_t& p, double& a,
+                          double& b) {
+  const PlaneGrid& g = s.g;
+  const double fi = (x - g.x0_m) * s.inv_dx, fj = (y - g.y0_m) * s.inv_dy;
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return false;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2);
+  const int j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  a = fi - i0;
+  b = fj - j0;
+  p = g.index(i0, j0);
+  return true;
+}
+
+inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
+  std::size_t p;
+  double a, b;
+  if (!bilinear_cell(s, x, y, p, a, b)) return false;
+  const std::size_t n = s.g.nx;
+  const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
+  u = w00 * s.uh[p] + w10 * s.uh[p + 1] + w01 * s.uh[p + n] + w11 * s.uh[p + n + 1];
+  v = w00 * s.vh[p] + w10 * s.vh[p + 1] + w01 * s.vh[p + n] + w11 * s.vh[p + n + 1];
+  return true;
+}
+
+// V(t + dt) at a water point of a cell that the shoreline crosses (core/solver/shore_fit.hpp).
+inline float shore_value(const Step& s, std::size_t p, double x, double y) {
+  const PlaneGrid& g = s.g;
+  const double v = shore_fit(g, static_cast<int>(p % g.nx), static_cast<int>(p / g.nx), x, y,
+                             [&](int i, int j, double& out) {
+                               out = s.later[g.index(i, j)];
+                               return out < kInvalid && out >= 0;
+                             });
+  return std::isnan(v) ? kInvalid : static_cast<float>(v);  // NaN: a channel narrower than a cell
+}
+
+// V(t + dt) at a point (x, y) that is not inside the disc:
+// - in a cell that touches the disc, or within 3/4 of a cell of it: the exact arrival time
+//   from the point for the current there, since V is a cone there, with its kink at the
+//   disc's edge, that no interpolation follows (a disc smaller than a cell may hold no node
+//   at all), and the marks inside the disc are no times;
+// - four ordinary corners: bilinear (the common case, kept cheap);
+// - obstacle corners: the point is in water when its clearance is positive (the true
+//   shoreline, not the nodes); V is then fitted to the water nodes around (shore_value),
+//   so values of water next to land are not polluted by obstacles.
+inline float sample_later(const Step& s, double x, double y) {
+  std::size_t p;
+  double a, b;
+  if (!bilinear_cell(s, x, y, p, a, b)) return kInvalid;
+  const std::size_t n = s.g.nx;
+  const float c[4] = {s.later[p], s.later[p + 1], s.later[p + n], s.later[p + n + 1]};
+  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  const bool water_corners = c[0] + c[1] + c[2] + c[3] < kInvalid;
+  auto in_water = [&] {
+    const float* cl = s.clearance_later;
+    return w[0] * cl[p] + w[1] * cl[p + 1] + w[2] * cl[p + n] + w[3] * cl[p + n + 1] > 0;
+  };
+  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
+  const bool touches_disc = std::min(std::min(c[0], c[1]), std::min(c[2], c[3])) < 0;
+  if (touches_disc || tx * tx + ty * ty <= s.disc_zone_m2) {
+    double u, v;
+    if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
+    return static_cast<float>(arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m));
+  }
+  if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
+  if (!in_water()) return kInvalid;
+  return shore_value(s, p, x, y);
+}
+
+// V(t + dt) at (x, y) by bicubic (Catmull-Rom) interpolation over the 4 x 4 nodes around,
+// where all of them hold ordinary values (no obstacle, no mark of the disc); NaN elsewhere.
+// Bilinear interpolation errs by h^2/8 times V's curvature at every step, always upwards
+// where V is convex, and in narrow channels, where isochrones bend round the banks, that
+// sums to percents over a path; the cubic's error is of fourth order. The result is kept
+// within the cell's corner values, so the update stays a bounded combination of later values
+// (no new extremum, the maximum principle holds).
+inline double sample_later_cubic(const Step& s, double x, double y) {
+  const PlaneGrid& g = s.g;
+  const double fi = (x - g.x0_m) * s.inv_dx, fj = (y - g.y0_m) * s.inv_dy;
+  const int i0 = static_cast<int>(std::floor(fi)), j0 = static_cast<int>(std::floor(fj));
+  if (i0 < 1 || j0 < 1 || i0 + 2 >= g.nx || j0 + 2 >= g.ny) return std::numeric_limits<double>::quiet_NaN();
+  const double a = fi - i0, b = fj - j0;
+  auto weights = [](double t, double w[4]) {
+    const double t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
+    w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
+  };
+  double wx[4], wy[4];
+  weights(a, wx);
+  weights(b, wy);
+  double sum = 0;
+  for (int r = 0; r < 4; ++r) {
+    const float* row = s.later + g.index(i0 - 1, j0 - 1 + r);
+    const float c0 = row[0], c1 = row[1], c2 = row[2], c3 = row[3];
+    if (!(std::min(std::min(c0, c1), std::min(c2, c3)) >= 0 && c0 + c1 + c2 + c3 < kInvalid))
+      return std::numeric_limits<double>::quiet_NaN();
+    sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
+  }
+  const std::size_t p = g.index(i0, j0), n = g.nx;
+  const float lo = std::min(std::min(s.later[p], s.later[p + 1]), std::min(s.later[p + n], s.later[p + n + 1]));
+  const float hi = std::max(std::max(s.later[p], s.later[p + 1]), std::max(s.later[p + n], s.later[p + n + 1]));
+  return std::clamp(sum, double(lo), double(hi));
+}
+
+// Fraction of the straight move (x, y) -> (x + mx, y + my) at which it enters the disc;
+// > 1 when it does not.
+inline double entry_fraction(const TargetDisc& d, double x, double y, double mx, double my) {
+  const double fx = x - d.x_m, fy = y - d.y_m;
+  const double c = fx * fx + fy * fy - d.radius_m * d.radius_m;
+  if (c <= 0) return 0;
+  const double a = mx * mx + my * my, b = fx * mx + fy * my;  // |f + s m|^2 = R^2, half b
+  if (b >= 0 || a <= 0) return 2;
+  const double disc = b * b - a * c;
+  if (disc < 0) return 2;
+  return (-b - std::sqrt(disc)) / a;
+}
+
+// The cost of holding heading `h` for one step from the node, less dt: V(t + dt) at the
+// foot point, or, when the step enters the target disc, its time of entry minus dt (the
+// move is straight at the step's midpoint velocity, the midpoint rule's own path);
+// +inf when a checked leg crosses an obstacle.
+// The midpoint (RK2) step from the node with heading h: its midpoint and its move.
+inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, double& ym, double& mx, double& my) {
+  xm = nd.x + 0.5 * s.dt * (s.u0[nd.p] + s.r * h.ex);
+  ym = nd.y + 0.5 * s.dt * (s.v0[nd.p] + s.r * h.ey);
+  double um, vm;
+  if (!sample_current(s, xm, ym, um, vm)) return false;
+  mx = s.dt * (um + s.r * h.ex), my = s.dt * (vm + s.r * h.ey);
+  return true;
+}
+
+inline bool foot_point(const Step& s, const Node& nd, Heading h, double& xf, double& yf) {
+  double xm, ym, mx, my;
+  if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return false;
+  xf = nd.x + mx, yf = nd.y + my;
+  return true;
+}
+
+inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
+  const double x = nd.x, y = nd.y;
+  double xm, ym, mx, my;
+  if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return kInvalid;
+  const double xf = x + mx, yf = y + my;
+  if (nd.near_target) {
+    const double f = entry_fraction(s.target, x, y, mx, my);
+    if (f <= 1) {
+      if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
+      return static_cast<float>((f - 1) * s.dt);
+    }
+  }
+  if (nd.check_legs &&
+      !(leg_in_water(s.g, s.clearance_now, x, y, xm, ym) && leg_in_water(s.g, s.clearance_now, xm, ym, xf, yf)))
+    return kInvalid;
+  return sample_later(s, xf, yf);
+}
+
+// Direction of steepest descent of V(t + dt) at node p, from central (or one-sided)
+// differences over reachable neighbours.
+inline bool descent_heading(const Step& s, int i, int j, Heading& h) {
+  const PlaneGrid& g = s.g;
+  const std::size_t p = g.index(i, j);
+  auto diff = [&](std::size_t lo, std::size_t hi, bool has_lo, bool has_hi, double h, double& d) {
+    const bool lo_ok = has_lo && s.later[lo] < kInvalid, hi_ok = has_hi && s.later[hi] < kInvalid;
+    if (lo_ok && hi_ok) d = (s.later[hi] - s.later[lo]) / (2 * h);
+    else if (hi_ok && s.later[p] < kInvalid) d = (s.later[hi] - s.later[p]) / h;
+    else if (lo_ok && s.later[p] < kInvalid) d = (s.later[p] - s.later[lo]) / h;
+    else return false;
+    return true;
+  };
+  double gx, gy;
+  if (!diff(p - 1, p + 1, i > 0, i < g.nx - 1, g.dx_m, gx)) return false;
+  if (!diff(p - g.nx, p + g.nx, j > 0, j < g.ny - 1, g.dy_m, gy)) return false;
+  const double norm = std::sqrt(gx * gx + gy * gy);
+  if (!(norm > 0)) return false;
+  h = {-gx / norm, -gy / norm};
+  return true;
+}
+
+inline const Heading* coarse_headings() {
+  static const auto table = [] {
+    std::array<Heading, kCoarseHeadings> t;
+    for (int k = 0; k < kCoarseHeadings; ++k) {
+      const double a = 2 * std::numbers::pi * k / kCoarseHeadings;
+      t[k] = {std::cos(a), std::sin(a)};
+    }
+    return t;
+  }();
+  return table.data();
+}
+
+struct HeadingSearch {
+  float value = kInvalid;  // V(t + dt) at the foot point of the best heading
+  Heading heading{1, 0};
+};
+
+// The heading minimising the cost of a step from the node: the previous step's heading and
+// the local descent direction are tried (and 16 headings where `scan`, or where neither is
+// known), then a parabola through three headings refines the best.
+inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd, Heading previous, bool has_previous,
+                             bool scan) {
+  float g0 = kInvalid;
+  Heading h0{1, 0};
+  auto value = [&](Heading h) { return value_after_heading(s, nd, h); };
+  auto consider = [&](Heading h) {
+    const float v = value(h);
+    if (v < g0) g0 = v, h0 = h;
+  };
+  if (has_previous) consider(previous);
+  Heading descent;
+  // The refinement below explores +-kDelta around the start, so a descent direction
+  // within that of the previous heading adds nothing.
+  constexpr double kDelta = 0.15;
+  if (descent_heading(s, i, j, descent) &&
+      !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
+    consider(descent);
+  // A node with no heading yet has just come within reach (or is still outside): its
+  // neighbourhood mixes reachable values with capped or extended ones, and the local
+  // gradient cannot be trusted.
+  if (scan || !has_previous || g0 == kInvalid)
+    for (int k = 0; k < kCoarseHeadings; ++k) consider(coarse_headings()[k]);
+  if (g0 == kInvalid) return {};
+
+  double delta = kDelta;
+  for (int level = 0; level < 3; ++level) {
+    const double c = std::cos(delta), sn = std::sin(delta);
+    float gm = value(h0.rotated(c, -sn));
+    float gp = value(h0.rotated(c, sn));
+    int slides = 0;
+    while ((gm < g0 || gp < g0) && slides < 8) {
+      if (gm < gp) {
+        gp = g0, g0 = gm, h0 = h0.rotated(c, -sn);
+        gm = value(h0.rotated(c, -sn));
+      } else {
+        gm = g0, g0 = gp, h0 = h0.rotated(c, sn);
+        gp = value(h0.rotated(c, sn));
+      }
+      ++slides;
+    }
+    double shift = 1;
+    const double curvature = double(gm) - 2.0 * g0 + gp;
+    if (gm < kInvalid && gp < kInvalid && curvature > 0) {
+      shift = std::clamp(0.5 * (double(gm) - gp) / curvature, -1.0, 1.0);
+      if (std::fabs(shift) > 1e-3) {
+        const Heading h1 = h0.rotated_small(shift * delta);
+        const float g1 = value(h1);
+        if (g1 < g0) g0 = g1, h0 = h1;
+      }
+    }
+    // A parabola through headings this close to the optimum leaves an error of order
+    // delta^2 times the offset: one level is enough when no sliding was needed.
+    if (slides == 0 && std::fabs(shift) <= 0.5) break;
+    delta *= 0.25;
+  }
+  return {g0, h0};
+}
+
+// heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
+inline float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
+  const std::size_t p = s.g.index(i, j);
+  if (!(s.clearance_now[p] > 0)) return kInvalid;
+  // Waiting out the horizon "costs" the time left: V is capped there, which keeps it
+  // continuous across the edge of the reachable set (an infinite value would make that
+  // edge stall where it meets the grid's staircase).
+  if (!s.may_reach[p]) {
+    heading_x = std::numeric_limits<float>::quiet_NaN();
+    return static_cast<float>(s.cap);
+  }
+  Node nd{p, s.g.x(i), s.g.y(j), false, false};
+  double best = s.cap;
+  const bool near_land = s.near_obstacle[p];
+
+  // Arrival within this step: the closed form for the node's current held over the step,
+  // exact in a uniform current; the heading search below times the entry of each step too.
+  const double dcx = s.target.x_m - nd.x, dcy = s.target.y_m - nd.y;
+  const double wx = s.uh[p], wy = s.vh[p];
+  const double reach = (s.r + std::sqrt(wx * wx + wy * wy)) * s.dt + s.target.radius_m;
+  const double step_reach = (s.r + s.vmax) * s.dt + s.target.radius_m;  // with any current
+  nd.near_target = dcx * dcx + dcy * dcy <= step_reach * step_reach;
+  if (dcx * dcx + dcy * dcy <= reach * reach) {
+    const double T = arrival_time_uniform(dcx, dcy, wx, wy, s.r, s.target.radius_m);
+    if (T <= s.dt) {
+      const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
+      const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
+      const double f = toward > 0 ? s.r * T / toward : 0;
+      if (!near_land || leg_in_water(s.g, s.clearance_now, nd.x, nd.y, ax + f * (s.target.x_m - ax),
+                                     ay + f * (s.target.y_m - ay)))
+        best = T;
+    }
+  }
+
+  // Best heading for a full step. Near land, headings are first searched as if the legs
+  // were clear, and the winner checked: when it does not cross land it is also the best
+  // heading that does not, and the costly leg checks are paid once instead of per heading.
+  const bool has_previous = std::isfinite(heading_x);
+  const Heading previous{heading_x, heading_y};
+  // Where land is near, optimal paths may switch sides of an island: a coarse scan every
+  // few steps (staggered over the grid) lets a node find the other side. Next to the target
+  // the cost jumps where steps start to enter the disc: scan there too.
+  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target;
+  HeadingSearch found = search_heading(s, i, j, nd, previous, has_previous, scan);
+  if (near_land && found.value < kInvalid) {
+    Node checked = nd;
+    checked.check_legs = true;
+    if (value_after_heading(s, checked, found.heading) == kInvalid)
+      found = search_heading(s, i, j, checked, previous, has_previous, true);
+  }
+  if (found.value < kInvalid) {
+    // The heading search compares bilinear values (cheap, and the cost is flat at the
+    // optimum); the chosen step's own value is then taken from the bicubic, where it applies.
+    double value = found.value;
+    if (value >= 0 && s.cubic) {
+      double fx, fy;
+      // Not next to the disc, where V is a cone whose curvature the cubic undershoots.
+      const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
+      if (foot_point(s, nd, found.heading, fx, fy) &&
+          (fx - s.target.x_m) * (fx - s.target.x_m) + (fy - s.target.y_m) * (fy - s.target.y_m) > near_disc * near_disc) {
+        const double cubic = sample_later_cubic(s, fx, fy);
+        if (!std::isnan(cubic)) value = cubic;
+      }
+    }
+    best = std::min(best, s.dt + value);
+    heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
+                                           : std::numeric_limits<float>::quiet_NaN();
+    heading_y = static_cast<float>(found.heading.ey);
+  }
+  return static_cast<float>(best);
+}
+
+}  // namespace tideplan::semi_lagrangian
