@@ -2,6 +2,7 @@
 // V(t, x): the least time (s) to reach the target disc when leaving x at departure time t,
 // for one vehicle speed. Cells where the target cannot be reached by the horizon, and
 // obstacles, hold the unreachable value M.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -24,5 +25,16 @@ struct ValueFunction {
   float* layer(std::size_t k) { return &seconds[k * grid.size()]; }
   bool reachable(float v) const { return v < 0.5 * unreachable_s; }
 };
+
+// Two speeds are the same vehicle's when they agree to 1e-6 m/s: a speed passes through YAML
+// text and NetCDF doubles between the scenario and value.nc. The one rule every stage uses.
+inline bool same_speed(double a_mps, double b_mps) { return std::fabs(a_mps - b_mps) < 1e-6; }
+
+// The value function of a vehicle speed; nullptr when there is none.
+inline const ValueFunction* value_function_for_speed(const std::vector<ValueFunction>& by_speed, double speed_mps) {
+  for (const ValueFunction& v : by_speed)
+    if (same_speed(v.speed_mps, speed_mps)) return &v;
+  return nullptr;
+}
 
 }  // namespace tideplan

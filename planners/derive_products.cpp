@@ -26,16 +26,16 @@ class Samplers {
  public:
   explicit Samplers(const std::vector<ValueFunction>& by_speed) : by_speed_(by_speed) {}
   const ValueSampler& at(double speed) {
-    for (auto& [sp, smp] : made_)
-      if (std::fabs(sp - speed) < 1e-6) return *smp;
-    for (const ValueFunction& v : by_speed_)
-      if (std::fabs(v.speed_mps - speed) < 1e-6) return *(made_[speed] = std::make_unique<ValueSampler>(v));
-    throw std::logic_error("derive_products: no value function for " + fmt("%.3f m/s", speed));
+    const ValueFunction* v = value_function_for_speed(by_speed_, speed);
+    if (!v) throw std::logic_error("derive_products: no value function for " + fmt("%.3f m/s", speed));
+    auto& made = made_[v];
+    if (!made) made = std::make_unique<ValueSampler>(*v);
+    return *made;
   }
 
  private:
   const std::vector<ValueFunction>& by_speed_;
-  std::map<double, std::unique_ptr<ValueSampler>> made_;
+  std::map<const ValueFunction*, std::unique_ptr<ValueSampler>> made_;
 };
 
 struct Context {

@@ -19,12 +19,8 @@ struct ValueArtefact {
   std::string crs_wkt;
   SolverSettings settings;
 
-  // The value function of a vehicle speed (to 1e-6 m/s); nullptr when value.nc has none.
-  const ValueFunction* for_speed(double speed_mps) const {
-    for (const ValueFunction& v : by_speed)
-      if (std::fabs(v.speed_mps - speed_mps) < 1e-6) return &v;
-    return nullptr;
-  }
+  // The value function of a vehicle speed (same_speed); nullptr when value.nc has none.
+  const ValueFunction* for_speed(double speed_mps) const { return value_function_for_speed(by_speed, speed_mps); }
 };
 
 void write_values(const std::filesystem::path& path, const ValueArtefact& a, const Provenance& prov);

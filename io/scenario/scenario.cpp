@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/errors.hpp"
+#include "core/value_function.hpp"
 #include "io/geo/projection.hpp"
 #include "io/readers/model_layouts.hpp"
 
@@ -252,7 +253,7 @@ std::vector<double> Scenario::speeds() const {
   std::vector<double> out{vehicle.speed_mps};
   auto add = [&](double v) {
     for (double s : out)
-      if (std::fabs(s - v) < 1e-9) return;
+      if (same_speed(s, v)) return;
     out.push_back(v);
   };
   for (const auto& plan : rendezvous) {
