@@ -21,12 +21,6 @@ using namespace tideplan::test;
 
 namespace {
 
-std::vector<double> every(double step, double end) {
-  std::vector<double> t;
-  for (double s = 0; s <= end + 1e-9; s += step) t.push_back(s);
-  return t;
-}
-
 struct RelStats {
   double median = 0, mean = 0, mean_signed = 0, max = 0, min_signed = 0;
   std::size_t count = 0;

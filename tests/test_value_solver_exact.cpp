@@ -14,12 +14,6 @@ using namespace tideplan::test;
 
 namespace {
 
-std::vector<double> every(double step, double end) {
-  std::vector<double> t;
-  for (double s = 0; s <= end + 1e-9; s += step) t.push_back(s);
-  return t;
-}
-
 // Case 2 of the reference table: 10 km square, r = 1, target R = 100 m at (8000, 5000),
 // w(t) = (0.6 sin(2 pi t / 44712 s), 0.2), 12 h window every 10 min; error over departures in
 // the first half of the window where t + V < 0.9 x 12 h.

@@ -94,8 +94,12 @@ double solver_memory_bytes(const PlaneGrid& g, std::size_t flow_times, std::size
 ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target,
                                    double speed_mps, const DepartureWindow& window,
                                    const SolverSettings& settings, const ProgressFn& progress,
-                                   SolveReport* report) {
+                                   SolveReport* report, const TargetValue& target_value) {
   check_inputs(flow, target, speed_mps, window);
+  const bool valued_target = static_cast<bool>(target_value);
+  if (valued_target && (flow.times.size() < 2 || settings.terminal != TerminalCondition::unreachable))
+    throw InputError("a target value that depends on the arrival time needs a forecast with several times and "
+                     "the 'unreachable' terminal condition (a steady solve has no arrival time)");
   const PlaneGrid& g = flow.grid;
   const std::size_t n = g.size();
   const double r = speed_mps;
@@ -121,8 +125,12 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   const double tolerance = 0.5;
   auto publish = [&](int k, const std::vector<float>& v, double cap) {
     float* dst = out.layer(k);
+    const double on_target = valued_target ? std::max(0.0, target_value(window.departure(k))) : 0.0;
+    // In the disc the vehicle has arrived: no time left is needed unless the disc has a value.
+    const float target_v = on_target <= 0 ? 0.0f : on_target < cap - tolerance ? static_cast<float>(on_target)
+                                                                               : static_cast<float>(M);
     for (std::size_t p = 0; p < n; ++p)
-      dst[p] = in_target[p] ? 0.0f : (v[p] < cap - tolerance ? v[p] : static_cast<float>(M));
+      dst[p] = in_target[p] ? target_v : (v[p] < cap - tolerance ? v[p] : static_cast<float>(M));
   };
 
   std::vector<float> u0, v0, uh, vh;
@@ -214,9 +222,11 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
         if (target.distance_to_centre(g.x(i), g.y(j)) <= arrival_reach) may_reach[g.index(i, j)] = 1;
     if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
 
-    const Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), clearance_now.data(),
-                 clearance_later.data(), near_obstacle.data(), may_reach.data(), dt, r, vmax, target,
-                 disc_zone_m2(g, target), 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
+    Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), clearance_now.data(),
+           clearance_later.data(), near_obstacle.data(), may_reach.data(), dt, r, vmax, target,
+           disc_zone_m2(g, target), 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
+    s.target_value = valued_target ? &target_value : nullptr;
+    s.t = t;
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {

@@ -56,7 +56,16 @@ struct Step {
   // Bicubic values for the chosen step. Not in the steady sweeps: there values only ever
   // decrease, so a cubic's undershoot would stay and spread instead of being marched away.
   bool cubic = true;
+  // The value on the disc at an arrival time (nullptr: 0), and the time t of this step.
+  const TargetValue* target_value = nullptr;
+  double t = 0;
 };
+
+// The value on the disc when arriving at time `arrival`. V is a time to go and never negative
+// (the negative mark kInTarget tells the disc's nodes apart), so a negative g counts as 0.
+inline double value_on_target(const Step& s, UtcSeconds arrival) {
+  return s.target_value ? std::max(0.0, (*s.target_value)(arrival)) : 0.0;
+}
 
 inline double disc_zone_m2(const PlaneGrid& g, const TargetDisc& d) {
   const double reach = d.radius_m + 0.75 * std::max(g.dx_m, g.dy_m);
@@ -146,7 +155,8 @@ inline float sample_later(const Step& s, double x, double y) {
   if (touches_disc || tx * tx + ty * ty <= s.disc_zone_m2) {
     double u, v;
     if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
-    return static_cast<float>(arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m));
+    const double T = arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m);
+    return static_cast<float>(s.target_value && std::isfinite(T) ? T + value_on_target(s, s.t + s.dt + T) : T);
   }
   if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
   if (!in_water()) return kInvalid;
@@ -215,13 +225,6 @@ inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, 
   return true;
 }
 
-inline bool foot_point(const Step& s, const Node& nd, Heading h, double& xf, double& yf) {
-  double xm, ym, mx, my;
-  if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return false;
-  xf = nd.x + mx, yf = nd.y + my;
-  return true;
-}
-
 inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
   const double x = nd.x, y = nd.y;
   double xm, ym, mx, my;
@@ -231,7 +234,7 @@ inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
     const double f = entry_fraction(s.target, x, y, mx, my);
     if (f <= 1) {
       if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
-      return static_cast<float>((f - 1) * s.dt);
+      return static_cast<float>((f - 1) * s.dt + value_on_target(s, s.t + f * s.dt));
     }
   }
   if (nd.check_legs &&
@@ -370,7 +373,7 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
       const double f = toward > 0 ? s.r * T / toward : 0;
       if (!near_land || leg_in_water(s.g, s.clearance_now, nd.x, nd.y, ax + f * (s.target.x_m - ax),
                                      ay + f * (s.target.y_m - ay)))
-        best = T;
+        best = std::min(best, T + value_on_target(s, s.t + T));
     }
   }
 
@@ -394,12 +397,14 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
     // The heading search compares bilinear values (cheap, and the cost is flat at the
     // optimum); the chosen step's own value is then taken from the bicubic, where it applies.
     double value = found.value;
-    if (value >= 0 && s.cubic) {
-      double fx, fy;
-      // Not next to the disc, where V is a cone whose curvature the cubic undershoots.
+    double xm, ym, mx, my;
+    // Not for a step that enters the disc (its value is the entry's), nor next to the disc,
+    // where V is a cone whose curvature the cubic undershoots.
+    if (s.cubic && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
+        !(nd.near_target && entry_fraction(s.target, nd.x, nd.y, mx, my) < 1)) {
+      const double fx = nd.x + mx, fy = nd.y + my;
       const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
-      if (foot_point(s, nd, found.heading, fx, fy) &&
-          (fx - s.target.x_m) * (fx - s.target.x_m) + (fy - s.target.y_m) * (fy - s.target.y_m) > near_disc * near_disc) {
+      if ((fx - s.target.x_m) * (fx - s.target.x_m) + (fy - s.target.y_m) * (fy - s.target.y_m) > near_disc * near_disc) {
         const double cubic = sample_later_cubic(s, fx, fy);
         if (!std::isnan(cubic)) value = cubic;
       }

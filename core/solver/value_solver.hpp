@@ -20,6 +20,14 @@ namespace tideplan {
 
 using ProgressFn = std::function<void(double fraction_done)>;
 
+// The value on the target disc as a function of the arrival time: V = g(t) there instead of
+// 0, so that arriving at t costs g(t) more. A multi-stage mission's stage k has
+// g_k(t) = survey_k + V_{k+1}(t + survey_k, site_k) (core/solver/stage_target_value.hpp);
+// values >= the unreachable M mean the mission cannot go on from there, and g is never
+// negative (negative values count as 0). Empty: g = 0. It is called from every solver
+// thread, so it must not modify shared state.
+using TargetValue = std::function<double(UtcSeconds arrival)>;
+
 struct SolveReport {
   double internal_step_s = 0;
   int internal_steps = 0;
@@ -27,10 +35,12 @@ struct SolveReport {
   int steady_sweeps = 0;  // when a steady solve was part of it
 };
 
+// `target_value`: see TargetValue. It needs a forecast with several times and the
+// `unreachable` terminal condition (InputError otherwise): a steady solve has no arrival time.
 ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target,
                                    double speed_mps, const DepartureWindow& window,
                                    const SolverSettings& settings, const ProgressFn& progress = {},
-                                   SolveReport* report = nullptr);
+                                   SolveReport* report = nullptr, const TargetValue& target_value = {});
 
 struct SteadyReport {
   int sweeps = 0;

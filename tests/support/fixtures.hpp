@@ -3,6 +3,7 @@
 // stage executables, and exact solutions of ../reference cases (docs/solver.md).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/flow/flow_field.hpp"
 
@@ -20,6 +21,13 @@ struct StageRun {
 };
 // Runs bin/<stage> with arguments; captures output.
 StageRun run_stage_exe(const std::string& stage, const std::string& args);
+
+// Times 0, step, 2 step, ... up to `end` (s).
+inline std::vector<double> every(double step, double end) {
+  std::vector<double> t;
+  for (double s = 0; s <= end + 1e-9; s += step) t.push_back(s);
+  return t;
+}
 
 // A flow field with the same current (u, v)(t) everywhere, on an n x n grid of spacing h
 // from (0, 0), sampled at `times`.
