@@ -31,6 +31,13 @@ void run(const StageContext& ctx) {
   if (syn.start < kProductStart || syn.start + syn.duration_s > kProductStart + kProductSpanS + 1e-6)
     throw InputError(s.file.string() + ": key 'forecast.synthetic.start'/'duration': expected a span within " +
                      format_iso8601(kProductStart) + " + 12d");
+  // Refused before anything is allocated: the model grid grows with 1 / resolution^2.
+  const double cells = sado_model_full_cells(syn.resolution_m);
+  char what[300];
+  std::snprintf(what, sizeof what, ": key 'forecast.synthetic.resolution_m': a synthetic model grid of %.3g cells at %g m",
+                cells, syn.resolution_m);
+  s.check_memory(cells * kSadoModelBytesPerCell, s.file.string() + what,
+                 "use a coarser forecast.synthetic.resolution_m");
   const auto t0 = std::chrono::steady_clock::now();
   const SadoSyntheticModel model = build_sado_model(syn.land_mask, syn.resolution_m);
   const CurvilinearGrid& grid = *model.grid;

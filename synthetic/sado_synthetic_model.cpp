@@ -12,6 +12,52 @@
 
 namespace tideplan {
 
+namespace {
+
+struct PlaneBox {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+};
+
+// The model box in the plane, where its edges are curves: sampled along them.
+PlaneBox plane_box(const SadoGeography& geo, const Projection& proj) {
+  auto plane = [&](double lon, double lat) {
+    double x, y;
+    proj.to_plane(lon, lat, x, y);
+    return std::complex<double>(x, y);
+  };
+  PlaneBox b;
+  for (double f = 0; f <= 1.0; f += 0.125)
+    for (const auto p : {plane(geo.lon_min + f * (geo.lon_max - geo.lon_min), geo.lat_min),
+                         plane(geo.lon_min + f * (geo.lon_max - geo.lon_min), geo.lat_max),
+                         plane(geo.lon_min, geo.lat_min + f * (geo.lat_max - geo.lat_min)),
+                         plane(geo.lon_max, geo.lat_min + f * (geo.lat_max - geo.lat_min))}) {
+      b.x0 = std::min(b.x0, p.real()), b.x1 = std::max(b.x1, p.real());
+      b.y0 = std::min(b.y0, p.imag()), b.y1 = std::max(b.y1, p.imag());
+    }
+  return b;
+}
+
+// A computational rectangle generous enough that its bent image covers the box; cells
+// outside the box are cropped away or left inactive.
+ConformalGridSpec grid_spec(const PlaneBox& b, double resolution_m) {
+  ConformalGridSpec spec;
+  spec.centre_x_m = 0.5 * (b.x0 + b.x1);
+  spec.centre_y_m = 0.5 * (b.y0 + b.y1);
+  spec.width_m = 1.35 * (b.x1 - b.x0);
+  spec.height_m = 1.45 * (b.y1 - b.y0);
+  spec.spacing_m = resolution_m;
+  spec.rotation_deg = -4;
+  spec.bend = {0.12, 0.22};
+  return spec;
+}
+
+}  // namespace
+
+double sado_model_full_cells(double resolution_m) {
+  const ConformalGridSpec spec = grid_spec(plane_box(sado_geography(), Projection(kSadoModelCrs)), resolution_m);
+  return std::round(spec.width_m / spec.spacing_m) * std::round(spec.height_m / spec.spacing_m);
+}
+
 SadoSyntheticModel build_sado_model(const std::filesystem::path& land_mask_path, double resolution_m) {
   SadoSyntheticModel model;
   model.geography = sado_geography();
@@ -27,25 +73,9 @@ SadoSyntheticModel build_sado_model(const std::filesystem::path& land_mask_path,
     proj.to_plane(lon, lat, x, y);
     return std::complex<double>(x, y);
   };
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (double f = 0; f <= 1.0; f += 0.125)
-    for (const auto p : {plane(geo.lon_min + f * (geo.lon_max - geo.lon_min), geo.lat_min),
-                         plane(geo.lon_min + f * (geo.lon_max - geo.lon_min), geo.lat_max),
-                         plane(geo.lon_min, geo.lat_min + f * (geo.lat_max - geo.lat_min)),
-                         plane(geo.lon_max, geo.lat_min + f * (geo.lat_max - geo.lat_min))}) {
-      x0 = std::min(x0, p.real()), x1 = std::max(x1, p.real());
-      y0 = std::min(y0, p.imag()), y1 = std::max(y1, p.imag());
-    }
-  // A computational rectangle generous enough that its bent image covers the box; cells
-  // outside the box are cropped away or left inactive.
-  ConformalGridSpec spec;
-  spec.centre_x_m = 0.5 * (x0 + x1);
-  spec.centre_y_m = 0.5 * (y0 + y1);
-  spec.width_m = 1.35 * (x1 - x0);
-  spec.height_m = 1.45 * (y1 - y0);
-  spec.spacing_m = resolution_m;
-  spec.rotation_deg = -4;
-  spec.bend = {0.12, 0.22};
+  const PlaneBox box = plane_box(geo, proj);
+  const double x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
+  const ConformalGridSpec spec = grid_spec(box, resolution_m);
   CurvilinearGrid grid(spec);
 
   auto in_box = [&](double lon, double lat) {

@@ -22,6 +22,14 @@ struct SadoSyntheticModel {
 
 inline constexpr const char* kSadoModelCrs = "EPSG:32629";
 
+// Cells of the full computational rectangle at `resolution_m`, before it is cropped to the
+// model box: what build_sado_model allocates, computed without allocating (for the memory
+// check of tideplan-synth-forecast).
+double sado_model_full_cells(double resolution_m);
+// Measured peak memory: ~330 bytes per cell of the full rectangle at 100 m and 50 m (97 and
+// 215 MB), the sparse factorisation growing a little faster than the grid: 512 with margin.
+inline constexpr double kSadoModelBytesPerCell = 512;
+
 // InputError when the land mask cannot be read or does not cover the model box.
 SadoSyntheticModel build_sado_model(const std::filesystem::path& land_mask, double resolution_m);
 

@@ -186,5 +186,5 @@ TEST_CASE("a forecast span or a grid too big for memory is refused before it is 
   d.text.resolution_m = 5;
   write_text(d.scenario, d.text.yaml());
   REQUIRE(run_stage_exe("tideplan-ingest", "--scenario " + d.scenario.string()).status == 0);
-  require_refused(d, "tideplan-regrid", {d.scenario.string(), "key 'area'", "at 5 m", "solver.max_memory_gib"}, "flow.nc");
+  require_refused(d, "tideplan-regrid", {d.scenario.string(), "key 'area.resolution_m'", "at 5 m", "solver.max_memory_gib"}, "flow.nc");
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/grid/plane_grid.hpp"
+#include "io/readers/model_forecast.hpp"
 #include "io/scenario/scenario.hpp"
 
 namespace tideplan {
@@ -17,7 +18,23 @@ struct OperationalArea {
 };
 
 // `model_extent` (lon_min, lon_max, lat_min, lat_max) is used when the scenario gives no
-// area: the whole model then.
+// area: the whole model then. InputError (area.resolution_m) when a side would have more
+// than kMaxNodesPerSide nodes.
 OperationalArea make_operational_area(const AreaSpec& area, const double model_extent[4]);
+
+inline constexpr int kMaxNodesPerSide = 1 << 30;
+
+// The node counts of the grid make_operational_area lays out, as doubles (a resolution far
+// too fine gives counts no int holds), found without allocating anything: for the memory
+// check a stage makes before it allocates per-node buffers.
+struct OperationalGridSize {
+  double nx = 0, ny = 0;
+  double nodes() const { return nx * ny; }
+};
+OperationalGridSize operational_grid_size(const AreaSpec& area, const double model_extent[4]);
+
+// The lon/lat extent of the model's active cells (lon_min, lon_max, lat_min, lat_max), the
+// `model_extent` above; InputError when the model has none.
+void model_geographic_extent(const ModelGrid& grid, double extent[4]);
 
 }  // namespace tideplan

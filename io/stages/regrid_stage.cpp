@@ -44,9 +44,30 @@ void project_centres(const ModelGrid& g, const Projection& proj, std::vector<dou
     if (missing[p]) x[p] = y[p] = std::nan("");
 }
 
+// What the regrid allocates per node besides the flow field: interpolation weights (4 model
+// cells each), grid angles, lon/lat, clearances and obstacle flags.
+constexpr double kRegridBytesPerNode = 96;
+
+// The grid's size is known from the scenario and the model's extent alone: a grid too large
+// for memory is refused here, before any per-node buffer exists (the forecast, read already,
+// was checked by ingest).
+void check_grid_memory(const Scenario& s, const ModelForecast& f) {
+  double extent[4];
+  model_geographic_extent(f.grid, extent);
+  const OperationalGridSize g = operational_grid_size(s.area, extent);
+  const double n = g.nodes(), nt = double(f.times.size()), m = double(f.grid.size());
+  char what[200];
+  std::snprintf(what, sizeof what, ": key 'area.resolution_m': a grid of %.4g x %.4g nodes at %g m over %.0f times, with the forecast,",
+                g.nx, g.ny, s.area.resolution_m, nt);
+  s.check_memory(n * nt * (3 * sizeof(float) + 1) + n * kRegridBytesPerNode + m * nt * ModelState::kBytesPerValue,
+                 s.file.string() + what, "use a coarser area.resolution_m or a smaller area");
+}
+
+
 }  // namespace
 
 FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
+  check_grid_memory(s, f);
   double extent[4];
   model_extent(f.grid, extent);
   const OperationalArea area = make_operational_area(s.area, extent);
