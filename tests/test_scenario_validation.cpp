@@ -54,7 +54,7 @@ TEST_CASE("wrong types and values name the key and what was expected") {
   CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps'"));
   CHECK_THAT(e, Catch::Contains("expected a number"));
   e = error_of(kTarget + "vehicle:\n  speed_mps: 0\n");
-  CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps': expected a positive number, got '0'"));
+  CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps': expected a positive number of at most 50 m/s, got '0'"));
   e = error_of(kTarget + "window:\n  duration: 12 hours\n");
   CHECK_THAT(e, Catch::Contains("'window.duration': expected a duration such as 12h"));
   e = error_of(kTarget + "window:\n  start: 2018-09-33\n");

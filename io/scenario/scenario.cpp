@@ -97,7 +97,7 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
   syn.start = f.time("forecast.synthetic.start");
   syn.duration_s = f.duration_s("forecast.synthetic.duration");
   syn.step_s = f.duration_s("forecast.synthetic.step");
-  syn.resolution_m = f.positive("forecast.synthetic.resolution_m");
+  syn.resolution_m = f.positive_at_most("forecast.synthetic.resolution_m", kMaxSyntheticResolutionM, "m");
   if (!(syn.step_s > 0)) f.fail("forecast.synthetic.step", "a positive duration");
   if (syn.enabled && s.forecast.path.empty()) s.forecast.path = (s.work_dir / kSyntheticForecastFile).string();
   syn.land_mask = f.file_path("forecast.synthetic.land_mask");
@@ -112,7 +112,7 @@ void read_area(const ScenarioFile& f, Scenario& s) {
   s.area.lat_min = f.number("area.lat_min");
   s.area.lat_max = f.number("area.lat_max");
   s.area.polygon = f.file_path("area.polygon");
-  s.area.resolution_m = f.positive("area.resolution_m");
+  s.area.resolution_m = f.positive_at_most("area.resolution_m", kMaxResolutionM, "m");
   const bool box = s.area.lon_max > s.area.lon_min && s.area.lat_max > s.area.lat_min;
   const bool empty_box = s.area.lon_max == s.area.lon_min && s.area.lat_max == s.area.lat_min;
   if (!box && !empty_box) f.fail("area.lon_max", "lon_max > lon_min and lat_max > lat_min");
@@ -145,11 +145,11 @@ void read_window(const ScenarioFile& f, Scenario& s) {
     const Place station = read_place(f, "window.tide_station", true);
     if (!station.geo) f.fail("window.tide_station.lon", "lon/lat of the tide station");
     w.tide_station = station.geo;
-  } else if (const auto t = parse_iso8601(start)) {
+  } else if (const auto t = parse_calendar_time(start)) {
     w.start_kind = WindowSpec::Start::explicit_time;
     w.start = *t;
   } else {
-    f.fail("window.start", "an ISO 8601 UTC time, first_forecast_time or low_tide");
+    f.fail("window.start", "an ISO 8601 UTC time of a day that exists, first_forecast_time or low_tide");
   }
   w.duration_s = f.duration_s("window.duration");
   w.departure_step_s = f.duration_s("window.departure_step");
@@ -157,6 +157,9 @@ void read_window(const ScenarioFile& f, Scenario& s) {
   if (!(w.departure_step_s > 0)) f.fail("window.departure_step", "a positive duration");
   if (w.departure_step_s > w.duration_s && w.duration_s > 0)
     f.fail("window.departure_step", "a step no longer than window.duration");
+  if (w.duration_s / w.departure_step_s > kMaxDepartures)
+    f.fail("window.departure_step", "a step giving at most " + std::to_string(kMaxDepartures) +
+                                        " departures over window.duration");
 }
 
 void read_solver(const ScenarioFile& f, Scenario& s) {
@@ -178,7 +181,8 @@ void read_solver(const ScenarioFile& f, Scenario& s) {
   if (f.text("solver.max_memory_gib") == "auto") s.max_memory_bytes = 0.8 * physical_memory_bytes();
   else s.max_memory_bytes = f.positive("solver.max_memory_gib") * 1073741824.0;
   s.solver.threads = f.integer("solver.threads");
-  if (s.solver.threads < 0) f.fail("solver.threads", "0 (all cores) or a positive count");
+  if (s.solver.threads < 0 || s.solver.threads > kMaxThreads)
+    f.fail("solver.threads", "0 (all cores) or a count from 1 to " + std::to_string(kMaxThreads));
 }
 
 void read_deployment(const ScenarioFile& f, Scenario& s) {
@@ -208,7 +212,7 @@ void read_rendezvous(const ScenarioFile& f, Scenario& s) {
     plan.leader_start = read_place(f, key + ".leader", true);
     plan.leader_departure = f.time(key + ".leader.departure");
     plan.leader_speed_mps = f.is_null(key + ".leader.speed_mps") ? s.vehicle.speed_mps
-                                                                  : f.positive(key + ".leader.speed_mps");
+                                                                  : f.positive_at_most(key + ".leader.speed_mps", kMaxSpeedMps, "m/s");
     plan.band_s = f.is_null(key + ".band") ? 900.0 : f.duration_s(key + ".band");
     for (std::size_t m = 0; m < f.list_size(key + ".followers"); ++m) {
       const std::string fk = key + ".followers[" + std::to_string(m) + "]";
@@ -216,7 +220,7 @@ void read_rendezvous(const ScenarioFile& f, Scenario& s) {
       RendezvousFollower fo;
       fo.name = f.text(fk + ".name");
       if (fo.name.empty()) fo.name = "vehicle-" + std::to_string(m + 2);
-      fo.speed_mps = f.is_null(fk + ".speed_mps") ? s.vehicle.speed_mps : f.positive(fk + ".speed_mps");
+      fo.speed_mps = f.is_null(fk + ".speed_mps") ? s.vehicle.speed_mps : f.positive_at_most(fk + ".speed_mps", kMaxSpeedMps, "m/s");
       const std::string dep = f.is_null(fk + ".departure") ? "same" : f.choice(fk + ".departure", {"same", "free"});
       fo.free_departure = dep == "free";
       if (!f.is_null(fk + ".start")) {
@@ -263,7 +267,9 @@ std::vector<double> Scenario::speeds() const {
   return out;
 }
 
-Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_file) {
+namespace {
+
+Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_file) {
   const ScenarioFile f = ScenarioFile::load(scenario_file, defaults_file);
   Scenario s;
   s.file = scenario_file;
@@ -282,10 +288,11 @@ Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   read_area(f, s);
   read_obstacles(f, s);
   s.vehicle.name = f.text("vehicle.name");
-  s.vehicle.speed_mps = f.positive("vehicle.speed_mps");
+  s.vehicle.speed_mps = f.positive_at_most("vehicle.speed_mps", kMaxSpeedMps, "m/s");
   s.vehicle.min_depth_m = f.non_negative("vehicle.min_depth_m");
+  if (s.vehicle.min_depth_m > kMaxDepthM) f.fail("vehicle.min_depth_m", "a depth of at most 11000 m");
   s.target.centre = read_place(f, "target", true);
-  s.target.radius_m = f.positive("target.radius_m");
+  s.target.radius_m = f.positive_at_most("target.radius_m", kMaxRadiusM, "m");
   read_window(f, s);
   read_solver(f, s);
   read_deployment(f, s);
@@ -293,6 +300,16 @@ Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   s.exports.figures = f.flag("export.figures");
   s.exports.report = f.flag("export.report");
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& scenario_file, const fs::path& defaults_file) {
+  try {
+    return read_scenario(scenario_file, defaults_file);
+  } catch (const YAML::Exception& e) {  // a node of a kind no reader expected
+    throw InputError(scenario_file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace tideplan

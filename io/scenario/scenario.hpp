@@ -127,6 +127,18 @@ struct Scenario {
   std::filesystem::path artefact(const std::string& file_name) const { return work_dir / file_name; }
 };
 
+// Range limits of scenario values beyond which a value is a typo, not a plan: solver.threads
+// (a huge count overflows the stack of the OpenMP runtime), departures over the window,
+inline constexpr int kMaxThreads = 1024;
+inline constexpr int kMaxDepartures = 100000;
+// Speeds (no AUV is faster), target radii, grid spacings (a synthetic model coarser than
+// 1 km has no estuary left) and the least depth (the deepest ocean).
+inline constexpr double kMaxSpeedMps = 50;
+inline constexpr double kMaxRadiusM = 100e3;
+inline constexpr double kMaxResolutionM = 100e3;
+inline constexpr double kMaxSyntheticResolutionM = 1000;
+inline constexpr double kMaxDepthM = 11000;
+
 // "5m" -> 5; nullopt when not a depth in metres.
 std::optional<double> parse_depth_m(const std::string& text);
 

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <regex>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/errors.hpp"
 
@@ -80,9 +83,56 @@ std::string describe(const YAML::Node& n) {
   return "a mapping";
 }
 
+// A scenario is a few dozen lines: a bigger file is not one (and is not read into memory).
+constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;
+
+// Refuses anchors and aliases (&name, *name) before the file is loaded: an alias may repeat
+// a whole subtree, and a few lines of them nested expand beyond any memory in a reader that
+// copies (the scenario's keys are copied into run.json).
+class NoAliases : public YAML::EventHandler {
+ public:
+  explicit NoAliases(const fs::path& path) : path_(path) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { check(m, a); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { refuse(m, "an alias (*name)"); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a, const std::string&) override { check(m, a); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnMapEnd() override {}
+  void OnAnchor(const YAML::Mark& m, const std::string&) override { refuse(m, "an anchor (&name)"); }
+
+ private:
+  void check(const YAML::Mark& m, YAML::anchor_t a) const {
+    if (a != YAML::NullAnchor) refuse(m, "an anchor (&name)");
+  }
+  [[noreturn]] void refuse(const YAML::Mark& m, const std::string& what) const {
+    throw InputError(path_.string() + ":" + std::to_string(m.line + 1) + ": " + what +
+                     ": YAML anchors and aliases are not accepted in a scenario (expected each value written out)");
+  }
+  fs::path path_;
+};
+
 YAML::Node load_yaml(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError(path.string() + ": scenario file not found");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path.string() + ": scenario file not found");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": expected a scenario file, not a folder or device");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec && bytes > kMaxScenarioBytes)
+    throw InputError(path.string() + ": " + std::to_string(bytes) + " bytes: expected a scenario file of at most 1 MiB");
   try {
+    {
+      std::ifstream in(path);
+      YAML::Parser parser(in);
+      NoAliases handler(path);
+      while (parser.HandleNextDocument(handler)) {
+      }
+    }
     return YAML::LoadFile(path.string());
   } catch (const YAML::Exception& e) {
     throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) +
@@ -90,11 +140,30 @@ YAML::Node load_yaml(const fs::path& path) {
   }
 }
 
+// A key as written in the file: a plain name (the key paths of messages are built of them).
+std::string key_name(const YAML::Node& key, const std::string& prefix, const fs::path& file) {
+  static const std::regex plain("[A-Za-z0-9_]+");
+  if (key.IsScalar() && std::regex_match(key.Scalar(), plain)) return key.Scalar();
+  throw InputError(file.string() + ":" + std::to_string(key.Mark().line + 1) + ": " +
+                   (prefix.empty() ? std::string("at the top") : "under key '" + prefix + "'") +
+                   ": expected a key name of letters, digits and _, got " + describe(key) + " as a key");
+}
+
+// Every key under a value taken whole (a list, a free mapping) is a plain name too.
+void check_key_names(const YAML::Node& n, const std::string& path, const fs::path& file) {
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it)
+      check_key_names(it->second, path + "." + key_name(it->first, path, file), file);
+  } else if (n.IsSequence()) {
+    for (std::size_t k = 0; k < n.size(); ++k) check_key_names(n[k], path + "[" + std::to_string(k) + "]", file);
+  }
+}
+
 // Lays `over` onto `base` (a clone of the defaults). A mapping in the defaults with keys is
 // closed: the scenario may only set those keys. An empty mapping is open (free keys).
 void merge(YAML::Node base, const YAML::Node& over, const std::string& prefix, const fs::path& file) {
   for (auto it = over.begin(); it != over.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = key_name(it->first, prefix, file);
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     const YAML::Node& cbase = base;
     const YAML::Node def = cbase[key];
@@ -113,6 +182,7 @@ void merge(YAML::Node base, const YAML::Node& over, const std::string& prefix, c
       YAML::Node sub = base[key];
       merge(sub, it->second, path, file);
     } else {
+      check_key_names(it->second, path, file);
       base[key] = YAML::Clone(it->second);
     }
   }
@@ -201,6 +271,14 @@ double ScenarioFile::positive(const std::string& key) const {
   return v;
 }
 
+double ScenarioFile::positive_at_most(const std::string& key, double at_most, const std::string& unit) const {
+  const double v = number(key);
+  char range[80];
+  std::snprintf(range, sizeof range, "a positive number of at most %g %s", at_most, unit.c_str());
+  if (!(v > 0 && v <= at_most)) fail(key, range);
+  return v;
+}
+
 double ScenarioFile::non_negative(const std::string& key) const {
   const double v = number(key);
   if (!(v >= 0)) fail(key, "a number >= 0");
@@ -230,16 +308,42 @@ bool ScenarioFile::flag(const std::string& key) const {
 
 double ScenarioFile::duration_s(const std::string& key) const {
   const YAML::Node n = node(key);
-  if (n && n.IsScalar())
-    if (const auto d = parse_duration_s(n.Scalar())) return *d;
-  fail(key, "a duration such as 12h, 10min or 90s");
+  std::optional<double> d;
+  if (n && n.IsScalar()) {
+    try {
+      d = parse_duration_s(n.Scalar());
+    } catch (const std::exception&) {  // a number beyond a double ("1" and 400 zeros)
+      d.reset();
+    }
+  }
+  if (!d || !std::isfinite(*d)) fail(key, "a duration such as 12h, 10min or 90s");
+  if (*d > kMaxDurationS) fail(key, "a duration of at most 3650d");
+  return *d;
+}
+
+std::optional<UtcSeconds> parse_calendar_time(const std::string& text) {
+  // parse_iso8601 takes any day up to 31 (2018-02-31 would be 2018-03-03): the day must
+  // exist in its month.
+  static const std::regex date(R"(^\s*(\d{4})-(\d{2})-(\d{2}))");
+  std::smatch m;
+  if (!std::regex_search(text, m, date)) return std::nullopt;
+  const int year = std::stoi(m[1]), month = std::stoi(m[2]), day = std::stoi(m[3]);
+  if (month < 1 || month > 12 || day < 1) return std::nullopt;
+  static constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  if (day > kDays[month - 1] + (month == 2 && leap)) return std::nullopt;
+  try {
+    return parse_iso8601(text);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 UtcSeconds ScenarioFile::time(const std::string& key) const {
   const YAML::Node n = node(key);
   if (n && n.IsScalar())
-    if (const auto t = parse_iso8601(n.Scalar())) return *t;
-  fail(key, "an ISO 8601 UTC time such as 2018-09-13T23:27Z");
+    if (const auto t = parse_calendar_time(n.Scalar())) return *t;
+  fail(key, "an ISO 8601 UTC time of a day that exists, such as 2018-09-13T23:27Z");
 }
 
 std::string ScenarioFile::path_text(const std::string& key) const {
@@ -274,7 +378,10 @@ std::vector<std::string> ScenarioFile::map_keys(const std::string& key) const {
   std::vector<std::string> out;
   if (!n || n.IsNull()) return out;
   if (!n.IsMap()) fail(key, "a mapping");
-  for (auto it = n.begin(); it != n.end(); ++it) out.push_back(it->first.as<std::string>());
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (!it->first.IsScalar()) fail(key, "a mapping whose keys are names");
+    out.push_back(it->first.Scalar());
+  }
   return out;
 }
 

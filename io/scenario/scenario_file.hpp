@@ -18,6 +18,13 @@ std::string shown_value(const std::string& value);
 // True when the text holds a control character (newline, tab, escape, ...).
 bool has_control_character(const std::string& text);
 
+// parse_iso8601, refusing a day its month does not have (2018-02-31) instead of rolling it
+// into the next month.
+std::optional<UtcSeconds> parse_calendar_time(const std::string& text);
+
+// The longest duration a scenario may give (3650 days): beyond it a value is a typo.
+inline constexpr double kMaxDurationS = 3650 * 86400.0;
+
 class ScenarioFile {
  public:
   // Reads the defaults and the scenario; throws InputError on malformed YAML or unknown keys.
@@ -40,12 +47,14 @@ class ScenarioFile {
   std::string choice(const std::string& key, const std::vector<std::string>& allowed) const;
   double number(const std::string& key) const;
   double positive(const std::string& key) const;     // > 0
+  // > 0 and at most `at_most` `unit`: beyond it a value is a typo (km for m), not a plan.
+  double positive_at_most(const std::string& key, double at_most, const std::string& unit) const;
   double non_negative(const std::string& key) const;  // >= 0
   std::optional<double> optional_number(const std::string& key) const;  // null -> nullopt
   int integer(const std::string& key) const;
   bool flag(const std::string& key) const;
-  double duration_s(const std::string& key) const;  // "12h", "10min", "90s"
-  UtcSeconds time(const std::string& key) const;    // ISO 8601 UTC
+  double duration_s(const std::string& key) const;  // "12h", "10min", "90s"; at most kMaxDurationS
+  UtcSeconds time(const std::string& key) const;    // ISO 8601 UTC, parse_calendar_time
   // A path as written: any text without control characters (a newline in a path would break
   // the stages' one-path-a-line --print-io and every log record).
   std::string path_text(const std::string& key) const;

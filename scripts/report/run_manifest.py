@@ -60,9 +60,14 @@ def settings(scenario):
     try:
         import yaml
         with open(scenario) as f:
-            given = yaml.safe_load(f) or {}
+            text = f.read(1 << 20)
+        # The stages refuse anchors and aliases; never expand them here either (json.dump
+        # would write an alias bomb out in full).
+        if any(isinstance(e, yaml.AliasEvent) for e in yaml.parse(text)):
+            raise ValueError("YAML aliases are not accepted")
+        given = yaml.safe_load(text) or {}
     except Exception as e:  # the stages validated it; this is a record only
-        given = {"unreadable": str(e)}
+        given = {"unreadable": str(e)[:200]}
     return {"scenario_keys": given, "FORECAST": os.environ.get("FORECAST")}
 
 
