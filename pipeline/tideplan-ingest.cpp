@@ -19,14 +19,9 @@ void run(const StageContext& ctx) {
 }
 
 StageFiles files(const Scenario& s) {
-  StageFiles io;
-  try {
-    io.inputs = expand_forecast_path(s.forecast.path);
-  } catch (const std::exception&) {
-    io.inputs.push_back(s.forecast.path);  // not there yet: the run says what is wrong
-  }
-  io.outputs.push_back(s.artefact(names::kForecast));
-  return io;
+  // A glob that matches nothing is an error here already (exit 2): an input that is not
+  // there must never let yesterday's forecast.nc pass for up to date.
+  return {expand_forecast_path(s.forecast.path), {s.artefact(names::kForecast)}};
 }
 
 }  // namespace

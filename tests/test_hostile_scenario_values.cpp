@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
-#include "io/scenario.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/hostile_paths.hpp"
 
 namespace fs = std::filesystem;

@@ -6,23 +6,45 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "io/input_record.hpp"
 #include "io/log.hpp"
 #include "tideplan/version.hpp"
 
 namespace tideplan {
+namespace {
+
+// Every stage reads the scenario and the defaults besides its own inputs.
+std::vector<std::filesystem::path> all_inputs(const Scenario& s, const StageFiles& io) {
+  std::vector<std::filesystem::path> in{s.file, ScenarioFile::default_defaults_path()};
+  in.insert(in.end(), io.inputs.begin(), io.inputs.end());
+  return in;
+}
+
+// The stage's own executable counts as an input: a new build reruns it, a rebuild of the
+// same code does not. Not confirmed after the run: the running image is the one hashed.
+InputRecord::Entry executable_entry(const std::filesystem::path& work_dir) {
+  const InputRecord r = record_inputs({std::filesystem::read_symlink("/proc/self/exe")}, work_dir);
+  if (r.entries.empty()) throw std::runtime_error("/proc/self/exe: cannot be read");
+  return r.entries.front();
+}
+
+}  // namespace
 
 int run_stage(int argc, char** argv, const StageDefinition& stage) {
   Log::set_stage(stage.name.substr(stage.name.find('-') + 1));
   CLI::App app{stage.summary, stage.name};
   app.set_version_flag("--version", std::string(stage.name) + " " + kVersion + " (commit " + kGitCommit + ")");
   std::string scenario_file, work_dir, forecast;
-  bool verbose = false, print_io = false;
+  bool verbose = false, print_io = false, up_to_date = false;
   app.add_option("--scenario", scenario_file, "scenario YAML file (merged over configs/defaults.yaml)")
       ->required();
   app.add_option("--work-dir", work_dir, "artefact folder (default: the scenario's work_dir, out/NAME)");
   app.add_option("--forecast", forecast, "model output file or glob (overrides forecast.path; also $FORECAST)");
   app.add_flag("--verbose", verbose, "debug log records");
   app.add_flag("--print-io", print_io, "print the stage's input and output files, one per line, and exit");
+  app.add_flag("--up-to-date", up_to_date,
+               "exit 0 when the outputs exist and the inputs are those they were made from (by checksum), "
+               "else 3 saying why");
   if (stage.add_options) stage.add_options(app);
   try {
     app.parse(argc, argv);
@@ -63,7 +85,26 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
       for (const auto& f : io.outputs) std::printf("out %s\n", f.c_str());
       return kExitOk;
     }
+    const Scenario& s = ctx.scenario;
+    const StageFiles io = stage.files ? stage.files(s) : StageFiles{};
+    if (up_to_date) {
+      auto inputs = all_inputs(s, io);
+      inputs.push_back(std::filesystem::read_symlink("/proc/self/exe"));
+      if (const auto why = why_stale(s.work_dir, stage.name, inputs, io.outputs)) {
+        std::printf("stale: %s\n", why->c_str());
+        return kExitStale;
+      }
+      std::printf("up-to-date\n");
+      return kExitOk;
+    }
+    // Hashed before they are read and confirmed after: the record is of what was read.
+    InputRecord read = record_inputs(all_inputs(s, io), s.work_dir);
     stage.run(ctx);
+    confirm_unchanged(read);
+    if (!io.outputs.empty()) {
+      read.entries.push_back(executable_entry(s.work_dir));
+      write_input_record(s.work_dir, stage.name, read);
+    }
     return kExitOk;
   } catch (const InputError& e) {
     Log::error(e.what());

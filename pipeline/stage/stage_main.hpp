@@ -1,7 +1,8 @@
 #pragma once
 // What every stage executable shares: --scenario/--help/--version, loading and validating
 // the scenario, log records, and exit statuses (0 success, 2 bad usage, configuration or
-// input, 1 other failures, 75 when another run holds the scenario's lock).
+// input, 1 other failures, 75 when another run holds the scenario's lock), and the record of
+// the inputs a stage read (io/input_record.hpp) that decides whether it must run again.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -14,6 +15,8 @@
 namespace tideplan {
 
 inline constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitLocked = 75;
+// --up-to-date: the stage must run (its outputs are missing or were made from other inputs).
+inline constexpr int kExitStale = 3;
 
 struct StageContext {
   Scenario scenario;

@@ -19,9 +19,9 @@ def sha256(path):
     return h.hexdigest()
 
 
-def file_entry(path, shown=None):
+def file_entry(path, shown=None, recorded=None):
     st = os.stat(path)
-    return {"path": shown or path, "bytes": st.st_size, "sha256": sha256(path),
+    return {"path": shown or path, "bytes": st.st_size, "sha256": recorded or sha256(path),
             "modified": datetime.datetime.fromtimestamp(st.st_mtime, datetime.timezone.utc)
             .strftime("%Y-%m-%dT%H:%M:%SZ")}
 
@@ -92,6 +92,24 @@ def stage_records(timings):
     return out
 
 
+def recorded_checksums(staging):
+    """The checksums the stages took of their inputs before reading them
+    (.stage-inputs/*.sha256, sha256sum's format): what was read, even if a file was swapped
+    since."""
+    out = {}
+    folder = os.path.join(staging, ".stage-inputs")
+    for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+        with open(os.path.join(folder, name)) as f:
+            for line in f:
+                line = line.rstrip("\n")
+                escaped = line.startswith("\\")
+                digest, path = line[escaped:escaped + 64], line[escaped + 66:]
+                if escaped:
+                    path = path.replace("\\\\", "\\")
+                out[path] = digest
+    return out
+
+
 def manifest(a):
     ins, outs = [], set()
     with open(a.inputs) as f:
@@ -102,12 +120,13 @@ def manifest(a):
             elif path not in ins:
                 ins.append(path)
     staging = os.path.abspath(a.staging) + os.sep
+    recorded = recorded_checksums(staging)
     inputs = []
     for path in ins:
         if path in outs or not os.path.isfile(path):
             continue
         shown = os.path.relpath(path, staging) if os.path.abspath(path).startswith(staging) else path
-        inputs.append(file_entry(path, shown))
+        inputs.append(file_entry(path, shown, recorded.get(shown)))
     now = datetime.datetime.now(datetime.timezone.utc)
     return {
         "run_id": a.run_id,
