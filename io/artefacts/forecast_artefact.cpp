@@ -123,6 +123,7 @@ ForecastArtefact read_forecast(const fs::path& path) {
   for (const char* v : {"eastward_velocity", "northward_velocity", "wet"}) require_shape(nc, v, {nt, nr, ncol}, field);
   f.grid.lon_deg = read_cf_doubles(nc, "lon");
   f.grid.lat_deg = read_cf_doubles(nc, "lat");
+  require_geographic(nc, "lon", "lat", f.grid.lon_deg, f.grid.lat_deg);
   f.grid.in_domain = nc.read_bytes("in_domain");
   f.state.wet = nc.read_bytes("wet");
   f.state.east_mps = read_cf_floats(nc, "eastward_velocity");

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/gdal_errors.hpp"
 
 namespace tideplan {
 
@@ -36,26 +38,47 @@ std::string Projection::utm_zone_for(double lon, double lat) {
   return "EPSG:" + std::to_string((lat >= 0 ? 32600 : 32700) + zone);
 }
 
+namespace {
+
+// A failed transformation as one error: the first point that failed, its coordinates and
+// GDAL's first message (the handler of io/gdal_errors.hpp kept it instead of printing one
+// line a point).
+void transform(OGRCoordinateTransformation& ct, std::size_t n, double* a, double* b, const char* what) {
+  // One point, the common case in loops, allocates nothing.
+  int one_ok = 0;
+  double one_a = *a, one_b = *b;
+  std::vector<int> many_ok(n > 1 ? n : 0, 0);
+  std::vector<double> a0, b0;
+  if (n > 1) a0.assign(a, a + n), b0.assign(b, b + n);
+  int* ok = n > 1 ? many_ok.data() : &one_ok;
+  if (ct.Transform(n, a, b, nullptr, ok)) return;
+  std::size_t k = 0;
+  while (k + 1 < n && ok[k]) ++k;
+  char point[120];
+  std::snprintf(point, sizeof point, " at point %zu of %zu (%.6g, %.6g)", k, n, n > 1 ? a0[k] : one_a,
+                n > 1 ? b0[k] : one_b);
+  const std::string gdal = take_gdal_error();
+  throw std::runtime_error(std::string(what) + " failed" + point + (gdal.empty() ? "" : ": " + gdal));
+}
+
+}  // namespace
+
 void Projection::to_plane(double lon, double lat, double& x, double& y) const {
   x = lon, y = lat;
-  if (!forward_->Transform(1, &x, &y)) throw std::runtime_error("projection of a lon/lat point failed");
+  transform(*forward_, 1, &x, &y, "projection of lon/lat");
 }
 
 void Projection::to_geo(double x, double y, double& lon, double& lat) const {
   lon = x, lat = y;
-  if (!inverse_->Transform(1, &lon, &lat)) throw std::runtime_error("inverse projection failed");
+  transform(*inverse_, 1, &lon, &lat, "inverse projection of x/y");
 }
 
 void Projection::to_plane(std::vector<double>& lon_x, std::vector<double>& lat_y) const {
-  if (lon_x.empty()) return;
-  if (!forward_->Transform(lon_x.size(), lon_x.data(), lat_y.data()))
-    throw std::runtime_error("projection of lon/lat arrays failed");
+  if (!lon_x.empty()) transform(*forward_, lon_x.size(), lon_x.data(), lat_y.data(), "projection of lon/lat");
 }
 
 void Projection::to_geo(std::vector<double>& x_lon, std::vector<double>& y_lat) const {
-  if (x_lon.empty()) return;
-  if (!inverse_->Transform(x_lon.size(), x_lon.data(), y_lat.data()))
-    throw std::runtime_error("inverse projection of x/y arrays failed");
+  if (!x_lon.empty()) transform(*inverse_, x_lon.size(), x_lon.data(), y_lat.data(), "inverse projection of x/y");
 }
 
 std::vector<double> Projection::grid_rotations_rad(const std::vector<double>& lon, const std::vector<double>& lat) const {

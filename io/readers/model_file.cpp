@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "io/cf_time.hpp"
@@ -69,12 +71,31 @@ void require_degrees(const NcFile& file, const std::string& variable, const std:
               "); for a model on projected coordinates, set forecast.crs to the CRS of its x/y");
 }
 
+void require_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
+                        const std::vector<double>& lon, const std::vector<double>& lat) {
+  for (std::size_t p = 0; p < lon.size(); ++p) {
+    if (!std::isfinite(lon[p]) || !std::isfinite(lat[p])) continue;  // no cell there
+    char value[160];
+    if (lat[p] < -90 || lat[p] > 90) {
+      std::snprintf(value, sizeof value, "' at index %zu (of %zu) gives latitude %.6g: expected -90 to 90 degrees",
+                    p, lat.size(), lat[p]);
+      file.fail("variable '" + y_var + value);
+    }
+    if (lon[p] < -360 || lon[p] > 360) {
+      std::snprintf(value, sizeof value, "' at index %zu (of %zu) gives longitude %.6g: expected -360 to 360 degrees",
+                    p, lon.size(), lon[p]);
+      file.fail("variable '" + x_var + value);
+    }
+  }
+}
+
 void model_positions_to_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
                                    const std::string& crs, std::vector<double>& x_lon, std::vector<double>& y_lat,
                                    std::vector<double>& angle_rad) {
   if (crs.empty()) {
     require_degrees(file, x_var, "longitude");
     require_degrees(file, y_var, "latitude");
+    require_geographic(file, x_var, y_var, x_lon, y_lat);
     return;
   }
   for (const std::string& v : {x_var, y_var}) {
@@ -93,7 +114,11 @@ void model_positions_to_geographic(const NcFile& file, const std::string& x_var,
       lon.push_back(x_lon[p]);
       lat.push_back(y_lat[p]);
     }
-  model.to_geo(lon, lat);
+  try {
+    model.to_geo(lon, lat);
+  } catch (const std::runtime_error& e) {  // x/y beyond what the CRS can take
+    file.fail("variables '" + x_var + "'/'" + y_var + "' in forecast.crs: " + e.what());
+  }
   const std::vector<double> true_east = model.grid_rotations_rad(lon, lat);
   for (std::size_t k = 0; k < at.size(); ++k) {
     x_lon[at[k]] = lon[k];

@@ -32,6 +32,10 @@ void require_degrees(const NcFile& file, const std::string& variable, const std:
 void model_positions_to_geographic(const NcFile& file, const std::string& x_var, const std::string& y_var,
                                    const std::string& crs, std::vector<double>& x_lon, std::vector<double>& y_lat,
                                    std::vector<double>& angle_rad);
+// InputError naming the variable and the value's index at the first finite position that is
+// no longitude (-360..360) or latitude (-90..90): refused before PROJ fails on it point by point.
+void require_geographic(const NcFile& file, const std::string& lon_var, const std::string& lat_var,
+                        const std::vector<double>& lon, const std::vector<double>& lat);
 std::string shape_text(const std::vector<std::size_t>& lengths);
 
 // "time 2018-09-10T01:00Z, row 12, col 40" for messages.

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "io/gdal_errors.hpp"
 #include "io/input_record.hpp"
 #include "io/log.hpp"
 #include "tideplan/version.hpp"
@@ -32,6 +33,7 @@ InputRecord::Entry executable_entry(const std::filesystem::path& work_dir) {
 
 int run_stage(int argc, char** argv, const StageDefinition& stage) {
   Log::set_stage(stage.name.substr(stage.name.find('-') + 1));
+  install_gdal_error_handler();
   CLI::App app{stage.summary, stage.name};
   app.set_version_flag("--version", std::string(stage.name) + " " + kVersion + " (commit " + kGitCommit + ")");
   std::string scenario_file, work_dir, forecast;
