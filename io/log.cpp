@@ -23,6 +23,25 @@ const char* level_name(LogLevel l) {
   }
   return "?";
 }
+// A record is one line of at most kMaxRecord characters, whatever it quotes: values from a
+// scenario or a NetCDF attribute may hold newlines or run to 100 KB.
+constexpr std::size_t kMaxRecord = 1000;
+
+std::string one_line(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    if (out.size() >= kMaxRecord) break;
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  if (out.size() >= kMaxRecord) out += "... (" + std::to_string(message.size()) + " characters)";
+  return out;
+}
 }  // namespace
 
 void Log::set_stage(const std::string& stage) { g_stage = stage; }
@@ -34,7 +53,7 @@ void Log::write(LogLevel level, const std::string& message) {
   std::lock_guard<std::mutex> lock(g_mutex);
   const std::string stamp = format_iso8601(static_cast<double>(std::time(nullptr)), true);
   std::fprintf(stderr, "%s %s %s: %s\n", stamp.c_str(), level_name(level), g_stage.c_str(),
-               message.c_str());
+               one_line(message).c_str());
   std::fflush(stderr);
 }
 
