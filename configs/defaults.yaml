@@ -76,3 +76,6 @@ rendezvous: []            # list of rendezvous plans (docs/scenario.md)
 export:
   figures: true
   report: true
+
+run:
+  stage_timeout: 2h       # a stage still running after this is ended (exit 1), and nothing is published

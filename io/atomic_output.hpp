@@ -21,4 +21,8 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// Removes the temporaries of every AtomicOutput not yet committed: for a stage ended by a
+// signal or its time limit (pipeline/stage/stage_guard.hpp), whose destructors never run.
+void remove_unfinished_outputs();
+
 }  // namespace tideplan

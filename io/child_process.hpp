@@ -9,7 +9,14 @@ namespace tideplan {
 // Runs argv[0] (an absolute path; no PATH search) with the remaining arguments as they are,
 // sharing stdin/stdout/stderr, and waits for it. Returns its exit status, or 128 + the signal
 // that ended it. Throws std::runtime_error when it cannot be started.
+// The child starts with no signal blocked and default dispositions, whatever the stage
+// blocks (pipeline/stage/stage_guard.hpp), so that SIGTERM ends it.
 int run_program(const std::vector<std::string>& argv);
+
+// Ends the children run_program is waiting for: SIGTERM, then SIGKILL to those still running
+// after `grace_s`. For a stage ended by a signal or its time limit, so that no child (export's
+// make_figures.py) keeps running after it.
+void end_child_processes(double grace_s = 2);
 
 // "/usr/bin/python3 script.py 'a b'" for log records: each argument that is not a plain word
 // is shown in single quotes, control characters as \xNN (only shown, never run).

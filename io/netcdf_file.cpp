@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/open_inputs.hpp"
 
 namespace fs = std::filesystem;
 
@@ -11,10 +12,15 @@ namespace tideplan {
 NcFile NcFile::open(const fs::path& path) {
   if (!fs::exists(path)) throw InputError(path.string() + ": file not found");
   int id = -1;
+  note_input_opened(path);  // before nc_open: a corrupted file can hang it already
   const int st = nc_open(path.c_str(), NC_NOWRITE, &id);
-  if (st != NC_NOERR)
+  if (st != NC_NOERR) {
+    note_input_closed(path);
     throw InputError(path.string() + ": not a readable NetCDF file (" + nc_strerror(st) + ")");
-  return NcFile(path, id);
+  }
+  NcFile f(path, id);
+  f.reading_ = true;
+  return f;
 }
 
 NcFile NcFile::create(const fs::path& path) {
@@ -25,16 +31,22 @@ NcFile NcFile::create(const fs::path& path) {
   return NcFile(path, id);
 }
 
-NcFile::NcFile(NcFile&& o) noexcept : path_(std::move(o.path_)), id_(o.id_) { o.id_ = -1; }
+NcFile::NcFile(NcFile&& o) noexcept : path_(std::move(o.path_)), id_(o.id_), reading_(o.reading_) {
+  o.id_ = -1;
+  o.reading_ = false;
+}
 
 NcFile::~NcFile() {
   if (id_ >= 0) nc_close(id_);
+  if (reading_) note_input_closed(path_);
 }
 
 void NcFile::close() {
   if (id_ >= 0) {
     const int st = nc_close(id_);
     id_ = -1;
+    if (reading_) note_input_closed(path_);
+    reading_ = false;
     check(st, "closing");
   }
 }

@@ -68,6 +68,7 @@ class NcFile {
   int var_or_global(const std::string& var) const;
   std::filesystem::path path_;
   int id_ = -1;
+  bool reading_ = false;  // opened by open(): listed in io/open_inputs.hpp while open
 };
 
 }  // namespace tideplan

@@ -3,9 +3,11 @@
 # it replaces operator new, which only an object given to the linker is sure to do.
 add_library(tideplan_allocation_policy OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/runtime/allocation_policy.cpp)
 
-add_library(tideplan_stage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/stage_main.cpp)
+find_package(Threads REQUIRED)
+add_library(tideplan_stage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/stage_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stage/stage_guard.cpp)
 target_include_directories(tideplan_stage PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tideplan_stage PUBLIC tideplan_io tideplan_planners CLI11::CLI11)
+target_link_libraries(tideplan_stage PUBLIC tideplan_io tideplan_planners CLI11::CLI11 Threads::Threads)
 
 file(GLOB STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tideplan-*.cpp)
 foreach(src ${STAGE_SOURCES})

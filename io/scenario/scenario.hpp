@@ -118,6 +118,9 @@ struct Scenario {
   DeploymentSpec deployment;
   std::vector<RendezvousPlan> rendezvous;
   ExportSpec exports;
+  // run.stage_timeout: a stage still running after it is ended (pipeline/stage/stage_guard.hpp).
+  double stage_timeout_s = 7200;
+  std::string stage_timeout_text = "2h";
 
   // Distinct vehicle speeds, the main vehicle's first: one value function each.
   std::vector<double> speeds() const;

@@ -9,6 +9,7 @@
 #include "io/gdal_errors.hpp"
 #include "io/input_record.hpp"
 #include "io/log.hpp"
+#include "pipeline/stage/stage_guard.hpp"
 #include "tideplan/version.hpp"
 
 namespace tideplan {
@@ -32,6 +33,7 @@ InputRecord::Entry executable_entry(const std::filesystem::path& work_dir) {
 }  // namespace
 
 int run_stage(int argc, char** argv, const StageDefinition& stage) {
+  start_stage_guard();  // before any thread exists (OpenMP, GDAL)
   Log::set_stage(stage.name.substr(stage.name.find('-') + 1));
   install_gdal_error_handler();
   CLI::App app{stage.summary, stage.name};
@@ -69,6 +71,7 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
         throw InputError(std::string(what) + ": expected a path without control characters (newline, tab), got " +
                          shown_value(path));
     StageContext ctx{load_scenario(scenario_file)};
+    set_stage_timeout(ctx.scenario.stage_timeout_s, ctx.scenario.stage_timeout_text);
     if (!work_dir.empty()) {
       // The generated synthetic forecast lives in the work folder, so it moves with it
       // (scripts/run-scenario runs every stage in a staging folder).
@@ -107,11 +110,14 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
       read.entries.push_back(executable_entry(s.work_dir));
       write_input_record(s.work_dir, stage.name, read);
     }
+    wait_if_stage_ending();
     return kExitOk;
   } catch (const InputError& e) {
+    wait_if_stage_ending();
     Log::error(e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
+    wait_if_stage_ending();
     Log::error(std::string("failed: ") + e.what());
     return kExitFailure;
   }

@@ -57,6 +57,7 @@ class BackgroundRun {
     return true;
   }
   void signal_group(int sig) { kill(-pid_, sig); }
+  pid_t pid() const { return pid_; }
   // Exit status, or 128 + signal when killed.
   int wait_exit() {
     if (status_ != -2) return status_;
