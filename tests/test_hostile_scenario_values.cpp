@@ -122,3 +122,14 @@ TEST_CASE("speeds, radii, resolutions and depths have upper bounds") {
   CHECK_THAT(error_of(kTarget + "vehicle: {speed_mps: 1e400}\n"), Catch::Contains("'vehicle.speed_mps': expected a number"));
   CHECK(error_of(kTarget + "vehicle: {speed_mps: 50}\narea: {resolution_m: 100000}\n").empty());
 }
+
+TEST_CASE("vehicle and rendezvous names are plain names (they become parts of file and variable names)") {
+  check_refused(kTarget + "vehicle:\n  name: ../../outside\n", "3: key 'vehicle.name'", "expected a plain name");
+  check_refused(kTarget + "rendezvous:\n  - name: ../../../tmp/x\n    leader: {x_m: 0, y_m: 0, departure: 2018-09-13T23:30Z}\n",
+                "3: key 'rendezvous[0].name'", "expected a plain name");
+  check_refused(kTarget +
+                    "rendezvous:\n  - leader: {x_m: 0, y_m: 0, departure: 2018-09-13T23:30Z}\n"
+                    "    followers:\n      - {name: \"a/b\"}\n",
+                "5: key 'rendezvous[0].followers[0].name'", "expected a plain name");
+  CHECK(error_of(kTarget + "vehicle: {name: lauv-2.b_x}\n").empty());
+}

@@ -208,6 +208,7 @@ void read_rendezvous(const ScenarioFile& f, Scenario& s) {
     check_keys(f, key + ".leader", {"lon", "lat", "x_m", "y_m", "departure", "speed_mps"});
     RendezvousPlan plan;
     plan.name = f.text(key + ".name");
+    if (!plan.name.empty() && !plain_name(plan.name)) f.fail(key + ".name", kPlainName);  // in file names
     if (plan.name.empty()) plan.name = "rendezvous-" + std::to_string(k + 1);
     plan.leader_start = read_place(f, key + ".leader", true);
     plan.leader_departure = f.time(key + ".leader.departure");
@@ -219,6 +220,7 @@ void read_rendezvous(const ScenarioFile& f, Scenario& s) {
       check_keys(f, fk, {"name", "speed_mps", "departure", "start"});
       RendezvousFollower fo;
       fo.name = f.text(fk + ".name");
+      if (!fo.name.empty() && !plain_name(fo.name)) f.fail(fk + ".name", kPlainName);
       if (fo.name.empty()) fo.name = "vehicle-" + std::to_string(m + 2);
       fo.speed_mps = f.is_null(fk + ".speed_mps") ? s.vehicle.speed_mps : f.positive_at_most(fk + ".speed_mps", kMaxSpeedMps, "m/s");
       const std::string dep = f.is_null(fk + ".departure") ? "same" : f.choice(fk + ".departure", {"same", "free"});
@@ -287,7 +289,10 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   read_forecast(f, s);
   read_area(f, s);
   read_obstacles(f, s);
+  // Vehicle and rendezvous names become parts of file names (value_NAME.tif), maps.nc
+  // variables and GeoPackage fields, and appear in log records: plain names, like `name`.
   s.vehicle.name = f.text("vehicle.name");
+  if (!plain_name(s.vehicle.name)) f.fail("vehicle.name", kPlainName);
   s.vehicle.speed_mps = f.positive_at_most("vehicle.speed_mps", kMaxSpeedMps, "m/s");
   s.vehicle.min_depth_m = f.non_negative("vehicle.min_depth_m");
   if (s.vehicle.min_depth_m > kMaxDepthM) f.fail("vehicle.min_depth_m", "a depth of at most 11000 m");
