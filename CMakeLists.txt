@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# make fuzz: a clang build of the libraries instrumented for libFuzzer, ASan and UBSan, and
+# the fuzz targets of fuzz/ (scripts/fuzz runs them).
+option(TIDEPLAN_FUZZ "build the libFuzzer targets (clang)" OFF)
+if(TIDEPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,6 +42,9 @@ add_subdirectory(pipeline)
 
 enable_testing()
 add_subdirectory(tests)
+if(TIDEPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The layering rule at link level (docs/architecture.md): io writes products without the
 # planners that make them, and core links no project library.

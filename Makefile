@@ -15,7 +15,10 @@ override FORECAST := $(value FORECAST)
 unexport scenario FORECAST
 MAKEOVERRIDES :=
 
-.PHONY: all build bootstrap test bench clean scenario-run scenario-name
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 600
+
+.PHONY: all build bootstrap test bench fuzz clean scenario-run scenario-name
 .DELETE_ON_ERROR:
 
 ifeq ($(scenario),)
@@ -41,8 +44,15 @@ test: build
 bench: build
 	@for b in $(BIN)/bench_*; do echo "== $$(basename $$b)"; $$b || exit 1; done
 
+# libFuzzer targets (fuzz/), each run FUZZ_SECONDS (docs/fuzzing.md): a clang build of its
+# own with ASan and UBSan.
+fuzz: bootstrap
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DTIDEPLAN_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets -- --no-print-directory
+	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) out
 
 # The stage chain of a scenario; each stage reruns only when its inputs changed, and the
 # products are published as a set only when all stages succeeded (docs/operations.md).

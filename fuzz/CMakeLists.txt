@@ -1,0 +1,20 @@
+# libFuzzer targets (make fuzz, scripts/fuzz): clang only; the libraries are built with
+# -fsanitize=fuzzer-no-link,address,undefined by the top-level flags of that build.
+add_executable(fuzz_scenario fuzz_scenario.cpp)
+target_link_libraries(fuzz_scenario PRIVATE tideplan_io)
+foreach(layout delft3d roms cf)
+  add_executable(fuzz_forecast_${layout} fuzz_forecast_reader.cpp)
+  target_compile_definitions(fuzz_forecast_${layout} PRIVATE TIDEPLAN_FUZZ_LAYOUT="${layout}")
+  target_link_libraries(fuzz_forecast_${layout} PRIVATE tideplan_io)
+endforeach()
+set(FUZZ_TARGETS fuzz_scenario fuzz_forecast_delft3d fuzz_forecast_roms fuzz_forecast_cf)
+foreach(t ${FUZZ_TARGETS})
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endforeach()
+# The seed writer is an ordinary program (no libFuzzer main).
+add_executable(fuzz_make_seeds make_seeds.cpp)
+target_include_directories(fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(fuzz_make_seeds PRIVATE tideplan_io)
+set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_custom_target(fuzz_targets DEPENDS ${FUZZ_TARGETS} fuzz_make_seeds)

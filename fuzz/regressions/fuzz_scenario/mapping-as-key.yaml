@@ -1,0 +1,2 @@
+target: {x_m: 5000, y_m: 5000}
+vehicle: {? [a]: 1}
