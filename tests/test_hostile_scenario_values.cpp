@@ -133,3 +133,16 @@ TEST_CASE("vehicle and rendezvous names are plain names (they become parts of fi
                 "5: key 'rendezvous[0].followers[0].name'", "expected a plain name");
   CHECK(error_of(kTarget + "vehicle: {name: lauv-2.b_x}\n").empty());
 }
+
+TEST_CASE("a scenario that is not UTF-8 text is refused before the YAML parser (which hung on one)") {
+  // Found by fuzz/fuzz_scenario: yaml-cpp looped forever on these 60 bytes.
+  const fs::path hang = fs::path(TIDEPLAN_SOURCE_DIR) / "fuzz" / "regressions" / "fuzz_scenario" / "invalid-utf8-hang.yaml";
+  const ProgramRun r = run_in(hang.parent_path(), {"/usr/bin/timeout", "20", std::string(TIDEPLAN_BIN_DIR) + "/tideplan-solve",
+                                                   "--scenario", hang.string()});
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("invalid-utf8-hang.yaml:1: byte 0xff: expected a scenario file of UTF-8 text"));
+  check_refused(kTarget + "vehicle:\n  name: \"a\xc3\"\n", "3: byte 0xc3", "expected a scenario file of UTF-8 text");
+  check_refused(kTarget + std::string("# a NUL \0 here\n", 15), "2: byte 0x00 (NUL)", "UTF-8 text");
+  CHECK(error_of(kTarget + "vehicle:\n  name: auv\n# Setúbal, 38.5°N\n").empty());
+}

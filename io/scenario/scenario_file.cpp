@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <regex>
 
 #include <yaml-cpp/eventhandler.h>
@@ -118,6 +120,27 @@ class NoAliases : public YAML::EventHandler {
   fs::path path_;
 };
 
+// yaml-cpp 0.7 loops forever on some bytes that are not UTF-8 (found by fuzz/fuzz_scenario:
+// fuzz/regressions/fuzz_scenario/invalid-utf8-hang.yaml), so text that is not UTF-8, or
+// holds a NUL, is refused before it reaches the parser.
+void require_utf8(const std::string& text, const fs::path& path) {
+  std::size_t line = 1, k = 0;
+  while (k < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[k]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = n > 0 && c != 0 && k + n <= text.size() && !(n == 2 && c < 0xc2);
+    for (std::size_t m = 1; ok && m < n; ++m) ok = (static_cast<unsigned char>(text[k + m]) & 0xc0) == 0x80;
+    if (!ok) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", c);
+      throw InputError(path.string() + ":" + std::to_string(line) + ": byte " + byte +
+                       (c == 0 ? " (NUL)" : "") + ": expected a scenario file of UTF-8 text");
+    }
+    if (c == '\n') ++line;
+    k += n;
+  }
+}
+
 YAML::Node load_yaml(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path.string() + ": scenario file not found");
@@ -125,15 +148,21 @@ YAML::Node load_yaml(const fs::path& path) {
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (!ec && bytes > kMaxScenarioBytes)
     throw InputError(path.string() + ": " + std::to_string(bytes) + " bytes: expected a scenario file of at most 1 MiB");
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  require_utf8(text, path);
   try {
     {
-      std::ifstream in(path);
+      std::istringstream in(text);
       YAML::Parser parser(in);
       NoAliases handler(path);
       while (parser.HandleNextDocument(handler)) {
       }
     }
-    return YAML::LoadFile(path.string());
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) +
                      ": malformed YAML: " + e.msg);

@@ -70,6 +70,8 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
       if (has_control_character(path))
         throw InputError(std::string(what) + ": expected a path without control characters (newline, tab), got " +
                          shown_value(path));
+    // The default limit holds while the scenario is read: a parser may hang on a file too.
+    set_stage_timeout(Scenario{}.stage_timeout_s, Scenario{}.stage_timeout_text);
     StageContext ctx{load_scenario(scenario_file)};
     set_stage_timeout(ctx.scenario.stage_timeout_s, ctx.scenario.stage_timeout_text);
     if (!work_dir.empty()) {
