@@ -1,4 +1,4 @@
-// libFuzzer target: a model reader (io/forecast_reader.hpp) on any bytes as a NetCDF file,
+// libFuzzer target: a model reader (io/readers/forecast_reader.hpp) on any bytes as a NetCDF file,
 // its layout chosen at build time (TIDEPLAN_FUZZ_LAYOUT: delft3d, roms or cf). It reads what
 // ingest reads: the static grid and times, then every time step when they fit the memory
 // bound ingest would check first. A refusal is an InputError.
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "io/forecast_reader.hpp"
+#include "io/readers/forecast_reader.hpp"
 
 namespace fs = std::filesystem;
 

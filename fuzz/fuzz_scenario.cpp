@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario loader (io/scenario.cpp) on any bytes. A refusal is an
+// libFuzzer target: the scenario loader (io/scenario/scenario.cpp) on any bytes. A refusal is an
 // InputError; anything else that escapes (a crash, a sanitizer report, another exception) is
 // a finding.
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "io/scenario.hpp"
+#include "io/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 

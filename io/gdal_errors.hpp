@@ -3,7 +3,7 @@
 // with a bad latitude printed "ERROR 1: PROJ: utm: Invalid latitude" hundreds of times. The
 // stages install this handler instead: nothing is printed, the first failure since the last
 // take is kept, and the code that called GDAL turns it into one tideplan error that names
-// the file, variable or point (io/projection.cpp, the readers).
+// the file, variable or point (io/geo/projection.cpp, the readers).
 #include <string>
 
 namespace tideplan {

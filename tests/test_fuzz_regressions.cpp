@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
-#include "io/forecast_reader.hpp"
-#include "io/scenario.hpp"
+#include "io/readers/forecast_reader.hpp"
+#include "io/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;

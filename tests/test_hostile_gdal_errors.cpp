@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/projection.hpp"
+#include "io/geo/projection.hpp"
 #include "tests/support/hostile_paths.hpp"
 #include "tests/support/model_fixtures.hpp"
 #include "tests/support/scenario_text.hpp"
