@@ -1,89 +1,18 @@
 // Stage: the synthetic Sado forecast (docs/synthetic-forecast.md) -> a Delft3D-FLOW map file
-// in <work_dir>/synthetic/, for scenarios with forecast.synthetic.enabled.
-#include <chrono>
-#include <cstdio>
-
-#include "core/errors.hpp"
-#include "synthetic/synthetic_forecast.hpp"
-#include "io/log.hpp"
-#include "synthetic/sado_synthetic_model.hpp"
+// in <work_dir>/synthetic/, for scenarios with forecast.synthetic.enabled
+// (synthetic/sado_forecast_file.hpp makes it).
 #include "pipeline/stage/stage_main.hpp"
-#include "tideplan/version.hpp"
+#include "synthetic/sado_forecast_file.hpp"
 
 using namespace tideplan;
 
 namespace {
 
-// The full synthetic product runs 12 days from this instant every 10 minutes; a scenario
-// asks for the part it needs.
-const UtcSeconds kProductStart = *parse_iso8601("2018-09-10T00:00Z");
-constexpr double kProductSpanS = 12 * 86400.0;
-
-std::filesystem::path output_path(const Scenario& s) { return s.artefact(kSyntheticForecastFile); }
-
-void run(const StageContext& ctx) {
-  const Scenario& s = ctx.scenario;
-  const auto& syn = s.forecast.synthetic;
-  if (!syn.enabled) {
-    Log::info("forecast.synthetic.enabled is false: nothing to generate");
-    return;
-  }
-  if (syn.start < kProductStart || syn.start + syn.duration_s > kProductStart + kProductSpanS + 1e-6)
-    throw InputError(s.file.string() + ": key 'forecast.synthetic.start'/'duration': expected a span within " +
-                     format_iso8601(kProductStart) + " + 12d");
-  // Refused before anything is allocated: the model grid grows with 1 / resolution^2.
-  const double cells = sado_model_full_cells(syn.resolution_m);
-  char what[300];
-  std::snprintf(what, sizeof what, ": key 'forecast.synthetic.resolution_m': a synthetic model grid of %.3g cells at %g m",
-                cells, syn.resolution_m);
-  s.check_memory(cells * kSadoModelBytesPerCell, s.file.string() + what,
-                 "use a coarser forecast.synthetic.resolution_m");
-  const auto t0 = std::chrono::steady_clock::now();
-  const SadoSyntheticModel model = build_sado_model(syn.land_mask, syn.resolution_m);
-  const CurvilinearGrid& grid = *model.grid;
-  char buf[300];
-  std::snprintf(buf, sizeof buf, "curvilinear grid %d x %d, mean spacing %.0f m, %zu water cells",
-                grid.m_count(), grid.n_count(), model.mean_spacing_m,
-                std::size_t(std::count_if(model.cells.kind.begin(), model.cells.kind.end(),
-                                          [](CellKind k) { return k != CellKind::inactive; })));
-  Log::info(buf);
-
-  ContinuitySettings settings;
-  SyntheticForecast forecast(grid, model.cells, sado_tide(), settings);
-  const std::size_t times = static_cast<std::size_t>(std::floor(syn.duration_s / syn.step_s + 1e-9)) + 1;
-  const std::map<std::string, std::string> attributes{
-      {"title", "Synthetic Delft3D-FLOW map file of the Sado estuary (tideplan)"},
-      {"source", std::string("tideplan-synth-forecast ") + kVersion + " (commit " + kGitCommit +
-                     "): SYNTHETIC currents, not a hydrodynamic model run"},
-      {"comment",
-       "The currents are synthetic: a uniform M2+S2+M4 water level and depth-averaged currents from continuity "
-       "(div(T grad Phi) = 1 over wet water, h u = -d(eta)/dt T grad Phi), a river inflow and a weak along-shore "
-       "tidal current; shoreline from GSHHG 2.3.7 full resolution (LGPL-3+, (c) The GMT Team). "
-       "See docs/synthetic-forecast.md. Do not use for navigation."},
-      {"history", format_iso8601(double(std::time(nullptr))) + " tideplan-synth-forecast --scenario " + s.name},
-      {"tideplan_scenario", s.name},
-      {"tideplan_river_discharge_m3s", std::to_string(settings.river_discharge_m3s)},
-  };
-  Delft3DMapWriter writer(output_path(s), model.map_grid, times, kProductStart, attributes);
-  Progress progress("synthetic forecast");
-  SyntheticForecastStep step;
-  for (std::size_t k = 0; k < times; ++k) {
-    forecast.step(syn.start + double(k) * syn.step_s, step);
-    writer.write_step(k, step.time, step.level_m, step.flow);
-    progress.update(double(k + 1) / double(times));
-  }
-  progress.finish();
-  writer.commit();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::snprintf(buf, sizeof buf, "wrote %s: %zu times every %s from %s, %d factorisations, %.1f s",
-                output_path(s).c_str(), times, format_duration(syn.step_s).c_str(),
-                format_iso8601(syn.start).c_str(), forecast.factorisations(), seconds);
-  Log::info(buf);
-}
+void run(const StageContext& ctx) { write_synthetic_sado_forecast(ctx.scenario); }
 
 StageFiles files(const Scenario& s) {
   if (!s.forecast.synthetic.enabled) return {};
-  return {{s.forecast.synthetic.land_mask}, {output_path(s)}};
+  return {{s.forecast.synthetic.land_mask}, {synthetic_forecast_path(s)}};
 }
 
 }  // namespace

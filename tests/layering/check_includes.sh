@@ -23,5 +23,5 @@ check() {  # folder, allowed top-level folders of its project includes
 check core core
 check planners core planners
 check io core io tideplan
-check synthetic core io synthetic
+check synthetic core io synthetic tideplan
 exit $status
