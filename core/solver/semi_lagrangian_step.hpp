@@ -8,8 +8,9 @@
 //
 // Two back ends use it: the backward march of the time-dependent problem
 // (semi_lagrangian_solver.cpp) and the Gauss-Seidel sweeps of the steady one
-// (steady_semi_lagrangian.cpp). Another state, running cost or target value changes this
-// step; another march (distributed, another time stepping) reuses it (docs/architecture.md).
+// (steady_semi_lagrangian.cpp). A target's value g(arrival) enters here (value_on_target);
+// another state or running cost would change this step too, while another march
+// (distributed, another time stepping) reuses it unchanged (docs/architecture.md).
 // A header so that the update inlines into each back end's loop: it runs some 10^8 times a solve.
 #include <algorithm>
 #include <array>
@@ -28,8 +29,8 @@ namespace tideplan::semi_lagrangian {
 
 constexpr float kInvalid = std::numeric_limits<float>::infinity();
 constexpr int kCoarseHeadings = 16;
-// What nodes inside the target disc hold in the working layers: V is 0 there, and the
-// negative mark tells interpolation that this cell touches the disc, where V(t + dt) is
+// What nodes inside the target disc hold in the working layers: V is 0 there (g(t) for a
+// disc with a value, published as such), and the negative mark tells interpolation that this cell touches the disc, where V(t + dt) is
 // taken from the local arrival time instead (its kink at the disc's edge is not bilinear).
 constexpr float kInTarget = -1.0f;
 
