@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "io/artefacts/maps_artefact.hpp"
@@ -187,4 +188,63 @@ TEST_CASE("waypoint CSV and KML per trajectory, in WGS 84 with UTC times") {
   auto f = std::unique_ptr<OGRFeature>(path->GetNextFeature());
   REQUIRE(f);
   CHECK(f->GetGeometryRef()->toLineString()->getX(0) == Approx(lon).margin(1e-6));
+}
+
+TEST_CASE("tideplan.gpkg: every time a UTC DateTime, every vector layer a default QGIS style") {
+  const TinyScenario& s = exported_tiny_scenario();
+  const MapsArtefact m = read_maps(s.work / "maps.nc");
+  Dataset d = open_vectors(s.work / "tideplan.gpkg");
+  // Every field named like a time is a DateTime stored in UTC (TZFlag 100).
+  int times = 0;
+  for (const char* name : {"trajectories", "trajectory_points", "isochrones", "rendezvous_level_sets",
+                           "rendezvous_bands", "departure_points"}) {
+    OGRLayer& l = layer(*d, name);
+    OGRFeatureDefn* defn = l.GetLayerDefn();
+    l.ResetReading();
+    auto f = std::unique_ptr<OGRFeature>(l.GetNextFeature());
+    REQUIRE(f);
+    for (int k = 0; k < defn->GetFieldCount(); ++k) {
+      const std::string field = defn->GetFieldDefn(k)->GetNameRef();
+      const bool timeish = field == "time" || field == "departure" || field == "arrival" ||
+                           field == "leader_departure" || field == "leader_arrival";
+      if (!timeish) continue;
+      INFO(name << "." << field);
+      CHECK(defn->GetFieldDefn(k)->GetType() == OFTDateTime);
+      int y, mo, day, h, mi, tz;
+      float sec;
+      REQUIRE(f->GetFieldAsDateTime(k, &y, &mo, &day, &h, &mi, &sec, &tz));
+      CHECK(tz == 100);
+      ++times;
+    }
+  }
+  CHECK(times == 9);
+  OGRLayer& sets = layer(*d, "rendezvous_level_sets");
+  sets.SetAttributeFilter("follower = 'auv-2'");
+  auto r = std::unique_ptr<OGRFeature>(sets.GetNextFeature());
+  REQUIRE(r);
+  CHECK(std::string(r->GetFieldAsString("leader_departure_iso")) == "2018-09-13T00:20Z");
+  CHECK(std::string(r->GetFieldAsString("leader_arrival_iso")) == format_iso8601(m.rendezvous[0].maps.leader_arrival));
+  OGRLayer& iso = layer(*d, "isochrones");
+  iso.SetAttributeFilter("level_s = 1800");
+  auto i = std::unique_ptr<OGRFeature>(iso.GetNextFeature());
+  REQUIRE(i);
+  CHECK(std::string(i->GetFieldAsString("level_label")) == "30 min");
+
+  OGRLayer* styles = d->GetLayerByName("layer_styles");
+  REQUIRE(styles);
+  std::set<std::string> styled;
+  for (auto& f : *styles) {
+    CHECK(std::string(f->GetFieldAsString("f_table_schema")).empty());
+    CHECK(std::string(f->GetFieldAsString("f_geometry_column")) == "geom");
+    CHECK(f->GetFieldAsInteger("useAsDefault") == 1);
+    const std::string qml = f->GetFieldAsString("styleQML");
+    CHECK(qml.find("<renderer-v2") != std::string::npos);
+    styled.insert(f->GetFieldAsString("f_table_name"));
+  }
+  for (int k = 0; k < d->GetLayerCount(); ++k) {
+    const std::string name = d->GetLayer(k)->GetName();
+    INFO(name);
+    if (name != "layer_styles") CHECK(styled.count(name) == 1);
+  }
+  CHECK(styled.size() == 8);
 }

@@ -4,10 +4,12 @@
 #include <ogrsf_frmts.h>
 
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <stdexcept>
 
 #include "io/atomic_output.hpp"
+#include "io/exports/geopackage_styles.hpp"
 #include "io/exports/raster_contours.hpp"
 
 namespace tideplan {
@@ -52,6 +54,17 @@ void set_time(OGRFeature* f, const char* field, UtcSeconds t) {
 
 void set_number(OGRFeature* f, const char* field, double v) {
   if (std::isfinite(v)) f->SetField(field, v);
+}
+
+// "50 min", "1 h", "1 h 30 min": an isochrone's level as an analyst reads it on the map.
+std::string duration_label(double seconds) {
+  const long minutes = std::lround(seconds / 60.0);
+  const long h = minutes / 60, m = minutes % 60;
+  char text[48];
+  if (h == 0) std::snprintf(text, sizeof text, "%ld min", m);
+  else if (m == 0) std::snprintf(text, sizeof text, "%ld h", h);
+  else std::snprintf(text, sizeof text, "%ld h %ld min", h, m);
+  return text;
 }
 
 const char* role_name(TrajectoryRole r) { return r == TrajectoryRole::leader ? "leader" : "follower"; }
@@ -111,7 +124,8 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
 
 void write_isochrones(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
   Layer layer(ds, "isochrones", wkbMultiLineString, srs,
-              {{"departure", OFTDateTime}, {"departure_iso", OFTString}, {"level_s", OFTReal}, {"level_h", OFTReal}});
+              {{"departure", OFTDateTime}, {"departure_iso", OFTString}, {"level_s", OFTReal}, {"level_h", OFTReal},
+               {"level_label", OFTString}});
   if (!v.isochrones) return;
   const Isochrones& iso = *v.isochrones;
   for (std::size_t k = 0; k < iso.departures.size(); ++k) {
@@ -126,6 +140,7 @@ void write_isochrones(GDALDataset& ds, OGRSpatialReference& srs, const VectorPro
       f->SetField("departure_iso", format_iso8601(iso.departures[k]).c_str());
       f->SetField("level_s", c.level_min);
       f->SetField("level_h", c.level_min / 3600.0);
+      f->SetField("level_label", duration_label(c.level_min).c_str());
       f->SetGeometryDirectly(OGRGeometryFactory::forceToMultiLineString(c.geometry.release()));
       layer.add(f);
     }
@@ -134,8 +149,9 @@ void write_isochrones(GDALDataset& ds, OGRSpatialReference& srs, const VectorPro
 
 void write_rendezvous(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
   const std::vector<std::pair<std::string, OGRFieldType>> fields = {
-      {"plan", OFTString}, {"follower", OFTString}, {"leader_departure", OFTString},
-      {"leader_arrival", OFTString}, {"band_s", OFTReal}, {"mismatch_min_s", OFTReal}, {"mismatch_max_s", OFTReal}};
+      {"plan", OFTString},           {"follower", OFTString},           {"leader_departure", OFTDateTime},
+      {"leader_arrival", OFTDateTime}, {"leader_departure_iso", OFTString}, {"leader_arrival_iso", OFTString},
+      {"band_s", OFTReal},           {"mismatch_min_s", OFTReal},       {"mismatch_max_s", OFTReal}};
   Layer sets(ds, "rendezvous_level_sets", wkbMultiLineString, srs, fields);
   Layer bands(ds, "rendezvous_bands", wkbMultiPolygon, srs, fields);
   for (const RendezvousPair* r : v.rendezvous) {
@@ -144,8 +160,10 @@ void write_rendezvous(GDALDataset& ds, OGRSpatialReference& srs, const VectorPro
     auto fill = [&](OGRFeature* f, const ContourFeature& c) {
       f->SetField("plan", r->plan.c_str());
       f->SetField("follower", r->follower.c_str());
-      f->SetField("leader_departure", format_iso8601(m.leader_departure).c_str());
-      f->SetField("leader_arrival", format_iso8601(m.leader_arrival).c_str());
+      set_time(f, "leader_departure", m.leader_departure);
+      set_time(f, "leader_arrival", m.leader_arrival);
+      f->SetField("leader_departure_iso", format_iso8601(m.leader_departure).c_str());
+      f->SetField("leader_arrival_iso", format_iso8601(m.leader_arrival).c_str());
       f->SetField("band_s", m.band_s);
       f->SetField("mismatch_min_s", c.level_min);
       f->SetField("mismatch_max_s", c.level_max);
@@ -223,6 +241,7 @@ void write_geopackage(const std::filesystem::path& path, const VectorProducts& v
     write_rendezvous(*ds, srs, v);
     write_points(*ds, srs, v);
     write_land(*ds, srs, v);
+    write_layer_styles(*ds, vector_layer_styles(v));
     if (ds->CommitTransaction() != OGRERR_NONE) throw std::runtime_error(path.string() + ": GeoPackage commit failed");
   }
   file.commit();
