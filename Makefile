@@ -37,7 +37,9 @@ $(BUILD)/CMakeCache.txt: | bootstrap
 build: bootstrap $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
+# The test suite's own packages (QGIS, xarray, Chromium) are installed by `make test` only.
 test: build
+	@scripts/bootstrap --test
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Every tests/bench/bench_*.cpp; each prints a table and one JSON line per measurement.

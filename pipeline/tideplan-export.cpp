@@ -1,6 +1,7 @@
 // Stage: value.nc + flow.nc + maps.nc -> the products for GIS analysts and operators:
 // Cloud-Optimized GeoTIFFs with QGIS styles, tideplan.gpkg, waypoint CSV/KML per trajectory,
-// export.json (best deployment, rendezvous plans, provenance) and the PNG figures
+// export.json (best deployment, rendezvous plans, provenance), the QGIS project tideplan.qgs
+// and the PNG figures
 // (docs/artefacts.md, "Exports"; io/exports/export_products.hpp writes them).
 #include "io/artefacts/artefact_names.hpp"
 #include "io/artefacts/flow_artefact.hpp"
@@ -27,6 +28,7 @@ StageFiles files(const Scenario& s) {
   }
   io.outputs.push_back(s.artefact(names::kGeoPackage));
   io.outputs.push_back(s.artefact(names::kExportSummary));
+  io.outputs.push_back(s.artefact(names::kQgisProject));
   if (s.exports.figures) io.outputs.push_back(s.artefact(names::kFiguresCheck));
   return io;
 }

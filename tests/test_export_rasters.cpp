@@ -68,7 +68,7 @@ void check_common(GDALDataset& d, const TinyScenario& s, const std::string& unit
   CHECK(std::string(d.GetMetadataItem("WINDOW_START")) == "2018-09-13T00:00Z");
   CHECK(std::string(d.GetMetadataItem("TIDEPLAN_GIT_COMMIT")).size() >= 7);
   // No forecast file behind this scenario: the flow artefact stands in, with its checksum.
-  CHECK(std::string(d.GetMetadataItem("FORECAST_FILE")) == (s.work / "flow.nc").string());
+  CHECK(std::string(d.GetMetadataItem("FORECAST_FILE")) == "flow.nc");  // relative to the product folder
   CHECK(std::string(d.GetMetadataItem("FORECAST_SHA256")) == shell_sha256(s.work / "flow.nc"));
   for (int b = 1; b <= d.GetRasterCount(); ++b) {
     int has = 0;

@@ -9,6 +9,7 @@ inline constexpr const char* kValue = "value.nc";        // solve
 inline constexpr const char* kMaps = "maps.nc";          // derive
 inline constexpr const char* kGeoPackage = "tideplan.gpkg";  // export, and the rasters below
 inline constexpr const char* kExportSummary = "export.json";
+inline constexpr const char* kQgisProject = "tideplan.qgs";
 inline constexpr const char* kWaypointFolder = "waypoints";
 inline constexpr const char* kFiguresCheck = "figures/time_to_target.png";  // the last figure written
 

@@ -5,6 +5,7 @@
 #include "core/errors.hpp"
 #include "io/artefacts/artefact_names.hpp"
 #include "io/child_process.hpp"
+#include "io/exports/export_project.hpp"
 #include "io/exports/export_provenance.hpp"
 #include "io/exports/export_summary.hpp"
 #include "io/exports/geopackage_writer.hpp"
@@ -30,32 +31,37 @@ std::vector<RendezvousFollower> other_vehicles(const Scenario& s) {
 
 std::string value_file(const std::string& vehicle) { return "value_" + file_name_part(vehicle) + ".tif"; }
 
-void write_raster(const fs::path& dir, ProductRaster p, const RasterMetadata& provenance) {
+WrittenRaster write_raster(const fs::path& dir, ProductRaster p, const RasterMetadata& provenance,
+                           const std::vector<UtcSeconds>& departures = {}) {
   for (const auto& [k, v] : provenance) p.raster.metadata[k] = v;
   write_cloud_optimized_geotiff(dir / p.file, p.raster);
   write_qgis_style(dir / p.file, p.style);
+  return {p.file, p.raster.bands.front().description, p.style, departures};
 }
 
-void write_rasters(const Scenario& s, const ValueArtefact& values, const MapsArtefact& maps, const RasterMetadata& meta) {
+std::vector<WrittenRaster> write_rasters(const Scenario& s, const ValueArtefact& values, const MapsArtefact& maps,
+                                         const RasterMetadata& meta) {
   const ValueFunction& main = values.by_speed.front();
   const UtcSeconds origin = main.departures.front();
-  write_raster(s.work_dir, value_raster("value.tif", main, values.crs_wkt), meta);
+  std::vector<WrittenRaster> out;
+  out.push_back(write_raster(s.work_dir, value_raster("value.tif", main, values.crs_wkt), meta, main.departures));
   for (const auto& vehicle : other_vehicles(s)) {
     const ValueFunction* v = values.for_speed(vehicle.speed_mps);
     if (!v)
       throw InputError(s.artefact(artefacts::kValue).string() + ": no value function for vehicle '" + vehicle.name +
                        "' at " + std::to_string(vehicle.speed_mps) + " m/s (rerun tideplan-solve)");
-    write_raster(s.work_dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta);
+    out.push_back(write_raster(s.work_dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta, v->departures));
   }
-  for (auto& p : map_layer_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
-  for (auto& p : rendezvous_rasters(maps, origin)) write_raster(s.work_dir, std::move(p), meta);
+  for (auto& p : map_layer_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
+  for (auto& p : rendezvous_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
   Log::info("wrote the GeoTIFFs and their QGIS styles");
+  return out;
 }
 
 // The vector layers: every trajectory of maps.nc, the departure points, isochrones,
 // rendezvous sets and the land at the window start.
-void write_vectors(const Scenario& s, const FlowField& flow, const MapsArtefact& maps, UtcSeconds origin,
-                   const RasterMetadata& meta) {
+VectorProducts write_vectors(const Scenario& s, const FlowField& flow, const MapsArtefact& maps, UtcSeconds origin,
+                             const RasterMetadata& meta) {
   VectorProducts v;
   v.grid = maps.grid;
   v.crs_wkt = maps.crs_wkt;
@@ -76,6 +82,7 @@ void write_vectors(const Scenario& s, const FlowField& flow, const MapsArtefact&
   write_geopackage(s.artefact(artefacts::kGeoPackage), v);
   Log::info("wrote " + s.artefact(artefacts::kGeoPackage).string() + " (" + std::to_string(v.trajectories.size()) +
             " trajectories)");
+  return v;
 }
 
 void write_waypoints(const Scenario& s, const MapsArtefact& maps) {
@@ -125,8 +132,10 @@ void export_products(const Scenario& s, const ValueArtefact& values, const FlowF
     throw InputError(s.artefact(artefacts::kMaps).string() + ": grid differs from value.nc or flow.nc (rerun tideplan-derive)");
   const ExportProvenance prov = export_provenance(s, main.departures, main.horizon_end, s.artefact(artefacts::kFlow).string());
   const RasterMetadata meta = prov.metadata();
-  write_rasters(s, values, maps, meta);
-  write_vectors(s, flow, maps, main.departures.front(), meta);
+  const std::vector<WrittenRaster> rasters = write_rasters(s, values, maps, meta);
+  const VectorProducts vectors = write_vectors(s, flow, maps, main.departures.front(), meta);
+  write_qgis_project(s.artefact(artefacts::kQgisProject),
+                     export_project(prov, vectors, vector_layer_styles(vectors), rasters));
   write_waypoints(s, maps);
   write_export_summary(s.artefact(artefacts::kExportSummary), s, prov, maps, exported_rasters(s, layer_names(maps)));
   if (s.exports.figures) run_figures(s);

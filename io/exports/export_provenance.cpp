@@ -27,7 +27,8 @@ RasterMetadata ExportProvenance::metadata() const {
           {"VEHICLE_SPEED_MPS", speed},
           {"TIDEPLAN_VERSION", version},
           {"TIDEPLAN_GIT_COMMIT", git_commit},
-          {"CREATED", created}};
+          {"CREATED", created},
+          {"SYNTHETIC_FORECAST", synthetic ? "YES" : "NO"}};
 }
 
 ExportProvenance export_provenance(const Scenario& s, const std::vector<UtcSeconds>& departures,
@@ -40,7 +41,12 @@ ExportProvenance export_provenance(const Scenario& s, const std::vector<UtcSecon
     p.forecast_files.clear();
   }
   if (p.forecast_files.empty()) p.forecast_files.push_back(fallback);
-  for (const auto& f : p.forecast_files) p.forecast_sha256.push_back(sha256_file_hex(f));
+  for (auto& f : p.forecast_files) {
+    p.forecast_sha256.push_back(sha256_file_hex(f));
+    const auto inside = std::filesystem::path(f).lexically_normal().lexically_relative(s.work_dir.lexically_normal());
+    if (!inside.empty() && *inside.begin() != "..") f = inside.string();
+  }
+  p.synthetic = s.forecast.synthetic.enabled;
   p.window_start = departures.front();
   p.window_last_departure = departures.back();
   p.horizon_end = horizon_end;

@@ -13,13 +13,16 @@ namespace tideplan {
 
 struct ExportProvenance {
   std::string scenario;
-  std::vector<std::string> forecast_files;  // as found from forecast.path (or the artefact standing in)
+  // As found from forecast.path (or the artefact standing in); relative to the product folder
+  // when inside it, since the runner publishes the folder under another name (out/NAME).
+  std::vector<std::string> forecast_files;
   std::vector<std::string> forecast_sha256;
   UtcSeconds window_start = 0, window_last_departure = 0, horizon_end = 0;
   double vehicle_speed_mps = 1;
   std::string vehicle_name;
   std::string version, git_commit;
   std::string created;  // UTC ISO time of the export
+  bool synthetic = false;  // made from tideplan-synth-forecast's forecast (SYNTHETIC_FORECAST)
 
   // Key/value pairs for GDAL metadata (TIDEPLAN_SCENARIO, FORECAST_FILE, ...).
   RasterMetadata metadata() const;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "io/atomic_output.hpp"
@@ -33,39 +34,44 @@ std::string number(double v) {
 
 }  // namespace
 
+std::string raster_style_elements(const RasterStyle& s) {
+  std::ostringstream out;
+  const bool mask = s.ramp == ColourRamp::mask;
+  out << "  <pipe>\n"
+      << "    <rasterrenderer type=\"singlebandpseudocolor\" band=\"" << s.band << "\" opacity=\"" << (mask ? "0.6" : "1")
+      << "\" alphaBand=\"-1\" classificationMin=\"" << number(s.min) << "\" classificationMax=\"" << number(s.max)
+      << "\" nodataColor=\"\">\n"
+      << "      <rastershader>\n"
+      << "        <colorrampshader colorRampType=\"" << (mask ? "EXACT" : "INTERPOLATED")
+      << "\" classificationMode=\"1\" clip=\"0\" minimumValue=\"" << number(s.min) << "\" maximumValue=\""
+      << number(s.max) << "\">\n";
+  for (const Stop& st : stops(s.ramp)) {
+    const double v = s.min + st.at * (s.max - s.min);
+    std::string colour = st.colour;
+    const std::string alpha = colour.size() == 9 ? "0" : "255";
+    colour = colour.substr(0, 7);
+    out << "          <item value=\"" << number(v) << "\" label=\"" << number(v) << (s.units.empty() ? "" : " ")
+        << s.units << "\" color=\"" << colour << "\" alpha=\"" << alpha << "\"/>\n";
+  }
+  out << "        </colorrampshader>\n"
+      << "      </rastershader>\n"
+      << "    </rasterrenderer>\n"
+      << "    <brightnesscontrast brightness=\"0\" contrast=\"0\"/>\n"
+      << "    <huesaturation saturation=\"0\" colorizeOn=\"0\"/>\n"
+      << "    <rasterresampler maxOversampling=\"2\"/>\n"
+      << "  </pipe>\n";
+  return out.str();
+}
+
 void write_qgis_style(const std::filesystem::path& tif, const RasterStyle& s) {
   std::filesystem::path qml = tif;
   qml.replace_extension(".qml");
   AtomicOutput file(qml);
   {
     std::ofstream out(file.temporary());
-    const bool mask = s.ramp == ColourRamp::mask;
     out << "<!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>\n"
-        << "<qgis version=\"3.28.0\" styleCategories=\"AllStyleCategories\">\n"
-        << "  <pipe>\n"
-        << "    <rasterrenderer type=\"singlebandpseudocolor\" band=\"" << s.band << "\" opacity=\"" << (mask ? "0.6" : "1")
-        << "\" alphaBand=\"-1\" classificationMin=\"" << number(s.min) << "\" classificationMax=\"" << number(s.max)
-        << "\" nodataColor=\"\">\n"
-        << "      <rastershader>\n"
-        << "        <colorrampshader colorRampType=\"" << (mask ? "EXACT" : "INTERPOLATED")
-        << "\" classificationMode=\"1\" clip=\"0\" minimumValue=\"" << number(s.min) << "\" maximumValue=\""
-        << number(s.max) << "\">\n";
-    for (const Stop& st : stops(s.ramp)) {
-      const double v = s.min + st.at * (s.max - s.min);
-      std::string colour = st.colour;
-      const std::string alpha = colour.size() == 9 ? "0" : "255";
-      colour = colour.substr(0, 7);
-      out << "          <item value=\"" << number(v) << "\" label=\"" << number(v) << (s.units.empty() ? "" : " ")
-          << s.units << "\" color=\"" << colour << "\" alpha=\"" << alpha << "\"/>\n";
-    }
-    out << "        </colorrampshader>\n"
-        << "      </rastershader>\n"
-        << "    </rasterrenderer>\n"
-        << "    <brightnesscontrast brightness=\"0\" contrast=\"0\"/>\n"
-        << "    <huesaturation saturation=\"0\" colorizeOn=\"0\"/>\n"
-        << "    <rasterresampler maxOversampling=\"2\"/>\n"
-        << "  </pipe>\n"
-        << "  <blendMode>0</blendMode>\n"
+        << "<qgis version=\"3.22.16\" styleCategories=\"AllStyleCategories\">\n"
+        << raster_style_elements(s) << "  <blendMode>0</blendMode>\n"
         << "</qgis>\n";
     if (!out) throw std::runtime_error(qml.string() + ": cannot write the QGIS style");
   }

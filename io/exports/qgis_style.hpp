@@ -19,6 +19,9 @@ struct RasterStyle {
   int band = 1;
 };
 
+// The <pipe> element of the style: the same in the .qml and in tideplan.qgs's layer.
+std::string raster_style_elements(const RasterStyle& style);
+
 // Atomically. The style of `tif` is written as tif with the extension .qml.
 void write_qgis_style(const std::filesystem::path& tif, const RasterStyle& style);
 

@@ -30,4 +30,13 @@ inline Dataset open_vectors(const std::filesystem::path& p) {
   return d;
 }
 
+inline Dataset open_vectors_or_raster(const std::filesystem::path& p) {
+  GDALAllRegister();
+  Dataset d(static_cast<GDALDataset*>(GDALOpenEx(p.c_str(), GDAL_OF_RASTER | GDAL_OF_VECTOR | GDAL_OF_READONLY,
+                                                 nullptr, nullptr, nullptr)));
+  INFO(p);
+  REQUIRE(d);
+  return d;
+}
+
 }  // namespace tideplan::test
