@@ -243,6 +243,12 @@ void NcFile::put_att_byte(const std::string& var, const std::string& att,
         "attribute '" + att + "'");
 }
 
+void NcFile::put_att_typed(const std::string& var, const std::string& att, nc_type type,
+                           const std::vector<double>& values) {
+  check(nc_put_att_double(id_, var_or_global(var), att.c_str(), type, values.size(), values.data()),
+        "attribute '" + att + "'");
+}
+
 void NcFile::end_definitions() { check(nc_enddef(id_), "leaving define mode"); }
 
 void NcFile::write(const std::string& v, const double* d) { check(nc_put_var_double(id_, var(v), d), "writing '" + v + "'"); }

@@ -54,6 +54,8 @@ class NcFile {
   void put_att(const std::string& var, const std::string& att, const std::vector<double>& values);
   void put_att_int(const std::string& var, const std::string& att, const std::vector<int>& values);
   void put_att_byte(const std::string& var, const std::string& att, const std::vector<signed char>& values);
+  // An attribute of the variable's own type (CF: _FillValue, flag_values, valid_max), converted from doubles.
+  void put_att_typed(const std::string& var, const std::string& att, nc_type type, const std::vector<double>& values);
   void end_definitions();
   void write(const std::string& var, const double* data);
   void write(const std::string& var, const float* data);

@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "core/errors.hpp"
+#include "io/artefacts/cf_grid_mapping.hpp"
 #include "io/cf_time.hpp"
 #include "tideplan/version.hpp"
 
@@ -38,6 +39,7 @@ void define_plane_axes(NcFile& nc, const PlaneGrid& g, const std::string& crs_wk
   if (!crs_wkt.empty()) {
     nc.put_att("crs", "crs_wkt", crs_wkt);
     nc.put_att("crs", "spatial_ref", crs_wkt);
+    put_cf_grid_mapping(nc, "crs", crs_wkt);
   }
   // GDAL's order: x origin, x step, 0, y origin, 0, y step of the cell corners.
   nc.put_att("crs", "GeoTransform",

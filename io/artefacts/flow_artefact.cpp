@@ -138,7 +138,7 @@ void write_flow(const fs::path& path, const FlowField& f, const Provenance& prov
     nc.define_var("obstacle", NC_UBYTE, {"time", "y", "x"}, true);
     nc.put_att("obstacle", "long_name", "cell closed to the vehicle (land, dry, too shallow, excluded)");
     nc.put_att("obstacle", "flag_meanings", "water obstacle");
-    nc.put_att_byte("obstacle", "flag_values", {0, 1});
+    nc.put_att_typed("obstacle", "flag_values", NC_UBYTE, {0, 1});
     attach_grid_mapping(nc, "obstacle");
     if (!f.clearance_m.empty()) {
       nc.define_var("water_clearance", NC_FLOAT, {"time", "y", "x"}, true);

@@ -62,6 +62,8 @@ void write_forecast(const fs::path& path, const ForecastArtefact& a, const Prove
     nc.define_var("in_domain", NC_UBYTE, {"row", "col"});
     nc.put_att("in_domain", "long_name", "model cell (water at least sometimes)");
     nc.put_att("in_domain", "coordinates", "lat lon");
+    nc.put_att_typed("in_domain", "flag_values", NC_UBYTE, {0, 1});
+    nc.put_att("in_domain", "flag_meanings", "outside_model model_cell");
     const std::vector<std::string> field{"time", "row", "col"};
     define_field(nc, "eastward_velocity", field, "eastward_sea_water_velocity", "current towards true east", "m s-1");
     define_field(nc, "northward_velocity", field, "northward_sea_water_velocity", "current towards true north", "m s-1");
@@ -73,6 +75,8 @@ void write_forecast(const fs::path& path, const ForecastArtefact& a, const Prove
     nc.define_var("wet", NC_UBYTE, field);
     nc.put_att("wet", "long_name", "wet cell (water that flows)");
     nc.put_att("wet", "coordinates", "lat lon");
+    nc.put_att_typed("wet", "flag_values", NC_UBYTE, {0, 1});
+    nc.put_att("wet", "flag_meanings", "dry wet");
     nc.end_definitions();
     nc.write("time", f.times.data());
     nc.write("lon", f.grid.lon_deg.data());

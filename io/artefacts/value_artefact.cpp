@@ -37,9 +37,13 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     nc.put_att("value_function", "long_name", "least time to reach the target when leaving at this time");
     nc.put_att("value_function", "units", "s");
     nc.put_att("value_function", "unreachable_value", first.unreachable_s);
+    // Every unreachable cell holds exactly M (the solver publishes V < M / 2 or M): as the
+    // fill value, GDAL, QGIS and xarray read it as missing instead of as a 180 h journey.
+    nc.put_att_typed("value_function", "_FillValue", NC_FLOAT, {first.unreachable_s});
+    nc.put_att_typed("value_function", "valid_max", NC_FLOAT, {0.5 * first.unreachable_s});
     nc.put_att("value_function", "comment",
-               "values >= unreachable_value / 2 mean the target cannot be reached by horizon_end "
-               "(obstacles and cells cut off hold unreachable_value)");
+               "unreachable cells (the target cannot be reached by horizon_end, obstacles, cells cut off) "
+               "hold unreachable_value, which is also the _FillValue");
     attach_grid_mapping(nc, "value_function");
     nc.end_definitions();
     nc.write("time", first.departures.data());
