@@ -68,3 +68,21 @@ TEST_CASE("products of the synthetic forecast say so, and provenance names files
   Dataset d = open_raster(plain.work / "time_to_target.tif");
   CHECK(std::string(d->GetMetadataItem("SYNTHETIC_FORECAST")) == "NO");
 }
+
+TEST_CASE("report.html of synthetic products: the banner, the QGIS maps, captions, no URL, no word broken in Chromium") {
+  const TinyScenario& s = synthetic_tiny_scenario();
+  const std::string work = s.work.string();
+  for (const std::string& cmd : {"QT_QPA_PLATFORM=offscreen /usr/bin/python3 " TIDEPLAN_SOURCE_DIR
+                                "/scripts/report/render_qgis.py " + work + " 2>&1",
+                                "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/scripts/report/make_report.py " + work,
+                                "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/tests/report/check_report.py " + work + " 2>&1"}) {
+    INFO(cmd);
+    REQUIRE(std::system(cmd.c_str()) == 0);
+  }
+  const std::string html = read_text(s.work / "report.html");
+  CHECK(html.find("SYNTHETIC FORECAST") != std::string::npos);
+  CHECK(html.find("alt='qgis_time_to_target.png'") != std::string::npos);
+  CHECK(html.find("alt='qgis_rendezvous.png'") != std::string::npos);
+  CHECK(html.find("tideplan.qgs as QGIS draws it") != std::string::npos);
+  CHECK(html.find("://") == std::string::npos);
+}

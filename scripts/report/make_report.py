@@ -7,9 +7,41 @@ import datetime
 import html
 import json
 import os
+import re
 import sys
 
-FIGURE_ORDER = ["value_contours", "deploy_time", "time_to_target", "arrival_time", "velocity_gain"]
+FIGURE_ORDER = ["qgis_time_to_target", "qgis_rendezvous", "value_contours", "deploy_time", "time_to_target",
+                "arrival_time", "velocity_gain"]
+
+# What each figure shows, by its name (rendezvous and t_r figures by prefix).
+CAPTIONS = {
+    "qgis_time_to_target": "tideplan.qgs as QGIS draws it: time to target V(t*, x) with the optimal paths, "
+                           "isochrones (labelled), the target disc and the departure points.",
+    "qgis_rendezvous": "tideplan.qgs as QGIS draws it: the rendezvous bands (semi-transparent, one colour per "
+                       "follower), the same-time arrival lines and the plans' paths.",
+    "value_contours": "Least time to target V(t, x) at the best deployment's departure, with its optimal path.",
+    "deploy_time": "Best departure time t*(x) from each cell (UTC clock time).",
+    "time_to_target": "Time to target V(t*(x), x) when leaving each cell at its best departure time.",
+    "arrival_time": "Arrival time t* + V at the target from each cell (UTC clock time).",
+    "velocity_gain": "Velocity gain s / (r V) - 1: how much the currents shorten the trip (negative: they oppose).",
+    "rendezvous_trajectories": "The rendezvous plans' paths, leader and followers, to the target.",
+    "forecast_overview": "The forecast: land, depth and the currents at peak flood and ebb.",
+}
+PREFIX_CAPTIONS = [
+    ("rendezvous_", "Rendezvous %s: arrival mismatch when leaving with the leader, the same-time line and the "
+                    "band within eps, with the plan's paths."),
+    ("tr_", "Rendezvous %s: the departure t_r at which the follower arrives with the leader."),
+]
+
+
+def caption(name):
+    stem = name[:-4]
+    if stem in CAPTIONS:
+        return CAPTIONS[stem]
+    for prefix, text in PREFIX_CAPTIONS:
+        if stem.startswith(prefix):
+            return text % stem[len(prefix):].replace("_", " / ", 1)
+    return stem
 
 
 def load(path):
@@ -31,10 +63,22 @@ def duration(s):
     return "%dh %02dmin" % (s // 3600, round(s % 3600 / 60)) if s >= 3600 else "%.0f min" % (s / 60)
 
 
+ISO_TIME = re.compile(r"^\d{4}-\d\d-\d\dT[\d:]+Z$")
+
+
+def cell(c):
+    # Hashes and paths may break anywhere; words never do, and a time stays on one line.
+    text = "" if c is None else str(c)
+    if ISO_TIME.match(text):
+        return "<td class=time>%s</td>" % esc(text)
+    long = len(text) > 24 and " " not in text
+    return "<td class=long>%s</td>" % esc(text) if long else "<td>%s</td>" % esc(text)
+
+
 def table(rows, head):
     out = ["<table><tr>" + "".join("<th>%s</th>" % esc(h) for h in head) + "</tr>"]
     for r in rows:
-        out.append("<tr>" + "".join("<td>%s</td>" % esc(c) for c in r) + "</tr>")
+        out.append("<tr>" + "".join(cell(c) for c in r) + "</tr>")
     return "\n".join(out + ["</table>"])
 
 
@@ -62,6 +106,10 @@ def report(work):
     best = ex.get("best_deployment")
     parts = []
     parts.append("<h1>tideplan: %s</h1>" % esc(ex.get("scenario")))
+    if prov.get("SYNTHETIC_FORECAST") == "YES":
+        parts.append("<div class=synthetic role=alert><b>SYNTHETIC FORECAST.</b> These products are made from a "
+                     "synthetic forecast (tideplan-synth-forecast on the real shoreline), not from an estuary "
+                     "model's output: they show what tideplan does, not where to deploy. Not for operations.</div>")
     parts.append("<p class=meta>Window %s to %s (last departure), horizon %s UTC. Vehicle %s at %s m/s. "
                  "Run %s finished %s.</p>" % (
                      esc(prov.get("WINDOW_START")), esc(prov.get("WINDOW_LAST_DEPARTURE")), esc(prov.get("HORIZON_END")),
@@ -106,7 +154,7 @@ def report(work):
         parts.append("<h2>Figures</h2>")
         for name, data in figs:
             parts.append("<figure><img alt='%s' src='data:image/png;base64,%s'><figcaption>%s</figcaption></figure>" % (
-                esc(name), data, esc(name)))
+                esc(name), data, esc(caption(name))))
 
     parts.append("<h2>Run</h2>")
     stages = run.get("stages", [])
@@ -123,7 +171,8 @@ def report(work):
         parts.append(table(sorted(run["versions"].items()), ["software", "version"]))
     style = ("body{font-family:sans-serif;max-width:1100px;margin:1em auto;color:#222}"
              "table{border-collapse:collapse;margin:.5em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 6px;"
-             "text-align:left;vertical-align:top;word-break:break-all}th{background:#eee}"
+             "text-align:left;vertical-align:top;overflow-wrap:break-word}th{background:#eee}td.long{word-break:break-all}td.time{white-space:nowrap}"
+             ".synthetic{background:#fff3cd;border:2px solid #b8860b;padding:.5em 1em;margin:1em 0}"
              ".best{background:#eef7ee;border-left:5px solid #2ca02c;padding:.3em 1em}.warn{color:#b00}"
              ".meta{color:#555;font-size:13px}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}")
     return ("<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>tideplan %s</title><style>%s</style>"
