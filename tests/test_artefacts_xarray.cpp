@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "tests/support/exported_scenario.hpp"
 #include "tests/support/fixtures.hpp"
 
 TEST_CASE("every NetCDF artefact reads cleanly in xarray: times, units, flags, grid mapping, unreachable V") {
@@ -19,7 +20,15 @@ TEST_CASE("every NetCDF artefact reads cleanly in xarray: times, units, flags, g
     REQUIRE(run.status == 0);
   }
   std::string cmd = "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/tests/artefacts/check_xarray.py";
-  for (const char* f : {"forecast.nc", "flow.nc", "value.nc"}) cmd.append(" ").append((work / f).string());
+  for (const char* f : {"forecast.nc", "flow.nc", "value.nc", "maps.nc"}) cmd.append(" ").append((work / f).string());
+  INFO(cmd);
+  CHECK(std::system((cmd + " 2>&1").c_str()) == 0);
+}
+
+TEST_CASE("maps.nc with rendezvous maps and several trajectories reads cleanly in xarray") {
+  const tideplan::test::TinyScenario& s = tideplan::test::exported_tiny_scenario();
+  std::string cmd = "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/tests/artefacts/check_xarray.py";
+  for (const char* f : {"flow.nc", "value.nc", "maps.nc"}) cmd.append(" ").append((s.work / f).string());
   INFO(cmd);
   CHECK(std::system((cmd + " 2>&1").c_str()) == 0);
 }

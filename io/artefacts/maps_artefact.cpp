@@ -34,13 +34,18 @@ void define(NcFile& nc, const std::string& name, nc_type type, const std::vector
     nc.put_att(name, "standard_name", "time");
     nc.put_att(name, "calendar", "standard");
   }
-  if (type == NC_FLOAT) fill_float(nc, name);
-  if (type == NC_DOUBLE) fill_double(nc, name);
+  // A coordinate variable (its own dimension) has no missing values, and CF forbids it one.
+  const bool coordinate = dims.size() == 1 && dims[0] == name;
+  if (type == NC_FLOAT && !coordinate) fill_float(nc, name);
+  if (type == NC_DOUBLE && !coordinate) fill_double(nc, name);
   if (on_grid) attach_grid_mapping(nc, name);
 }
 
+// flag_values of the variable's own type, as CF requires (ubyte masks, int codes).
 void flags(NcFile& nc, const std::string& var, const std::vector<int>& values, const std::string& meanings) {
-  nc.put_att_int(var, "flag_values", values);
+  nc_type type = NC_INT;
+  nc.check(nc_inq_vartype(nc.id(), nc.var(var), &type), "type of '" + var + "'");
+  nc.put_att_typed(var, "flag_values", type, std::vector<double>(values.begin(), values.end()));
   nc.put_att(var, "flag_meanings", meanings);
 }
 
@@ -204,6 +209,8 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       nc.define_var("trajectory_name", NC_CHAR, {"trajectory", "trajectory_name_length"});
       nc.put_att("trajectory_name", "long_name", "rendezvous plan / vehicle");
       nc.put_att("trajectory_name", "cf_role", "trajectory_id");
+      // CF discrete sampling geometry: trajectories as an incomplete multidimensional array.
+      nc.put_att("", "featureType", "trajectory");
       const std::vector<std::string> t1{"trajectory"}, tp{"trajectory", "trajectory_point"};
       define(nc, "trajectory_plan", NC_INT, t1, "index of the rendezvous plan in the scenario (from 0)", "", false);
       define(nc, "trajectory_role", NC_INT, t1, "role of the vehicle", "", false);
@@ -225,6 +232,10 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       define(nc, "trajectory_path_length", NC_FLOAT, tp, "distance over ground travelled", "m", false);
       nc.put_att("trajectory_x", "standard_name", "projection_x_coordinate");
       nc.put_att("trajectory_y", "standard_name", "projection_y_coordinate");
+      for (const char* v : {"trajectory_heading", "trajectory_speed_over_ground", "trajectory_path_length"}) {
+        nc.put_att(v, "coordinates", "trajectory_time trajectory_x trajectory_y");
+        attach_grid_mapping(nc, v);
+      }
       nc.end_definitions();
       put_text(nc, "trajectory_name", names, max_name(names));
       nc.check(nc_redef(nc.id()), "re-entering define mode");
