@@ -1,6 +1,9 @@
 #include "io/exports/export_products.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdlib>
 
 #include "core/errors.hpp"
 #include "io/artefacts/artefact_names.hpp"
@@ -34,6 +37,19 @@ std::string value_file(const std::string& vehicle) { return "value_" + file_name
 WrittenRaster write_raster(const fs::path& dir, ProductRaster p, const RasterMetadata& provenance,
                            const std::vector<UtcSeconds>& departures = {}) {
   for (const auto& [k, v] : provenance) p.raster.metadata[k] = v;
+  // Times in hours since TIME_ORIGIN get clock-time legends; a band's eps labels its mask.
+  const auto origin = p.raster.metadata.find("TIME_ORIGIN");
+  if (origin != p.raster.metadata.end()) p.style.time_origin = parse_iso8601(origin->second).value_or(p.style.time_origin);
+  // A diverging legend spans the data's own range, not one made symmetric about 0: the gain's
+  // classes then stop where the data stop.
+  if (p.style.ramp == ColourRamp::diverging) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (float v : p.raster.bands.front().values)
+      if (std::isfinite(v)) lo = std::min<double>(lo, v), hi = std::max<double>(hi, v);
+    if (lo < hi) p.style.min = lo, p.style.max = hi;
+  }
+  const auto band = p.raster.metadata.find("BAND_S");
+  if (band != p.raster.metadata.end()) p.style.band_s = std::atof(band->second.c_str());
   write_cloud_optimized_geotiff(dir / p.file, p.raster);
   write_qgis_style(dir / p.file, p.style);
   return {p.file, p.raster.bands.front().description, p.style, departures};

@@ -1,30 +1,17 @@
 #include "io/exports/qgis_style.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "io/atomic_output.hpp"
+#include "io/exports/qgis_symbols.hpp"
+#include "io/exports/raster_classes.hpp"
 
 namespace tideplan {
 namespace {
-
-struct Stop {
-  double at;  // 0..1 along the ramp
-  const char* colour;
-};
-
-std::vector<Stop> stops(ColourRamp ramp) {
-  switch (ramp) {
-    case ColourRamp::diverging:
-      return {{0, "#2166ac"}, {0.25, "#67a9cf"}, {0.5, "#f7f7f7"}, {0.75, "#ef8a62"}, {1, "#b2182b"}};
-    case ColourRamp::mask: return {{0, "#00000000"}, {1, "#e41a1c"}};
-    case ColourRamp::sequential:
-    default:
-      return {{0, "#440154"}, {0.25, "#3b528b"}, {0.5, "#21918c"}, {0.75, "#5ec962"}, {1, "#fde725"}};
-  }
-}
 
 std::string number(double v) {
   char buf[64];
@@ -35,24 +22,24 @@ std::string number(double v) {
 }  // namespace
 
 std::string raster_style_elements(const RasterStyle& s) {
-  std::ostringstream out;
+  const std::vector<RasterClass> classes = raster_classes(s);
   const bool mask = s.ramp == ColourRamp::mask;
+  const double lo = mask ? 0 : std::min(s.min, classes.front().upper);
+  const double hi = classes.back().upper;
+  std::ostringstream out;
+  // DISCRETE: a value takes the first class whose upper bound it does not exceed; the legend
+  // lists the classes with their labels.
   out << "  <pipe>\n"
       << "    <rasterrenderer type=\"singlebandpseudocolor\" band=\"" << s.band << "\" opacity=\"" << (mask ? "0.6" : "1")
-      << "\" alphaBand=\"-1\" classificationMin=\"" << number(s.min) << "\" classificationMax=\"" << number(s.max)
+      << "\" alphaBand=\"-1\" classificationMin=\"" << number(lo) << "\" classificationMax=\"" << number(hi)
       << "\" nodataColor=\"\">\n"
       << "      <rastershader>\n"
-      << "        <colorrampshader colorRampType=\"" << (mask ? "EXACT" : "INTERPOLATED")
-      << "\" classificationMode=\"1\" clip=\"0\" minimumValue=\"" << number(s.min) << "\" maximumValue=\""
-      << number(s.max) << "\">\n";
-  for (const Stop& st : stops(s.ramp)) {
-    const double v = s.min + st.at * (s.max - s.min);
-    std::string colour = st.colour;
-    const std::string alpha = colour.size() == 9 ? "0" : "255";
-    colour = colour.substr(0, 7);
-    out << "          <item value=\"" << number(v) << "\" label=\"" << number(v) << (s.units.empty() ? "" : " ")
-        << s.units << "\" color=\"" << colour << "\" alpha=\"" << alpha << "\"/>\n";
-  }
+      << "        <colorrampshader colorRampType=\"" << (mask ? "EXACT" : "DISCRETE")
+      << "\" classificationMode=\"1\" clip=\"0\" minimumValue=\"" << number(lo) << "\" maximumValue=\""
+      << number(hi) << "\" labelPrecision=\"4\">\n";
+  for (const RasterClass& c : classes)
+    out << "          <item value=\"" << number(c.upper) << "\" label=\"" << qgis::xml_escaped(c.label) << "\" color=\""
+        << c.colour << "\" alpha=\"" << c.alpha << "\"/>\n";
   out << "        </colorrampshader>\n"
       << "      </rastershader>\n"
       << "    </rasterrenderer>\n"

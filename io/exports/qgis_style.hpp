@@ -2,6 +2,7 @@
 // A QGIS layer style (.qml) beside a GeoTIFF, so that the map opens with a colour ramp suited
 // to it instead of QGIS's grey stretch.
 #include <filesystem>
+#include <limits>
 #include <string>
 
 namespace tideplan {
@@ -14,9 +15,12 @@ enum class ColourRamp {
 
 struct RasterStyle {
   ColourRamp ramp = ColourRamp::sequential;
-  double min = 0, max = 1;  // the ramp's ends (diverging: symmetric about 0 is usual)
-  std::string units;        // shown in the legend labels
+  double min = 0, max = 1;  // the data's range (diverging: symmetric about 0 is usual)
+  std::string units;        // "s" (legend in min and h), "h" (with time_origin: clock times), "1"
   int band = 1;
+  // Values in hours since this UTC time (time rasters): the legend shows UTC clock times.
+  double time_origin = std::numeric_limits<double>::quiet_NaN();
+  double band_s = 0;  // masks: the rendezvous band's half-width, for the legend
 };
 
 // The <pipe> element of the style: the same in the .qml and in tideplan.qgs's layer.

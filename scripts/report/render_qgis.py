@@ -67,6 +67,13 @@ def check_project(work, project, expect_crs):
     check("isochrones" in by and by["isochrones"].labelsEnabled(), "isochrones labelled in the project")
     check("time_to_target.tif" in by and by["time_to_target.tif"].renderer().type() == "singlebandpseudocolor",
           "time_to_target.tif styled as pseudocolour")
+    # Legends in the product's units: durations in min/h, times as UTC clock times.
+    for name, units in [("time_to_target.tif", (" min", " h")), ("deploy_time.tif", (" UTC",)),
+                        ("arrival_time.tif", (" UTC",)), ("velocity_gain.tif", (" %",))]:
+        if name in by:
+            labels = [label for label, _ in by[name].renderer().legendSymbologyItems()]
+            check(bool(labels) and all(any(u in label for u in units) for label in labels),
+                  "legend of %s in its units (%s)" % (name, "; ".join(labels[:3])))
 
     # The same styles when the GeoPackage is opened alone (its layer_styles table).
     gpkg = os.path.join(work, "tideplan.gpkg")
