@@ -176,13 +176,27 @@ TEST_CASE("waypoint CSV and KML per trajectory, in WGS 84 with UTC times") {
   CHECK(y == Approx(t.path.points[0].y_m).margin(0.05));
   CHECK(std::string(time) == format_iso8601(t.path.departure));
   std::size_t rows = 1;
-  while (std::getline(csv, line)) ++rows;
+  while (std::getline(csv, line)) {
+    ++rows;
+    CHECK(line.find(",-0.0,") == std::string::npos);  // headings 0-360, no negative zero
+  }
   CHECK(rows == t.path.points.size());
 
   Dataset kml = open_vectors(s.work / "waypoints" / "meet_auv-2.kml");
   OGRLayer* pts = kml->GetLayerByName("waypoints");
   REQUIRE(pts);
   CHECK(pts->GetFeatureCount() == GIntBig(t.path.points.size()));
+  // Each waypoint's <when> is the time its name says (both to the nearest second).
+  for (auto& w : *pts) {
+    int y, mo, day, h, mi, tz;
+    float sec;
+    REQUIRE(w->GetFieldAsDateTime(w->GetFieldIndex("timestamp"), &y, &mo, &day, &h, &mi, &sec, &tz));
+    char when[32];
+    std::snprintf(when, sizeof when, "%04d-%02d-%02dT%02d:%02d:%02dZ", y, mo, day, h, mi, int(sec));
+    const std::string name = w->GetFieldAsString("name");
+    INFO(name);
+    CHECK(parse_iso8601(when) == parse_iso8601(name));
+  }
   OGRLayer* path = kml->GetLayerByName("path");
   REQUIRE(path);
   auto f = std::unique_ptr<OGRFeature>(path->GetNextFeature());

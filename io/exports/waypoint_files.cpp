@@ -12,6 +12,17 @@
 #include "io/atomic_output.hpp"
 
 namespace tideplan {
+namespace {
+
+// 0-360 to a tenth of a degree, never "-0.0" nor "360.0".
+double heading_tenths(double deg) {
+  double h = std::fmod(std::round(deg * 10.0) / 10.0, 360.0);
+  if (h < 0) h += 360.0;
+  if (h >= 359.95) h = 0;
+  return h + 0.0;  // -0.0 + 0.0 is +0.0
+}
+
+}  // namespace
 
 void write_waypoints_csv(const std::filesystem::path& path, const NamedTrajectory& t, const Projection& proj) {
   AtomicOutput file(path);
@@ -23,7 +34,7 @@ void write_waypoints_csv(const std::filesystem::path& path, const NamedTrajector
       double lon, lat;
       proj.to_geo(q.x_m, q.y_m, lon, lat);
       std::snprintf(line, sizeof line, "%.7f,%.7f,%s,%.3f,%.1f,%.3f\n", lat, lon, format_iso8601(q.time).c_str(),
-                    t.speed_mps, q.heading_deg, q.speed_over_ground_mps);
+                    t.speed_mps, heading_tenths(q.heading_deg), q.speed_over_ground_mps);
       out << line;
     }
     if (!out) throw std::runtime_error(path.string() + ": cannot write waypoints");
@@ -62,7 +73,8 @@ void write_waypoints_kml(const std::filesystem::path& path, const NamedTrajector
       std::snprintf(d, sizeof d, "heading %.0f deg, %.2f m/s through the water, %.2f m/s over ground", q.heading_deg,
                     t.speed_mps, q.speed_over_ground_mps);
       f.SetField("description", d);
-      const std::time_t whole = static_cast<std::time_t>(std::floor(q.time));
+      // To the nearest second, as the name (format_iso8601) rounds it.
+      const std::time_t whole = static_cast<std::time_t>(std::round(q.time));
       std::tm tm{};
       gmtime_r(&whole, &tm);
       f.SetField("timestamp", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, float(tm.tm_sec), 100);
