@@ -51,7 +51,7 @@ const std::string kQuiet = "export:\n  figures: false\n  report: false\n";
 
 }  // namespace
 
-TEST_CASE("a run publishes the products as a set with run.json; a rerun keeps up-to-date stages") {
+TEST_CASE("a run publishes the products as a set with run.json, and a rerun keeps up-to-date stages") {
   const TinyScenario s = make_tiny_scenario("unattended-publish", kQuiet);
   std::string out;
   REQUIRE(run_to_end(s, &out) == 0);
@@ -72,7 +72,16 @@ TEST_CASE("a run publishes the products as a set with run.json; a rerun keeps up
   REQUIRE(run_to_end(s, &out) == 0);
   CHECK(fs::read_symlink(s.work) != first_set);
   CHECK(fs::last_write_time(s.work / "value.nc") == first_time);
-  CHECK(read_text(s.work / "run.json").find("\"status\": \"up-to-date\"") != std::string::npos);
+  const std::string again = read_text(s.work / "run.json");
+  CHECK(again.find("\"status\": \"up-to-date\"") != std::string::npos);
+  // The up-to-date solve keeps the time and memory of the run that made value.nc.
+  const std::size_t solve = again.find("\"stage\": \"solve\"");
+  REQUIRE(solve != std::string::npos);
+  const std::string record = again.substr(solve, again.find('}', solve) - solve);
+  CHECK(record.find("\"wall_s\"") != std::string::npos);
+  CHECK(record.find("\"peak_memory_mib\"") != std::string::npos);
+  CHECK(record.find("\"produced_by\": \"" + first_set.filename().string()) != std::string::npos);
+  CHECK(!fs::exists(s.work / ".previous-run.json"));
   CHECK(out.find("up to date") != std::string::npos);
   CHECK(fs::exists(s.work / "run.log"));
 }

@@ -159,7 +159,9 @@ def report(work):
     parts.append("<h2>Run</h2>")
     stages = run.get("stages", [])
     if stages:
-        parts.append(table([(s["stage"], s["status"], "%.2f s" % s["wall_s"] if "wall_s" in s else "-",
+        # An up-to-date stage shows the figures of the run that produced its outputs.
+        parts.append(table([(s["stage"], s["status"] + (" (made by %s)" % s["produced_by"] if s.get("produced_by") else ""),
+                             "%.2f s" % s["wall_s"] if "wall_s" in s else "-",
                              "%.0f MiB" % s["peak_memory_mib"] if "peak_memory_mib" in s else "-", " ".join(s["outputs"]))
                             for s in stages], ["stage", "status", "wall time", "peak memory", "outputs"]))
         parts.append("<p class=meta>Total %.1f s on %s.</p>" % (run.get("total_wall_s", 0), esc(run.get("host"))))

@@ -79,7 +79,13 @@ def write_json_atomically(path, data):
     os.replace(tmp, path)
 
 
-def stage_records(timings):
+def stage_records(timings, previous=None):
+    """The stages of this run; an up-to-date stage carries the wall time and memory of the run
+    that produced its outputs (from the last set's run.json), with that run's id."""
+    before = {}
+    for rec in (previous or {}).get("stages", []):
+        if "wall_s" in rec:
+            before[rec["stage"]] = dict(rec, produced_by=rec.get("produced_by", previous.get("run_id")))
     out = []
     with open(timings) as f:
         for line in f:
@@ -88,6 +94,10 @@ def stage_records(timings):
             if status == "ran":
                 rec["wall_s"] = float(wall)
                 rec["peak_memory_mib"] = round(float(rss_kb) / 1024.0, 1)
+            elif stage in before:
+                for k in ("wall_s", "peak_memory_mib", "produced_by"):
+                    if k in before[stage]:
+                        rec[k] = before[stage][k]
             out.append(rec)
     return out
 
@@ -108,6 +118,14 @@ def recorded_checksums(staging):
                     path = path.replace("\\\\", "\\")
                 out[path] = digest
     return out
+
+
+def load_previous(staging):
+    try:
+        with open(os.path.join(staging, ".previous-run.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
 
 
 def manifest(a):
@@ -138,7 +156,7 @@ def manifest(a):
         "versions": versions(a.bin),
         "settings": settings(a.scenario),
         "inputs": inputs,
-        "stages": stage_records(a.timings),
+        "stages": stage_records(a.timings, load_previous(a.staging)),
         "outputs": output_files(a.staging),
     }
 
