@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "io/artefacts/maps_artefact.hpp"
 #include "tests/support/exported_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -38,4 +39,9 @@ TEST_CASE("figures of every product type and a self-contained report.html") {
   CHECK(html.find("https://") == std::string::npos);
   CHECK(html.find("Deploy at") != std::string::npos);
   CHECK(html.find("meet/auv-2") != std::string::npos);
+  // One arrival time for the best deployment: its optimal path's, as in the trajectory table.
+  const MapsArtefact m = read_maps(s.work / "maps.nc");
+  REQUIRE(m.trajectories.front().name == "deployment/auv-1");
+  CHECK(html.find("arrive at the target at " + format_iso8601(m.trajectories.front().path.arrival) + " UTC") !=
+        std::string::npos);
 }

@@ -119,11 +119,18 @@ def report(work):
     area = ex.get("candidate_area") or "all water cells"
     if best:
         gain = best.get("velocity_gain")
-        parts.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, arrive at the target at %s UTC "
+        # One arrival time on the page: the best deployment's own optimal path (the trajectory
+        # table's), with V's prediction beside it when they differ.
+        vehicle = ex.get("vehicle", {}).get("name")
+        path = next((t for t in ex.get("trajectories", []) if t.get("name") == "deployment/%s" % vehicle
+                     and t.get("arrival")), None)
+        arrival, trip = (path["arrival"], path["duration_s"]) if path else (best["arrival"], best["time_to_target_s"])
+        predicted = (" (V(t*, x) predicts %s)" % best["arrival"]) if path and best["arrival"] != path["arrival"] else ""
+        parts.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, arrive at the target at %s "
                      "after <b>%s</b>; velocity gain %s.</p><p class=meta>Least time to target over %d candidate cells "
                      "(%s) and the allowed departures %s.</p></div>" % (
-                         esc(position(best["position"])), esc(best["departure"]), esc(best["arrival"]),
-                         esc(duration(best["time_to_target_s"])),
+                         esc(position(best["position"])), esc(best["departure"]), esc(arrival + " UTC" + predicted),
+                         esc(duration(trip)),
                          "%+.0f %%" % (100 * gain) if gain is not None else "unknown (path lost)",
                          best.get("candidate_cells", 0), esc(area),
                          esc(", ".join("%s to %s" % tuple(a) for a in ex.get("allowed_departures", [])) or "whole window")))
