@@ -76,6 +76,8 @@ rendezvous: []            # list of rendezvous plans (docs/scenario.md)
 export:
   figures: true
   report: true
+  value_contours_after: 1h10min  # value_contours.png: V at the departure this long after the window start (the study's figure)
+  value_contours_step: 1h        # ... with level curves this far apart
 
 run:
   stage_timeout: 2h       # a stage still running after this is ended (exit 1), and nothing is published

@@ -39,6 +39,9 @@ TEST_CASE("figures of every product type and a self-contained report.html") {
   CHECK(html.find("https://") == std::string::npos);
   CHECK(html.find("Deploy at") != std::string::npos);
   CHECK(html.find("meet/auv-2") != std::string::npos);
+  // The value-function figure as in the study: V 1 h 10 after the window start, 1 h level curves.
+  CHECK(read_text(s.work / "export.json").find("\"value_contours\": {\"after_window_start_s\": 4200, \"step_s\": 3600}") !=
+        std::string::npos);
   // One arrival time for the best deployment: its optimal path's, as in the trajectory table.
   const MapsArtefact m = read_maps(s.work / "maps.nc");
   REQUIRE(m.trajectories.front().name == "deployment/auv-1");

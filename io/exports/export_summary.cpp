@@ -48,6 +48,8 @@ void write_export_summary(const std::filesystem::path& path, const Scenario& s, 
   std::ostringstream j;
   j << "{\n  \"scenario\": " << quoted(s.name) << ",\n  \"figures\": " << (s.exports.figures ? "true" : "false")
     << ",\n  \"report\": " << (s.exports.report ? "true" : "false") << ",\n";
+  j << "  \"value_contours\": {\"after_window_start_s\": " << num(s.exports.value_contours_after_s)
+    << ", \"step_s\": " << num(s.exports.value_contours_step_s) << "},\n";
   j << "  \"provenance\": {";
   bool first = true;
   for (const auto& [k, v] : prov.metadata()) j << (first ? "" : ", ") << quoted(k) << ": " << quoted(v), first = false;

@@ -304,6 +304,9 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   read_rendezvous(f, s);
   s.exports.figures = f.flag("export.figures");
   s.exports.report = f.flag("export.report");
+  s.exports.value_contours_after_s = f.duration_s("export.value_contours_after");
+  s.exports.value_contours_step_s = f.duration_s("export.value_contours_step");
+  if (!(s.exports.value_contours_step_s > 0)) f.fail("export.value_contours_step", "a positive duration");
   s.stage_timeout_s = f.duration_s("run.stage_timeout");
   s.stage_timeout_text = f.text("run.stage_timeout");
   if (!(s.stage_timeout_s > 0)) f.fail("run.stage_timeout", "a positive duration such as 2h");

@@ -101,6 +101,9 @@ struct RendezvousPlan {
 
 struct ExportSpec {
   bool figures = true, report = true;
+  // value_contours.png: V at the departure this long after the window start, with level
+  // curves this far apart (the reference study's figure: 1 h 10 after low water, 1 h).
+  double value_contours_after_s = 4200, value_contours_step_s = 3600;
 };
 
 struct Scenario {

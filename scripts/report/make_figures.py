@@ -328,19 +328,19 @@ class Figures:
         return None, []
 
     def value_contours(self):
-        best = self.summary.get("best_deployment")
+        # The departure layer nearest export.value_contours_after past the window start (the
+        # study's figure: 1 h 10 after low water), level curves export.value_contours_step apart.
+        setting = self.summary.get("value_contours", {})
         ds = gdal.Open(os.path.join(self.work, "value.tif"))
-        band = 1
-        if best:  # the departure layer nearest the best deployment's departure
-            times = [utc(ds.GetRasterBand(k).GetDescription()) for k in range(1, ds.RasterCount + 1)]
-            want = utc(best["departure"])
-            band = 1 + int(np.argmin([abs((t - want).total_seconds()) for t in times]))
+        times = [utc(ds.GetRasterBand(k).GetDescription()) for k in range(1, ds.RasterCount + 1)]
+        want = times[0] + datetime.timedelta(seconds=float(setting.get("after_window_start_s", 4200)))
+        band = 1 + int(np.argmin([abs((t - want).total_seconds()) for t in times]))
         r = Raster(os.path.join(self.work, "value.tif"), band)
         hours = r.data / 3600.0
         fig, ax = self.axes(r, "Value function V(t, x) at departure %s: least time to the target (h)" % r.description)
         finite = hours[np.isfinite(hours)]
         if finite.size:
-            step = nice_step(finite.max())
+            step = float(setting["step_s"]) / 3600.0 if "step_s" in setting else nice_step(finite.max())
             levels = np.arange(0, finite.max() + step, step)
             cs = ax.contourf(r.x, r.y, hours, levels=levels, cmap="viridis", zorder=1)
             ax.contour(r.x, r.y, hours, levels=levels, colors="k", linewidths=0.4, zorder=2)
