@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-TEST_CASE("arrays of 8 MB and more start on a huge-page boundary; smaller ones are ordinary") {
+TEST_CASE("arrays of 8 MB and more start on a huge-page boundary, smaller ones are ordinary") {
   constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
   for (std::size_t mb : {8, 35, 100}) {
     std::vector<float> field(mb * (1 << 20) / sizeof(float), 1.0f);

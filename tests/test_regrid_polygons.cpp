@@ -154,7 +154,7 @@ void area_polygon_case(bool projected) {
 
 }  // namespace
 
-TEST_CASE("nodes outside area.polygon are obstacles; the grid covers the polygon's extent") {
+TEST_CASE("nodes outside area.polygon are obstacles, and the grid covers the polygon's extent") {
   area_polygon_case(false);
 }
 
