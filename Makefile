@@ -16,9 +16,15 @@ unexport scenario FORECAST
 MAKEOVERRIDES :=
 
 FUZZ_BUILD   ?= build-fuzz
+SANITIZE_BUILD ?= build-sanitize
+# Left out under the sanitizers: tests that cap a stage's address space (ASan reserves
+# terabytes of it), the allocation policy's own test (ASan's allocator replaces it), and the
+# long solver-accuracy runs and client checks (QGIS, xarray,
+# Chromium), whose code the other tests run too, so that the run stays near 15 minutes.
+SANITIZE_SKIP  ?= hostile_memory|test_allocation_policy|test_value_reference_sado|test_value_solver_exact|test_planners_tidal_exact|qgis|xarray|report
 FUZZ_SECONDS ?= 600
 
-.PHONY: all build bootstrap test bench fuzz clean scenario-run scenario-name
+.PHONY: all build bootstrap test bench fuzz sanitize clean scenario-run scenario-name
 .DELETE_ON_ERROR:
 
 ifeq ($(scenario),)
@@ -53,8 +59,19 @@ fuzz: bootstrap
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets -- --no-print-directory
 	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
+# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer (gcc), in a build of its
+# own: any report fails the test that made it; third-party leaks only are suppressed
+# (fuzz/lsan.supp, docs/fuzzing.md).
+sanitize: bootstrap
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS) -- --no-print-directory
+	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_SKIP)'
+
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(SANITIZE_BUILD) out
 
 # The stage chain of a scenario; each stage reruns only when its inputs changed, and the
 # products are published as a set only when all stages succeeded (docs/operations.md).

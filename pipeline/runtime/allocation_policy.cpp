@@ -10,6 +10,9 @@
 //
 // This replaces the global operator new (a replaceable function, [new.delete]); the
 // default operator delete calls free(), which accepts memory from aligned_alloc.
+// Not in a sanitizer build (make sanitize): AddressSanitizer brings its own allocator, and an
+// operator new of ours beside its operator delete is a mismatch it reports at every free.
+#if !defined(__SANITIZE_ADDRESS__)
 #include <malloc.h>
 #include <sys/mman.h>
 
@@ -49,3 +52,5 @@ void* operator new(std::size_t size) {
     handler();
   }
 }
+
+#endif  // !__SANITIZE_ADDRESS__
