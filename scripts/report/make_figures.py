@@ -321,12 +321,6 @@ class Figures:
         if hidden is not None:
             self.hidden.append((file, hidden))
 
-    def path_of(self, name):
-        for attrs, g in layer_features(self.gpkg, "trajectories"):
-            if attrs["name"] == name:
-                return attrs, lines(g)
-        return None, []
-
     def value_contours(self):
         # The departure layer nearest export.value_contours_after past the window start (the
         # study's figure: 1 h 10 after low water), level curves export.value_contours_step apart.
@@ -345,12 +339,8 @@ class Figures:
             cs = ax.contourf(r.x, r.y, hours, levels=levels, cmap="viridis", zorder=1)
             ax.contour(r.x, r.y, hours, levels=levels, colors="k", linewidths=0.4, zorder=2)
             fig.colorbar(cs, ax=ax, label="time to target (h)", shrink=0.85)
-        attrs, segs = self.path_of("deployment/" + self.summary["vehicle"]["name"])
-        for k, s in enumerate(segs):
-            ax.plot(s[:, 0], s[:, 1], color="white", linewidth=2.2, zorder=5)
-            ax.plot(s[:, 0], s[:, 1], color="#d62728", linewidth=1.2, zorder=5,
-                    label="optimal path from %s" % attrs["departure_iso"] if k == 0 else None)
-            ax.plot(s[0, 0], s[0, 1], "o", color="#d62728", zorder=6)
+        # No path here: the best deployment leaves at t*, not at this figure's departure, and a
+        # path drawn over another departure's isochrones would read as following them.
         self.finish(fig, ax, "value_contours.png", when=utc(r.description), mapped=np.isfinite(r.data))
 
     def scalar_map(self, tif, file, title, cmap, label, symmetric=False, hours_since=False, scale=1.0):

@@ -19,7 +19,8 @@ CAPTIONS = {
                            "isochrones (labelled), the target disc and the departure points.",
     "qgis_rendezvous": "tideplan.qgs as QGIS draws it: the rendezvous bands (semi-transparent, one colour per "
                        "follower), the same-time arrival lines and the plans' paths.",
-    "value_contours": "Least time to target V(t, x) at the best deployment's departure, with its optimal path.",
+    "value_contours": "Least time to target V(t, x) for leaving at the departure in the title (the study's figure: "
+                      "export.value_contours_after past the window start), level curves export.value_contours_step apart.",
     "deploy_time": "Best departure time t*(x) from each cell (UTC clock time).",
     "time_to_target": "Time to target V(t*(x), x) when leaving each cell at its best departure time.",
     "arrival_time": "Arrival time t* + V at the target from each cell (UTC clock time).",
@@ -67,12 +68,17 @@ ISO_TIME = re.compile(r"^\d{4}-\d\d-\d\dT[\d:]+Z$")
 
 
 def cell(c):
-    # Hashes and paths may break anywhere; words never do, and a time stays on one line.
+    # Hashes and paths may break anywhere; words never do, and a time or a short name
+    # ("deployment/lauv-1", which a narrow column would break at its hyphen) stays on one line.
     text = "" if c is None else str(c)
-    if ISO_TIME.match(text):
-        return "<td class=time>%s</td>" % esc(text)
-    long = len(text) > 24 and " " not in text
-    return "<td class=long>%s</td>" % esc(text) if long else "<td>%s</td>" % esc(text)
+    if ISO_TIME.match(text) or (" " not in text and len(text) <= 24):
+        return "<td class=nobreak>%s</td>" % esc(text)
+    return "<td class=long>%s</td>" % esc(text) if " " not in text else "<td>%s</td>" % esc(text)
+
+
+def nobreak(text):
+    """Text that stays on one line in running prose: a time is read whole."""
+    return "<span class=nobreak>%s</span>" % esc(text)
 
 
 def table(rows, head):
@@ -125,11 +131,11 @@ def report(work):
         path = next((t for t in ex.get("trajectories", []) if t.get("name") == "deployment/%s" % vehicle
                      and t.get("arrival")), None)
         arrival, trip = (path["arrival"], path["duration_s"]) if path else (best["arrival"], best["time_to_target_s"])
-        predicted = (" (V(t*, x) predicts %s)" % best["arrival"]) if path and best["arrival"] != path["arrival"] else ""
-        parts.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, arrive at the target at %s "
+        predicted = (" (V(t*, x) predicts %s)" % nobreak(best["arrival"])) if path and best["arrival"] != path["arrival"] else ""
+        parts.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, %s "
                      "after <b>%s</b>; velocity gain %s.</p><p class=meta>Least time to target over %d candidate cells "
                      "(%s) and the allowed departures %s.</p></div>" % (
-                         esc(position(best["position"])), esc(best["departure"]), esc(arrival + " UTC" + predicted),
+                         esc(position(best["position"])), nobreak(best["departure"]), nobreak("arrive at the target at %s UTC" % arrival) + predicted,
                          esc(duration(trip)),
                          "%+.0f %%" % (100 * gain) if gain is not None else "unknown (path lost)",
                          best.get("candidate_cells", 0), esc(area),
@@ -180,7 +186,7 @@ def report(work):
         parts.append(table(sorted(run["versions"].items()), ["software", "version"]))
     style = ("body{font-family:sans-serif;max-width:1100px;margin:1em auto;color:#222}"
              "table{border-collapse:collapse;margin:.5em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 6px;"
-             "text-align:left;vertical-align:top;overflow-wrap:break-word}th{background:#eee}td.long{word-break:break-all}td.time{white-space:nowrap}"
+             "text-align:left;vertical-align:top;overflow-wrap:break-word}th{background:#eee}td.long{word-break:break-all}.nobreak{white-space:nowrap}"
              ".synthetic{background:#fff3cd;border:2px solid #b8860b;padding:.5em 1em;margin:1em 0}"
              ".best{background:#eef7ee;border-left:5px solid #2ca02c;padding:.3em 1em}.warn{color:#b00}"
              ".meta{color:#555;font-size:13px}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}")
