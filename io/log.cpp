@@ -27,10 +27,14 @@ const char* level_name(LogLevel l) {
 // scenario or a NetCDF attribute may hold newlines or run to 100 KB.
 constexpr std::size_t kMaxRecord = 1000;
 
-std::string one_line(const std::string& message) {
+std::string one_line(const std::string& message) { return printable(message, kMaxRecord); }
+}  // namespace
+
+std::string printable(const std::string& text, std::size_t max_chars) {
   std::string out;
-  for (const char c : message) {
-    if (out.size() >= kMaxRecord) break;
+  std::size_t used = 0;
+  for (; used < text.size() && out.size() < max_chars; ++used) {
+    const char c = text[used];
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
@@ -39,10 +43,9 @@ std::string one_line(const std::string& message) {
       out += c;
     }
   }
-  if (out.size() >= kMaxRecord) out += "... (" + std::to_string(message.size()) + " characters)";
+  if (used < text.size()) out += "... (" + std::to_string(text.size()) + " characters)";
   return out;
 }
-}  // namespace
 
 void Log::set_stage(const std::string& stage) { g_stage = stage; }
 void Log::set_level(LogLevel level) { g_level = level; }

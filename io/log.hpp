@@ -3,11 +3,17 @@
 // bar redraws in place only when stderr is a terminal; otherwise (cron) it logs a plain
 // line every 10 %.
 #include <chrono>
+#include <cstddef>
 #include <string>
 
 namespace tideplan {
 
 enum class LogLevel { debug, info, warn, error };
+
+// Text from a file as a message may show it: on one line (control characters as \xNN) and at
+// most about `max_chars` long, then "... (N characters)". Scenario values and NetCDF
+// attributes may hold newlines or run to 100 KB.
+std::string printable(const std::string& text, std::size_t max_chars);
 
 class Log {
  public:

@@ -12,6 +12,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "core/errors.hpp"
+#include "io/log.hpp"
 
 namespace fs = std::filesystem;
 
@@ -56,20 +57,7 @@ YAML::Node walk(const YAML::Node& root, const std::string& key) {
 
 }  // namespace
 
-std::string shown_value(const std::string& v) {
-  std::string out;
-  for (const char c : v.substr(0, 60)) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
-      out += hex;
-    } else {
-      out += c;
-    }
-  }
-  if (v.size() > 60) out += "... (" + std::to_string(v.size()) + " characters)";
-  return "'" + out + "'";
-}
+std::string shown_value(const std::string& v) { return "'" + printable(v, 60) + "'"; }
 
 bool has_control_character(const std::string& text) {
   return std::any_of(text.begin(), text.end(),

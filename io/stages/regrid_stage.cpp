@@ -15,17 +15,6 @@
 namespace tideplan {
 namespace {
 
-void model_extent(const ModelGrid& g, double extent[4]) {
-  extent[0] = extent[2] = 1e300;
-  extent[1] = extent[3] = -1e300;
-  for (std::size_t p = 0; p < g.size(); ++p) {
-    if (!g.in_domain[p]) continue;
-    extent[0] = std::min(extent[0], g.lon_deg[p]), extent[1] = std::max(extent[1], g.lon_deg[p]);
-    extent[2] = std::min(extent[2], g.lat_deg[p]), extent[3] = std::max(extent[3], g.lat_deg[p]);
-  }
-  if (extent[0] > extent[1]) throw InputError("forecast: the model has no active cell");
-}
-
 std::string extent_text(const double e[4]) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "lon %.4f to %.4f, lat %.4f to %.4f", e[0], e[1], e[2], e[3]);
@@ -51,9 +40,7 @@ constexpr double kRegridBytesPerNode = 96;
 // The grid's size is known from the scenario and the model's extent alone: a grid too large
 // for memory is refused here, before any per-node buffer exists (the forecast, read already,
 // was checked by ingest).
-void check_grid_memory(const Scenario& s, const ModelForecast& f) {
-  double extent[4];
-  model_geographic_extent(f.grid, extent);
+void check_grid_memory(const Scenario& s, const ModelForecast& f, const double extent[4]) {
   const OperationalGridSize g = operational_grid_size(s.area, extent);
   const double n = g.nodes(), nt = double(f.times.size()), m = double(f.grid.size());
   char what[200];
@@ -63,13 +50,12 @@ void check_grid_memory(const Scenario& s, const ModelForecast& f) {
                  s.file.string() + what, "use a coarser area.resolution_m or a smaller area");
 }
 
-
 }  // namespace
 
 FlowField regrid_forecast(const Scenario& s, const ModelForecast& f) {
-  check_grid_memory(s, f);
   double extent[4];
-  model_extent(f.grid, extent);
+  model_geographic_extent(f.grid, extent);
+  check_grid_memory(s, f, extent);
   const OperationalArea area = make_operational_area(s.area, extent);
   const Projection proj(area.crs);
   FlowField flow;
