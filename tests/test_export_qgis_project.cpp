@@ -18,18 +18,10 @@ namespace {
 
 // The tiny scenario marked as made from the synthetic forecast, as the sado scenarios are.
 const TinyScenario& synthetic_tiny_scenario() {
-  static TinyScenario s = [] {
-    TinyScenario t = make_tiny_scenario("export-qgis", kTinyRendezvous +
-                                                           "forecast:\n  synthetic:\n    enabled: true\n"
-                                                           "    land_mask: " TIDEPLAN_SOURCE_DIR
-                                                           "/scenarios/sado/land_mask_1arcsec.tif\n");
-    for (const char* stage : {"tideplan-solve", "tideplan-derive", "tideplan-export"}) {
-      const StageRun r = run_stage_exe(stage, "--scenario " + t.yaml.string());
-      INFO(r.output);
-      REQUIRE(r.status == 0);
-    }
-    return t;
-  }();
+  static const TinyScenario s = exported_scenario("export-qgis", kTinyRendezvous +
+                                                                      "forecast:\n  synthetic:\n    enabled: true\n"
+                                                                      "    land_mask: " TIDEPLAN_SOURCE_DIR
+                                                                      "/scenarios/sado/land_mask_1arcsec.tif\n");
   return s;
 }
 

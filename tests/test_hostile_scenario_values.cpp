@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "io/scenario/scenario.hpp"
+#include "tests/support/scenario_errors.hpp"
 #include "tests/support/hostile_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -35,17 +36,6 @@ void check_refused(const std::string& yaml, const std::string& where, const std:
   CHECK(r.output.size() < 400);
 }
 
-std::string error_of(const std::string& yaml) {
-  const fs::path dir = temp_dir("hostile-values-load");
-  write_text(dir / "s.yaml", yaml);
-  try {
-    load_scenario(dir / "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST_CASE("a duration beyond a double, or beyond 3650 days, names the file, key and what was expected") {
@@ -55,7 +45,7 @@ TEST_CASE("a duration beyond a double, or beyond 3650 days, names the file, key 
                 "expected a duration of at most 3650d");
   check_refused(kTarget + "window:\n  duration: 3650d\n  departure_step: 1s\n", "4: key 'window.departure_step'",
                 "at most 100000 departures");
-  CHECK(error_of(kTarget + "window:\n  duration: 3650d\n  departure_step: 1h\n").empty());
+  CHECK(scenario_error(kTarget + "window:\n  duration: 3650d\n  departure_step: 1h\n").empty());
 }
 
 TEST_CASE("a list or a mapping where a key name is expected names where it is") {
@@ -69,10 +59,10 @@ TEST_CASE("a list or a mapping where a key name is expected names where it is") 
 TEST_CASE("solver.threads is a count from 0 to 1024") {
   check_refused(kTarget + "solver:\n  threads: 100000000\n", "3: key 'solver.threads'",
                 "expected 0 (all cores) or a count from 1 to 1024");
-  CHECK_THAT(error_of(kTarget + "solver: {threads: 1025}\n"), Catch::Contains("'solver.threads'"));
-  CHECK_THAT(error_of(kTarget + "solver: {threads: -1}\n"), Catch::Contains("'solver.threads'"));
-  CHECK(error_of(kTarget + "solver: {threads: 1024}\n").empty());
-  CHECK(error_of(kTarget + "solver: {threads: 0}\n").empty());
+  CHECK_THAT(scenario_error(kTarget + "solver: {threads: 1025}\n"), Catch::Contains("'solver.threads'"));
+  CHECK_THAT(scenario_error(kTarget + "solver: {threads: -1}\n"), Catch::Contains("'solver.threads'"));
+  CHECK(scenario_error(kTarget + "solver: {threads: 1024}\n").empty());
+  CHECK(scenario_error(kTarget + "solver: {threads: 0}\n").empty());
 }
 
 TEST_CASE("YAML anchors and aliases are refused, an alias bomb in a free key included") {
@@ -91,7 +81,7 @@ TEST_CASE("a day its month does not have is refused, not rolled into the next mo
   check_refused(kTarget + "window:\n  start: 2018-02-31T00:00Z\n", "3: key 'window.start'", "of a day that exists");
   check_refused(kTarget + "deployment:\n  isochrone_departures: [2018-04-31T12:00Z]\n",
                 "3: key 'deployment.isochrone_departures[0]'", "of a day that exists");
-  CHECK_THAT(error_of(kTarget + "window: {start: low_tide, low_tide_after: 2018-06-31, tide_station: {lon: -8.9, lat: 38.5}}\n"),
+  CHECK_THAT(scenario_error(kTarget + "window: {start: low_tide, low_tide_after: 2018-06-31, tide_station: {lon: -8.9, lat: 38.5}}\n"),
              Catch::Contains("'window.low_tide_after'"));
   for (const char* bad : {"2018-02-29", "1900-02-29", "2018-13-01", "2018-00-10", "2018-09-00"})
     CHECK_FALSE(parse_calendar_time(bad));
@@ -115,12 +105,12 @@ TEST_CASE("speeds, radii, resolutions and depths have upper bounds") {
   check_refused("target: {x_m: 5000, y_m: 5000, radius_m: 1e300}\n", "1: key 'target.radius_m'",
                 "expected a positive number of at most 100000 m");
   check_refused(kTarget + "vehicle:\n  min_depth_m: 1e6\n", "3: key 'vehicle.min_depth_m'", "at most 11000 m");
-  CHECK_THAT(error_of(kTarget + "forecast: {synthetic: {resolution_m: 5000}}\n"),
+  CHECK_THAT(scenario_error(kTarget + "forecast: {synthetic: {resolution_m: 5000}}\n"),
              Catch::Contains("'forecast.synthetic.resolution_m': expected a positive number of at most 1000 m"));
-  CHECK_THAT(error_of(kTarget + "rendezvous:\n  - {leader: {x_m: 0, y_m: 0, departure: 2018-09-13T23:30Z, speed_mps: 99}}\n"),
+  CHECK_THAT(scenario_error(kTarget + "rendezvous:\n  - {leader: {x_m: 0, y_m: 0, departure: 2018-09-13T23:30Z, speed_mps: 99}}\n"),
              Catch::Contains("'rendezvous[0].leader.speed_mps'"));
-  CHECK_THAT(error_of(kTarget + "vehicle: {speed_mps: 1e400}\n"), Catch::Contains("'vehicle.speed_mps': expected a number"));
-  CHECK(error_of(kTarget + "vehicle: {speed_mps: 50}\narea: {resolution_m: 100000}\n").empty());
+  CHECK_THAT(scenario_error(kTarget + "vehicle: {speed_mps: 1e400}\n"), Catch::Contains("'vehicle.speed_mps': expected a number"));
+  CHECK(scenario_error(kTarget + "vehicle: {speed_mps: 50}\narea: {resolution_m: 100000}\n").empty());
 }
 
 TEST_CASE("vehicle and rendezvous names are plain names (they become parts of file and variable names)") {
@@ -131,7 +121,7 @@ TEST_CASE("vehicle and rendezvous names are plain names (they become parts of fi
                     "rendezvous:\n  - leader: {x_m: 0, y_m: 0, departure: 2018-09-13T23:30Z}\n"
                     "    followers:\n      - {name: \"a/b\"}\n",
                 "5: key 'rendezvous[0].followers[0].name'", "expected a plain name");
-  CHECK(error_of(kTarget + "vehicle: {name: lauv-2.b_x}\n").empty());
+  CHECK(scenario_error(kTarget + "vehicle: {name: lauv-2.b_x}\n").empty());
 }
 
 TEST_CASE("a scenario that is not UTF-8 text is refused before the YAML parser (which hung on one)") {
@@ -144,5 +134,5 @@ TEST_CASE("a scenario that is not UTF-8 text is refused before the YAML parser (
   CHECK_THAT(r.output, Catch::Contains("invalid-utf8-hang.yaml:1: byte 0xff: expected a scenario file of UTF-8 text"));
   check_refused(kTarget + "vehicle:\n  name: \"a\xc3\"\n", "3: byte 0xc3", "expected a scenario file of UTF-8 text");
   check_refused(kTarget + std::string("# a NUL \0 here\n", 15), "2: byte 0x00 (NUL)", "UTF-8 text");
-  CHECK(error_of(kTarget + "vehicle:\n  name: auv\n# Setúbal, 38.5°N\n").empty());
+  CHECK(scenario_error(kTarget + "vehicle:\n  name: auv\n# Setúbal, 38.5°N\n").empty());
 }

@@ -4,22 +4,13 @@
 
 #include "core/errors.hpp"
 #include "io/scenario/scenario.hpp"
+#include "tests/support/scenario_errors.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;
 using namespace tideplan::test;
 
 namespace {
-std::string error_of(const std::string& yaml) {
-  const auto dir = temp_dir("scenario-validation");
-  write_text(dir / "s.yaml", yaml);
-  try {
-    load_scenario(dir / "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 const std::string kTarget = "target: {x_m: 5000, y_m: 5000}\n";
 }  // namespace
 
@@ -41,40 +32,40 @@ TEST_CASE("a scenario only says what differs from the defaults") {
 }
 
 TEST_CASE("unknown keys are errors, with the file, line and key path") {
-  const std::string e = error_of(kTarget + "vehicle:\n  sped_mps: 1.0\n");
+  const std::string e = scenario_error(kTarget + "vehicle:\n  sped_mps: 1.0\n");
   CHECK_THAT(e, Catch::Contains("s.yaml:3"));
   CHECK_THAT(e, Catch::Contains("unknown key 'vehicle.sped_mps'"));
   CHECK_THAT(e, Catch::Contains("speed_mps"));  // what was expected
-  CHECK_THAT(error_of(kTarget + "vehical: {}\n"), Catch::Contains("unknown key 'vehical'"));
+  CHECK_THAT(scenario_error(kTarget + "vehical: {}\n"), Catch::Contains("unknown key 'vehical'"));
 }
 
 TEST_CASE("wrong types and values name the key and what was expected") {
-  std::string e = error_of(kTarget + "vehicle:\n  speed_mps: fast\n");
+  std::string e = scenario_error(kTarget + "vehicle:\n  speed_mps: fast\n");
   CHECK_THAT(e, Catch::Contains("s.yaml:3"));
   CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps'"));
   CHECK_THAT(e, Catch::Contains("expected a number"));
-  e = error_of(kTarget + "vehicle:\n  speed_mps: 0\n");
+  e = scenario_error(kTarget + "vehicle:\n  speed_mps: 0\n");
   CHECK_THAT(e, Catch::Contains("'vehicle.speed_mps': expected a positive number of at most 50 m/s, got '0'"));
-  e = error_of(kTarget + "window:\n  duration: 12 hours\n");
+  e = scenario_error(kTarget + "window:\n  duration: 12 hours\n");
   CHECK_THAT(e, Catch::Contains("'window.duration': expected a duration such as 12h"));
-  e = error_of(kTarget + "window:\n  start: 2018-09-33\n");
+  e = scenario_error(kTarget + "window:\n  start: 2018-09-33\n");
   CHECK_THAT(e, Catch::Contains("'window.start'"));
-  e = error_of(kTarget + "solver:\n  terminal: forever\n");
+  e = scenario_error(kTarget + "solver:\n  terminal: forever\n");
   CHECK_THAT(e, Catch::Contains("'solver.terminal': expected one of unreachable | hold_last"));
-  e = error_of(kTarget + "vehicle: 1.0\n");
+  e = scenario_error(kTarget + "vehicle: 1.0\n");
   CHECK_THAT(e, Catch::Contains("'vehicle': expected a mapping"));
-  e = error_of("target: {lon: -8.8}\n");
+  e = scenario_error("target: {lon: -8.8}\n");
   CHECK_THAT(e, Catch::Contains("'target.lat'"));
-  e = error_of("vehicle: {speed_mps: 1}\n");
+  e = scenario_error("vehicle: {speed_mps: 1}\n");
   CHECK_THAT(e, Catch::Contains("'target.lon': expected a position"));
-  e = error_of(kTarget + "forecast: {layout: delft3d, crs: EPSG:4326}\n");  // geographic, not metres
+  e = scenario_error(kTarget + "forecast: {layout: delft3d, crs: EPSG:4326}\n");  // geographic, not metres
   CHECK_THAT(e, Catch::Contains("'forecast.crs': expected the projected CRS of the model's x/y"));
-  e = error_of(kTarget + "forecast: {layout: roms, crs: EPSG:999999}\n");
+  e = scenario_error(kTarget + "forecast: {layout: roms, crs: EPSG:999999}\n");
   CHECK_THAT(e, Catch::Contains("'forecast.crs'") && Catch::Contains("'EPSG:999999' is not one GDAL knows"));
 }
 
 TEST_CASE("malformed YAML is one line naming the file and line") {
-  const std::string e = error_of("vehicle: {speed_mps: 1\n");
+  const std::string e = scenario_error("vehicle: {speed_mps: 1\n");
   CHECK_THAT(e, Catch::Contains("s.yaml:"));
   CHECK_THAT(e, Catch::Contains("malformed YAML"));
   CHECK(e.find('\n') == std::string::npos);
@@ -95,6 +86,6 @@ TEST_CASE("rendezvous plans: unknown keys inside list items are caught too, spee
   CHECK(s.rendezvous[0].band_s == 900.0);
   CHECK(s.rendezvous[0].followers[0].free_departure);
   CHECK(s.speeds() == std::vector<double>{1.0, 1.5});
-  const std::string e = error_of(kTarget + plan + "      - name: auv-3\n        colour: red\n");
+  const std::string e = scenario_error(kTarget + plan + "      - name: auv-3\n        colour: red\n");
   CHECK_THAT(e, Catch::Contains("unknown key"));
 }
