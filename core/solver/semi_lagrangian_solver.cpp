@@ -163,6 +163,11 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   }
 
   std::vector<float> later(n, kInvalid), now(n, kInvalid);
+  // The shore points' values (core/solver/shore_points.hpp); at the horizon those of the
+  // water around them (0), or, after a steady solve, none: the cut cells then interpolate
+  // over their water corners alone for the first step.
+  const std::size_t edges = edge_count(g);
+  std::vector<float> edge_later(edges, kInvalid), edge_now(edges, kInvalid);
   if (settings.terminal == TerminalCondition::hold_last) {
     SteadyReport sr;
     later = steady_at(window.horizon_end, sr);
@@ -170,6 +175,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   } else {
     flow.obstacles_at(window.horizon_end, obstacle);
     for (std::size_t p = 0; p < n; ++p) later[p] = in_target[p] ? kInTarget : obstacle[p] ? kInvalid : 0.0f;
+    std::fill(edge_later.begin(), edge_later.end(), 0.0f);
   }
 
   const double vmax = flow.max_speed_mps();
@@ -227,13 +233,22 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
            disc_zone_m2(g, target), 1 / g.dx_m, 1 / g.dy_m, cap_at(t), tolerance, k};
     s.target_value = valued_target ? &target_value : nullptr;
     s.t = t;
+    s.edge_later = edge_later.data();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const std::size_t p = g.index(i, j);
         now[p] = in_target[p] ? kInTarget : update_node(s, i, j, heading_x[p], heading_y[p]);
       }
+    // Shore points: only edges with an end within a cell of the shore can cross it.
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
+    for (std::size_t e = 0; e < edges; ++e) {
+      std::size_t a, b;
+      edge_nodes(g, e, a, b);
+      edge_now[e] = shore[a] || shore[b] ? update_shore_point(s, e) : kInvalid;
+    }
     std::swap(now, later);
+    std::swap(edge_now, edge_later);
     std::swap(clearance_now, clearance_later);
     publish_if_departure(t, later);
     if (progress) progress(double(k + 1) / steps);

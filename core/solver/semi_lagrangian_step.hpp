@@ -22,6 +22,7 @@
 #include "core/flow/water_clearance.hpp"
 #include "core/grid/plane_grid.hpp"
 #include "core/solver/shore_fit.hpp"
+#include "core/solver/shore_points.hpp"
 #include "core/solver/value_solver.hpp"
 #include "core/target.hpp"
 
@@ -60,6 +61,9 @@ struct Step {
   // The value on the disc at an arrival time (nullptr: 0), and the time t of this step.
   const TargetValue* target_value = nullptr;
   double t = 0;
+  // V(t + dt) at the shoreline's crossings of the grid edges (core/solver/shore_points.hpp),
+  // +inf where an edge does not cross; nullptr: cells the shore cuts are fitted (shore_fit).
+  const float* edge_later = nullptr;
 };
 
 // The value on the disc when arriving at time `arrival`. V is a time to go and never negative
@@ -73,10 +77,13 @@ inline double disc_zone_m2(const PlaneGrid& g, const TargetDisc& d) {
   return reach * reach;
 }
 
-// One node's update: where it is and which checks its steps need.
+// One update's point (a node, or a shore point on an edge): where it is, the current there at
+// t and at t + dt/2, and which checks its steps need.
 struct Node {
-  std::size_t p;
+  std::size_t p;  // the node, or a shore point's water end (for may_reach)
   double x, y;
+  double u, v;    // current at t
+  double wx, wy;  // current at t + dt/2
   bool check_legs;   // land lies within a step: legs must stay in water
   bool near_target;  // the disc lies within a step: a step may end in it
 };
@@ -108,20 +115,63 @@ inline bool bilinear_cell(const Step& s, double x, double y, std::size_t& p, dou
   return true;
 }
 
-inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
+inline bool sample_pair(const Step& s, const float* fu, const float* fv, double x, double y, double& u, double& v) {
   std::size_t p;
   double a, b;
   if (!bilinear_cell(s, x, y, p, a, b)) return false;
   const std::size_t n = s.g.nx;
   const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
-  u = w00 * s.uh[p] + w10 * s.uh[p + 1] + w01 * s.uh[p + n] + w11 * s.uh[p + n + 1];
-  v = w00 * s.vh[p] + w10 * s.vh[p + 1] + w01 * s.vh[p + n] + w11 * s.vh[p + n + 1];
+  u = w00 * fu[p] + w10 * fu[p + 1] + w01 * fu[p + n] + w11 * fu[p + n + 1];
+  v = w00 * fv[p] + w10 * fv[p + 1] + w01 * fv[p + n] + w11 * fv[p + n + 1];
   return true;
 }
 
-// V(t + dt) at a water point of a cell that the shoreline crosses (core/solver/shore_fit.hpp).
+// The current at t + dt/2 (the midpoint's).
+inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
+  return sample_pair(s, s.uh, s.vh, x, y, u, v);
+}
+
+// The time to reach the disc from (x, y) on the best straight course for a uniform current,
+// taken at the middle of the way rather than at its start (u, v: the current at the start):
+// next to the target the current may change by a third over the last cells, where a short
+// path spends most of its time, and the start's current alone made V up to 9 % short there.
+// Two passes: each places the way's middle with the previous estimate.
+inline double arrival_time_local(const Step& s, double x, double y, double u, double v) {
+  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
+  double T = arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m);
+  for (int pass = 0; pass < 2 && std::isfinite(T) && T > 0; ++pass) {
+    // The entry point: the disc is within r T of the drift point (x, y) + w T.
+    const double ax = x + u * T, ay = y + v * T;
+    const double toward = std::hypot(s.target.x_m - ax, s.target.y_m - ay);
+    const double f = toward > 0 ? std::min(1.0, s.r * T / toward) : 0;
+    const double ex = ax + f * (s.target.x_m - ax), ey = ay + f * (s.target.y_m - ay);
+    double um, vm;
+    if (!sample_current(s, 0.5 * (x + ex), 0.5 * (y + ey), um, vm)) break;
+    // A way whose middle the vehicle cannot cross straight is no straight way.
+    T = arrival_time_uniform(tx, ty, um, vm, s.r, s.target.radius_m);
+    u = um, v = vm;
+  }
+  return T;
+}
+
+// V(t + dt) at a water point of a cell that the shoreline crosses: linear over the cell's water
+// polygon with the shore points' own values (core/solver/shore_points.hpp), or, without them
+// (the steady sweeps), fitted to the water nodes around (core/solver/shore_fit.hpp).
 inline float shore_value(const Step& s, std::size_t p, double x, double y) {
   const PlaneGrid& g = s.g;
+  if (s.edge_later) {
+    const double v = cut_cell_value(
+        g, s.clearance_later, static_cast<int>(p % g.nx), static_cast<int>(p / g.nx), x, y,
+        [&](std::size_t q, double& out) {
+          out = s.later[q];
+          return out < kInvalid && out >= 0;
+        },
+        [&](std::size_t e, double& out) {
+          out = s.edge_later[e];
+          return out < kInvalid && out >= 0;
+        });
+    return std::isnan(v) ? kInvalid : static_cast<float>(v);
+  }
   const double v = shore_fit(g, static_cast<int>(p % g.nx), static_cast<int>(p / g.nx), x, y,
                              [&](int i, int j, double& out) {
                                out = s.later[g.index(i, j)];
@@ -156,7 +206,7 @@ inline float sample_later(const Step& s, double x, double y) {
   if (touches_disc || tx * tx + ty * ty <= s.disc_zone_m2) {
     double u, v;
     if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
-    const double T = arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m);
+    const double T = arrival_time_local(s, x, y, u, v);
     return static_cast<float>(s.target_value && std::isfinite(T) ? T + value_on_target(s, s.t + s.dt + T) : T);
   }
   if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
@@ -218,8 +268,8 @@ inline double entry_fraction(const TargetDisc& d, double x, double y, double mx,
 // +inf when a checked leg crosses an obstacle.
 // The midpoint (RK2) step from the node with heading h: its midpoint and its move.
 inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, double& ym, double& mx, double& my) {
-  xm = nd.x + 0.5 * s.dt * (s.u0[nd.p] + s.r * h.ex);
-  ym = nd.y + 0.5 * s.dt * (s.v0[nd.p] + s.r * h.ey);
+  xm = nd.x + 0.5 * s.dt * (nd.u + s.r * h.ex);
+  ym = nd.y + 0.5 * s.dt * (nd.v + s.r * h.ey);
   double um, vm;
   if (!sample_current(s, xm, ym, um, vm)) return false;
   mx = s.dt * (um + s.r * h.ex), my = s.dt * (vm + s.r * h.ey);
@@ -242,6 +292,59 @@ inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
       !(leg_in_water(s.g, s.clearance_now, x, y, xm, ym) && leg_in_water(s.g, s.clearance_now, xm, ym, xf, yf)))
     return kInvalid;
   return sample_later(s, xf, yf);
+}
+
+// A step that turns half-way, heading h1 and then h2, each half a midpoint step in the current
+// at t + dt/2: the step of a shore point. A straight step from a point on a convex shore must
+// leave it along the tangent (every chord crosses land), which with 350 m steps round a 1 km
+// island adds 4 % to the way round it; bending half-way follows the shore four times closer.
+inline float value_after_bend(const Step& s, const Node& nd, Heading h1, Heading h2) {
+  const double half = 0.5 * s.dt;
+  double ua, va, ub, vb, u1, v1;
+  const double xa = nd.x + 0.5 * half * (nd.u + s.r * h1.ex), ya = nd.y + 0.5 * half * (nd.v + s.r * h1.ey);
+  if (!sample_current(s, xa, ya, ua, va)) return kInvalid;
+  const double m1x = half * (ua + s.r * h1.ex), m1y = half * (va + s.r * h1.ey);
+  const double x1 = nd.x + m1x, y1 = nd.y + m1y;
+  if (!sample_current(s, x1, y1, u1, v1)) return kInvalid;
+  const double xb = x1 + 0.5 * half * (u1 + s.r * h2.ex), yb = y1 + 0.5 * half * (v1 + s.r * h2.ey);
+  if (!sample_current(s, xb, yb, ub, vb)) return kInvalid;
+  const double m2x = half * (ub + s.r * h2.ex), m2y = half * (vb + s.r * h2.ey);
+  const double xf = x1 + m2x, yf = y1 + m2y;
+  if (nd.near_target) {
+    double f = entry_fraction(s.target, nd.x, nd.y, m1x, m1y);
+    if (f <= 1) {
+      if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, nd.x, nd.y, nd.x + f * m1x, nd.y + f * m1y)) return kInvalid;
+      return static_cast<float>((0.5 * f - 1) * s.dt + value_on_target(s, s.t + 0.5 * f * s.dt));
+    }
+    f = entry_fraction(s.target, x1, y1, m2x, m2y);
+    if (f <= 1) {
+      if (nd.check_legs && !(leg_in_water(s.g, s.clearance_now, nd.x, nd.y, x1, y1) &&
+                             leg_in_water(s.g, s.clearance_now, x1, y1, x1 + f * m2x, y1 + f * m2y)))
+        return kInvalid;
+      return static_cast<float>((0.5 + 0.5 * f - 1) * s.dt + value_on_target(s, s.t + (0.5 + 0.5 * f) * s.dt));
+    }
+  }
+  if (nd.check_legs &&
+      !(leg_in_water(s.g, s.clearance_now, nd.x, nd.y, x1, y1) && leg_in_water(s.g, s.clearance_now, x1, y1, xf, yf)))
+    return kInvalid;
+  return sample_later(s, xf, yf);
+}
+
+// The best bent step of a shore point near heading h (found for straight steps): first headings
+// within 0.2 rad of h, each with turns of up to 0.35 rad half-way.
+inline float best_bent_step(const Step& s, const Node& nd, Heading h) {
+  static const std::array<Heading, 7> turns = [] {
+    std::array<Heading, 7> t;
+    const double a[7] = {0.0, 0.1, -0.1, 0.2, -0.2, 0.35, -0.35};
+    for (int k = 0; k < 7; ++k) t[k] = {std::cos(a[k]), std::sin(a[k])};
+    return t;
+  }();
+  float best = kInvalid;
+  for (int k = 0; k < 5; ++k) {
+    const Heading h1 = h.rotated(turns[k].ex, turns[k].ey);
+    for (const Heading& turn : turns) best = std::min(best, value_after_bend(s, nd, h1, h1.rotated(turn.ex, turn.ey)));
+  }
+  return best;
 }
 
 // Direction of steepest descent of V(t + dt) at node p, from central (or one-sided)
@@ -298,9 +401,10 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   if (has_previous) consider(previous);
   Heading descent;
   // The refinement below explores +-kDelta around the start, so a descent direction
-  // within that of the previous heading adds nothing.
+  // within that of the previous heading adds nothing. A shore point (i < 0) has no
+  // neighbours to take a gradient from.
   constexpr double kDelta = 0.15;
-  if (descent_heading(s, i, j, descent) &&
+  if (i >= 0 && descent_heading(s, i, j, descent) &&
       !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
     consider(descent);
   // A node with no heading yet has just come within reach (or is still outside): its
@@ -336,6 +440,26 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
         if (g1 < g0) g0 = g1, h0 = h1;
       }
     }
+    // The optimum may lie at the edge of the blocked headings (a step that grazes a convex
+    // shore, the best way round an island): bisect towards that edge rather than stop a
+    // whole delta short of it.
+    if ((gm == kInvalid) != (gp == kInvalid)) {
+      const double side = gm == kInvalid ? -1.0 : 1.0;
+      double open = 0, blocked = delta;
+      Heading best = h0;
+      for (int b = 0; b < 5; ++b) {
+        const double mid = 0.5 * (open + blocked);
+        const Heading hm = h0.rotated_small(side * mid);
+        const float gmid = value(hm);
+        if (gmid < kInvalid) {
+          open = mid;
+          if (gmid < g0) g0 = gmid, best = hm;
+        } else {
+          blocked = mid;
+        }
+      }
+      h0 = best;
+    }
     // A parabola through headings this close to the optimum leaves an error of order
     // delta^2 times the offset: one level is enough when no sliding was needed.
     if (slides == 0 && std::fabs(shift) <= 0.5) break;
@@ -344,30 +468,21 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   return {g0, h0};
 }
 
-// heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
-inline float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
-  const std::size_t p = s.g.index(i, j);
-  if (!(s.clearance_now[p] > 0)) return kInvalid;
-  // Waiting out the horizon "costs" the time left: V is capped there, which keeps it
-  // continuous across the edge of the reachable set (an infinite value would make that
-  // edge stall where it meets the grid's staircase).
-  if (!s.may_reach[p]) {
-    heading_x = std::numeric_limits<float>::quiet_NaN();
-    return static_cast<float>(s.cap);
-  }
-  Node nd{p, s.g.x(i), s.g.y(j), false, false};
+// The update of a point in water (a node (i, j), or a shore point with i = j = -1), given
+// where it is and the currents there; heading: its optimal heading at the later step (ex = NaN
+// when unknown), updated.
+inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, float& heading_x, float& heading_y) {
   double best = s.cap;
-  const bool near_land = s.near_obstacle[p];
 
-  // Arrival within this step: the closed form for the node's current held over the step,
+  // Arrival within this step: the closed form for the point's current held over the step,
   // exact in a uniform current; the heading search below times the entry of each step too.
   const double dcx = s.target.x_m - nd.x, dcy = s.target.y_m - nd.y;
-  const double wx = s.uh[p], wy = s.vh[p];
+  const double wx = nd.wx, wy = nd.wy;
   const double reach = (s.r + std::sqrt(wx * wx + wy * wy)) * s.dt + s.target.radius_m;
   const double step_reach = (s.r + s.vmax) * s.dt + s.target.radius_m;  // with any current
   nd.near_target = dcx * dcx + dcy * dcy <= step_reach * step_reach;
   if (dcx * dcx + dcy * dcy <= reach * reach) {
-    const double T = arrival_time_uniform(dcx, dcy, wx, wy, s.r, s.target.radius_m);
+    const double T = arrival_time_local(s, nd.x, nd.y, wx, wy);
     if (T <= s.dt) {
       const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
       const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
@@ -386,13 +501,19 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
   // Where land is near, optimal paths may switch sides of an island: a coarse scan every
   // few steps (staggered over the grid) lets a node find the other side. Next to the target
   // the cost jumps where steps start to enter the disc: scan there too.
-  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target;
+  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target || i < 0;
   HeadingSearch found = search_heading(s, i, j, nd, previous, has_previous, scan);
   if (near_land && found.value < kInvalid) {
     Node checked = nd;
     checked.check_legs = true;
     if (value_after_heading(s, checked, found.heading) == kInvalid)
       found = search_heading(s, i, j, checked, previous, has_previous, true);
+  }
+  // A shore point: the straight steps' best, then bent ones near it (value_after_bend).
+  if (i < 0 && found.value < kInvalid) {
+    Node checked = nd;
+    checked.check_legs = true;
+    found.value = std::min(found.value, best_bent_step(s, checked, found.heading));
   }
   if (found.value < kInvalid) {
     // The heading search compares bilinear values (cheap, and the cost is flat at the
@@ -401,7 +522,7 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
     double xm, ym, mx, my;
     // Not for a step that enters the disc (its value is the entry's), nor next to the disc,
     // where V is a cone whose curvature the cubic undershoots.
-    if (s.cubic && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
+    if (s.cubic && i >= 0 && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
         !(nd.near_target && entry_fraction(s.target, nd.x, nd.y, mx, my) < 1)) {
       const double fx = nd.x + mx, fy = nd.y + my;
       const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
@@ -416,6 +537,39 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
     heading_y = static_cast<float>(found.heading.ey);
   }
   return static_cast<float>(best);
+}
+
+// heading: this node's optimal heading at the later step (ex = NaN when unknown), updated.
+inline float update_node(const Step& s, int i, int j, float& heading_x, float& heading_y) {
+  const std::size_t p = s.g.index(i, j);
+  if (!(s.clearance_now[p] > 0)) return kInvalid;
+  // Waiting out the horizon "costs" the time left: V is capped there, which keeps it
+  // continuous across the edge of the reachable set (an infinite value would make that
+  // edge stall where it meets the grid's staircase).
+  if (!s.may_reach[p]) {
+    heading_x = std::numeric_limits<float>::quiet_NaN();
+    return static_cast<float>(s.cap);
+  }
+  const Node nd{p, s.g.x(i), s.g.y(j), s.u0[p], s.v0[p], s.uh[p], s.vh[p], false, false};
+  return update_point(s, i, j, nd, s.near_obstacle[p], heading_x, heading_y);
+}
+
+// The update of the shore point on edge e at time t (core/solver/shore_points.hpp); +inf when
+// the edge does not cross the shoreline now. The point is taken a thousandth of a cell into the
+// water, where the clearance is positive and its legs can start.
+inline float update_shore_point(const Step& s, std::size_t e) {
+  double x, y;
+  if (!edge_crossing(s.g, s.clearance_now, e, x, y)) return kInvalid;
+  const std::size_t p = water_end(s.g, s.clearance_now, e);
+  const double px = s.g.x(static_cast<int>(p % s.g.nx)), py = s.g.y(static_cast<int>(p / s.g.nx));
+  const double len = std::hypot(px - x, py - y), nudge = 1e-3 * std::min(s.g.dx_m, s.g.dy_m);
+  if (len > nudge) x += nudge * (px - x) / len, y += nudge * (py - y) / len;
+  if (!(clearance_at_point(s.g, s.clearance_now, x, y) > 0)) return kInvalid;
+  if (!s.may_reach[p]) return static_cast<float>(s.cap);
+  Node nd{p, x, y, 0, 0, 0, 0, false, false};
+  if (!sample_pair(s, s.u0, s.v0, x, y, nd.u, nd.v) || !sample_current(s, x, y, nd.wx, nd.wy)) return kInvalid;
+  float hx = std::numeric_limits<float>::quiet_NaN(), hy = 0;
+  return update_point(s, -1, -1, nd, true, hx, hy);
 }
 
 }  // namespace tideplan::semi_lagrangian

@@ -10,11 +10,52 @@ namespace tideplan::test {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The field on a grid m times finer: each array bilinear between the coarse nodes (exact for
+// the bilinear field the coarse nodes define); node flags from the clearance where there is
+// one, else from the nearest coarse node.
+FlowField refined_field(const FlowField& f, int m) {
+  const PlaneGrid& c = f.grid;
+  FlowField o;
+  o.grid = {(c.nx - 1) * m + 1, (c.ny - 1) * m + 1, c.x0_m, c.y0_m, c.dx_m / m, c.dy_m / m};
+  o.times = f.times;
+  o.crs_wkt = f.crs_wkt;
+  const std::size_t n = o.grid.size(), n0 = c.size(), layers = f.times.size();
+  const bool clearance = !f.clearance_m.empty();
+  o.u_mps.resize(n * layers);
+  o.v_mps.resize(n * layers);
+  o.obstacle.resize(n * layers);
+  if (clearance) o.clearance_m.resize(n * layers);
+  for (std::size_t k = 0; k < layers; ++k)
+    for (int j = 0; j < o.grid.ny; ++j)
+      for (int i = 0; i < o.grid.nx; ++i) {
+        const int i0 = std::min(i / m, c.nx - 2), j0 = std::min(j / m, c.ny - 2);
+        const double a = double(i) / m - i0, b = double(j) / m - j0;
+        const std::size_t p0 = k * n0 + c.index(i0, j0), q = k * n + o.grid.index(i, j);
+        auto at = [&](const auto& A) {
+          return static_cast<float>((1 - a) * (1 - b) * A[p0] + a * (1 - b) * A[p0 + 1] + (1 - a) * b * A[p0 + c.nx] +
+                                    a * b * A[p0 + c.nx + 1]);
+        };
+        o.u_mps[q] = at(f.u_mps);
+        o.v_mps[q] = at(f.v_mps);
+        if (clearance) {
+          o.clearance_m[q] = at(f.clearance_m);
+          o.obstacle[q] = !(o.clearance_m[q] > 0);
+        } else {
+          o.obstacle[q] = f.obstacle[k * n0 + c.index(i0 + (a > 0.5), j0 + (b > 0.5))];
+        }
+      }
+  return o;
+}
 }  // namespace
 
 ReferenceLeastTime::ReferenceLeastTime(const FlowField& flow, const TargetDisc& target, double speed_mps,
                                        const ReferenceOptions& options)
-    : flow_(flow), target_(target), r_(speed_mps), opt_(options) {
+    : refined_(options.refine > 1 ? refined_field(flow, options.refine) : FlowField{}),
+      flow_(options.refine > 1 ? refined_ : flow),
+      target_(target),
+      r_(speed_mps),
+      opt_(options) {
   const PlaneGrid& g = flow_.grid;
   const std::size_t n = g.size(), layers = flow_.times.size();
   if (layers == 0 || g.nx < 2 || g.ny < 2) throw std::invalid_argument("reference: empty flow field");
@@ -25,7 +66,8 @@ ReferenceLeastTime::ReferenceLeastTime(const FlowField& flow, const TargetDisc& 
     throw std::invalid_argument("reference: clearance array does not match the grid");
   if (!has_clearance_ && flow_.obstacle.size() != n * layers)
     throw std::invalid_argument("reference: obstacle array does not match the grid");
-  if (opt_.K < 1 || opt_.max_leg_m <= 0 || opt_.obstacle_step_m <= 0 || !(r_ > 0))
+  if (opt_.K < 1 || opt_.max_leg_m <= 0 || opt_.obstacle_step_m <= 0 || !(r_ > 0) || opt_.refine < 1 ||
+      opt_.disc_edge_points < 0)
     throw std::invalid_argument("reference: bad options");
 
   if (layers > 1) {
@@ -521,6 +563,33 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
   // re-evaluates only those.
   const std::size_t words = (dirs_.size() + 63) / 64;
   std::vector<std::uint64_t> open_edges(opt_.wait_step_s > 0 ? n * words : 0, 0);
+  // Straight edges from (fi, fj) to points round the disc's edge, those facing it.
+  auto to_disc_edge = [&](long from, double fi0, double fj0, double t_dep) {
+    const double x0 = g.x(0) + fi0 * g.dx_m, y0 = g.y(0) + fj0 * g.dy_m;
+    for (int m = 0; m < opt_.disc_edge_points; ++m) {
+      const double a = 2 * M_PI * m / opt_.disc_edge_points;
+      const double bx = target_.x_m + target_.radius_m * std::cos(a), by = target_.y_m + target_.radius_m * std::sin(a);
+      if ((bx - target_.x_m) * (x0 - target_.x_m) + (by - target_.y_m) * (y0 - target_.y_m) <= 0) continue;
+      const double ex = bx - x0, ey = by - y0, L = std::hypot(ex, ey);
+      if (!(L > 0)) continue;
+      // Aim a little past the edge point, so that the last leg enters the disc there.
+      const double over = 1 + 1e-3 * target_.radius_m / L;
+      const int legs = std::max(1, static_cast<int>(std::ceil(L / opt_.max_leg_m - 1e-9)));
+      const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.obstacle_step_m - 1e-9)));
+      const EdgeOutcome e = edge(fi0, fj0, g.fi(x0 + over * ex), g.fj(y0 + over * ey), ex / L, ey / L, over * L, legs, spl,
+                                 t_dep, false);
+      ++res.edges;
+      if (e.hits_target) offer(e, from, t_dep, 0);
+    }
+  };
+  // Nodes from which the disc's edge is joined directly.
+  std::vector<std::uint8_t> near_disc(opt_.disc_edge_points > 0 ? n : 0, 0);
+  if (opt_.disc_edge_points > 0) {
+    const double reach = target_.radius_m + opt_.K * std::max(g.dx_m, g.dy_m);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        near_disc[g.index(i, j)] = std::hypot(g.x(i) - target_.x_m, g.y(j) - target_.y_m) <= reach;
+  }
   // Edges from label li's node left at t_dep; returns how many may gain from leaving later.
   auto expand = [&](std::size_t li, double t_dep, bool after_wait) {
     const std::size_t p = labels[li].node;
@@ -576,6 +645,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
         next = std::min(next, t_w);
       }
     }
+    if (opt_.disc_edge_points > 0 && near_disc[p]) to_disc_edge(static_cast<long>(li), i, j, t_dep);
     return next;
   };
   auto maybe_wait = [&](std::size_t li, double t, double t1) {
@@ -599,6 +669,9 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
         const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.obstacle_step_m - 1e-9)));
         offer(edge(fi, fj, i, j, ex / L, ey / L, L, legs, spl, q.t0, false), -1, q.t0, g.index(i, j));
       }
+    if (opt_.disc_edge_points > 0 &&
+        std::hypot(q.x - target_.x_m, q.y - target_.y_m) <= target_.radius_m + opt_.K * std::max(g.dx_m, g.dy_m))
+      to_disc_edge(-1, fi, fj, q.t0);
   }
 
   while (!heap.empty()) {

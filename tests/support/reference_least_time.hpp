@@ -62,6 +62,9 @@
 // on exact case 2 with a tide of 1.5 m/s for r = 1 most sources are within 1 %, a few are far
 // off (tens of %); on the Sado job, switching waiting and drifting off changes no sample.
 //
+// Refinement (ReferenceOptions::refine) and edges to the disc's edge (disc_edge_points): see
+// there; both were added when the Sado job showed where the plain graph was long.
+//
 // Errors otherwise: the reference is the time of a real path in the interpolated current, so
 // it is an upper bound on the least time up to the interpolation and leg discretisation; its
 // excess from the heading discretisation is at most 1 / cos(dtheta / 2) - 1 for the largest
@@ -97,6 +100,18 @@ struct ReferenceOptions {
   // over all four, taking whatever the flow file holds at obstacle nodes (false; for tests).
   bool water_only_currents = true;
   bool lower_bound_pruning = true;  // A* key (exact); false = plain Dijkstra
+  // Graph nodes this many per cell of the flow grid (1: the flow's own nodes). The field at
+  // the extra nodes is the bilinear interpolant of the flow's nodes - their currents and
+  // clearances, obstacle nodes' currents included, as the solver reads the file - so the
+  // problem is the same and only the paths get finer: next to a bank, where the current is
+  // weakest at the water's edge, paths through the flow's own nodes keep up to half a cell off
+  // it and came out 2 % long on the Sado job (0.5 % at refine = 2).
+  int refine = 1;
+  // Straight edges from every node within reach of the disc (K cells and the radius) to this
+  // many points evenly round its edge: the last leg's direction is not limited to the
+  // stencil's, which in a cross current as strong as the vehicle cost up to 6 % on paths of
+  // a few hundred metres. 0 = none.
+  int disc_edge_points = 256;
   bool keep_path = false;           // fill LeastTimeResult::path
 };
 
@@ -201,6 +216,7 @@ class ReferenceLeastTime {
   double heuristic(double fi, double fj) const;
   bool segment_meets_disc(double fi0, double fj0, double fi1, double fj1) const;
 
+  FlowField refined_;  // the graph's own field when refine > 1
   const FlowField& flow_;
   TargetDisc target_;
   double r_;
