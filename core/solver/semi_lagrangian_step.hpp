@@ -2,7 +2,8 @@
 // The semi-Lagrangian dynamic-programming step of one node, the method's local update:
 //   V(t, x) = min over headings e of [ dt + V(t + dt, foot(x, e)) ],
 // with the foot point from a midpoint (RK2) step of dx/ds = v(s, x) + r e, V(t + dt, .)
-// interpolated (bilinear, bicubic in open water, fitted next to land), and the exact time of
+// interpolated (bilinear, bicubic in open water, over a cut cell's water polygon with the shore
+// points' own values next to land, core/solver/shore_points.hpp), and the exact time of
 // arrival where a step enters the target. Obstacles are their true boundary, the zero of the
 // water clearance (core/flow/water_clearance.hpp), not node sets.
 //
