@@ -64,6 +64,37 @@ inline std::size_t water_end(const PlaneGrid& g, const float* clearance, std::si
   return clearance[a] > 0 ? a : b;
 }
 
+// The value at (x, y) linear over a fan of triangles on the convex polygon (vx, vy) with values
+// vv (m vertices, in order round it); a point outside the polygon takes the nearest triangle's
+// weights, clamped to be non-negative, so the result is always a convex combination of vv.
+// `area`: a cell's area, the scale below which a triangle counts as degenerate. NaN when m = 0.
+inline double polygon_value(const double* vx, const double* vy, const double* vv, int m, double x, double y,
+                            double area) {
+  if (m == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (m == 1) return vv[0];
+  if (m == 2) {
+    const double dx = vx[1] - vx[0], dy = vy[1] - vy[0], len2 = dx * dx + dy * dy;
+    const double f = len2 > 0 ? std::clamp(((x - vx[0]) * dx + (y - vy[0]) * dy) / len2, 0.0, 1.0) : 0.0;
+    return (1 - f) * vv[0] + f * vv[1];
+  }
+  double best_min = -std::numeric_limits<double>::infinity(), best = vv[0];
+  for (int k = 1; k + 1 < m; ++k) {
+    // Barycentric coordinates of (x, y) in triangle (0, k, k + 1).
+    const double x1 = vx[k] - vx[0], y1 = vy[k] - vy[0], x2 = vx[k + 1] - vx[0], y2 = vy[k + 1] - vy[0];
+    const double det = x1 * y2 - x2 * y1;
+    if (!(std::fabs(det) > 1e-9 * area)) continue;  // crossing on a corner: degenerate
+    const double px = x - vx[0], py = y - vy[0];
+    const double b1 = (px * y2 - x2 * py) / det, b2 = (x1 * py - px * y1) / det, b0 = 1 - b1 - b2;
+    const double lowest = std::min(b0, std::min(b1, b2));
+    if (lowest <= best_min) continue;
+    best_min = lowest;
+    const double w0 = std::max(b0, 0.0), w1 = std::max(b1, 0.0), w2 = std::max(b2, 0.0), sum = w0 + w1 + w2;
+    best = (w0 * vv[0] + w1 * vv[k] + w2 * vv[k + 1]) / sum;
+    if (lowest >= 0) break;
+  }
+  return best;
+}
+
 // V at the water point (x, y) of the cell with lower-left node (i0, j0): linear over a fan of
 // triangles on the cell's water polygon, corners in water with a value (node(p, v)) and the
 // shoreline's crossings of the cell's edges with one (edge(e, v)), in order round the cell.
@@ -85,29 +116,7 @@ double cut_cell_value(const PlaneGrid& g, const float* clearance, int i0, int j0
     double ex, ey;
     if (edge_crossing(g, clearance, edges[k], ex, ey) && edge(edges[k], v)) vx[m] = ex, vy[m] = ey, vv[m++] = v;
   }
-  if (m == 0) return std::numeric_limits<double>::quiet_NaN();
-  if (m == 1) return vv[0];
-  if (m == 2) {
-    const double dx = vx[1] - vx[0], dy = vy[1] - vy[0], len2 = dx * dx + dy * dy;
-    const double f = len2 > 0 ? std::clamp(((x - vx[0]) * dx + (y - vy[0]) * dy) / len2, 0.0, 1.0) : 0.0;
-    return (1 - f) * vv[0] + f * vv[1];
-  }
-  double best_min = -std::numeric_limits<double>::infinity(), best = vv[0];
-  for (int k = 1; k + 1 < m; ++k) {
-    // Barycentric coordinates of (x, y) in triangle (0, k, k + 1).
-    const double x1 = vx[k] - vx[0], y1 = vy[k] - vy[0], x2 = vx[k + 1] - vx[0], y2 = vy[k + 1] - vy[0];
-    const double det = x1 * y2 - x2 * y1;
-    if (!(std::fabs(det) > 1e-9 * (g.dx_m * g.dy_m))) continue;  // crossing on a corner: degenerate
-    const double px = x - vx[0], py = y - vy[0];
-    const double b1 = (px * y2 - x2 * py) / det, b2 = (x1 * py - px * y1) / det, b0 = 1 - b1 - b2;
-    const double lowest = std::min(b0, std::min(b1, b2));
-    if (lowest <= best_min) continue;
-    best_min = lowest;
-    const double w0 = std::max(b0, 0.0), w1 = std::max(b1, 0.0), w2 = std::max(b2, 0.0), sum = w0 + w1 + w2;
-    best = (w0 * vv[0] + w1 * vv[k] + w2 * vv[k + 1]) / sum;
-    if (lowest >= 0) break;
-  }
-  return best;
+  return polygon_value(vx, vy, vv, m, x, y, g.dx_m * g.dy_m);
 }
 
 }  // namespace tideplan
