@@ -114,7 +114,7 @@ std::string fmt(const char* f, double a) {
 
 }  // namespace
 
-TEST_CASE("sado: the solver's V against the graph-search reference, both speeds, and the lower bound",
+TEST_CASE("sado: the solver's V against two independent references, both speeds, and the lower bound",
           "[sado][reference][slow]") {
   const auto t_start = std::chrono::steady_clock::now();
   const auto work = temp_dir("sado-reference");
