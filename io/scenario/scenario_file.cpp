@@ -82,7 +82,14 @@ constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;
 class NoAliases : public YAML::EventHandler {
  public:
   explicit NoAliases(const fs::path& path) : path_(path) {}
-  void OnDocumentStart(const YAML::Mark&) override {}
+  // A scenario is one document. yaml-cpp 0.7's parser also loops for ever on some text, handing
+  // out empty documents without end (found by fuzz/fuzz_scenario:
+  // fuzz/regressions/fuzz_scenario/endless-documents-hang.yaml): a second document is refused.
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++documents_ > 1)
+      throw InputError(path_.string() + ":" + std::to_string(m.line + 1) +
+                       ": a second YAML document: expected a scenario file of one document");
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { check(m, a); }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { refuse(m, "an alias (*name)"); }
@@ -106,6 +113,7 @@ class NoAliases : public YAML::EventHandler {
                      ": YAML anchors and aliases are not accepted in a scenario (expected each value written out)");
   }
   fs::path path_;
+  int documents_ = 0;
 };
 
 // yaml-cpp 0.7 loops forever on some bytes that are not UTF-8 (found by fuzz/fuzz_scenario:
