@@ -87,6 +87,7 @@ struct Node {
   double wx, wy;  // current at t + dt/2
   bool check_legs;   // land lies within a step: legs must stay in water
   bool near_target;  // the disc lies within a step: a step may end in it
+  bool shore_point = false;  // on the shoreline, not a node: no neighbours, steps may bend
 };
 
 // A heading as a unit vector: rotations by fixed angles need no trigonometry.
@@ -402,10 +403,10 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   if (has_previous) consider(previous);
   Heading descent;
   // The refinement below explores +-kDelta around the start, so a descent direction
-  // within that of the previous heading adds nothing. A shore point (i < 0) has no
-  // neighbours to take a gradient from.
+  // within that of the previous heading adds nothing. A shore point has no neighbours to
+  // take a gradient from.
   constexpr double kDelta = 0.15;
-  if (i >= 0 && descent_heading(s, i, j, descent) &&
+  if (!nd.shore_point && descent_heading(s, i, j, descent) &&
       !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
     consider(descent);
   // A node with no heading yet has just come within reach (or is still outside): its
@@ -469,7 +470,7 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   return {g0, h0};
 }
 
-// The update of a point in water (a node (i, j), or a shore point with i = j = -1), given
+// The update of a point in water (node (i, j), or a shore point: Node::shore_point, i and j unused), given
 // where it is and the currents there; heading: its optimal heading at the later step (ex = NaN
 // when unknown), updated.
 inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, float& heading_x, float& heading_y) {
@@ -502,7 +503,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
   // Where land is near, optimal paths may switch sides of an island: a coarse scan every
   // few steps (staggered over the grid) lets a node find the other side. Next to the target
   // the cost jumps where steps start to enter the disc: scan there too.
-  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target || i < 0;
+  const bool scan = (near_land && (s.step + i + j) % 8 == 0) || nd.near_target || nd.shore_point;
   HeadingSearch found = search_heading(s, i, j, nd, previous, has_previous, scan);
   if (near_land && found.value < kInvalid) {
     Node checked = nd;
@@ -511,7 +512,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
       found = search_heading(s, i, j, checked, previous, has_previous, true);
   }
   // A shore point: the straight steps' best, then bent ones near it (value_after_bend).
-  if (i < 0 && found.value < kInvalid) {
+  if (nd.shore_point && found.value < kInvalid) {
     Node checked = nd;
     checked.check_legs = true;
     found.value = std::min(found.value, best_bent_step(s, checked, found.heading));
@@ -523,7 +524,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
     double xm, ym, mx, my;
     // Not for a step that enters the disc (its value is the entry's), nor next to the disc,
     // where V is a cone whose curvature the cubic undershoots.
-    if (s.cubic && i >= 0 && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
+    if (s.cubic && !nd.shore_point && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
         !(nd.near_target && entry_fraction(s.target, nd.x, nd.y, mx, my) < 1)) {
       const double fx = nd.x + mx, fy = nd.y + my;
       const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
@@ -567,7 +568,7 @@ inline float update_shore_point(const Step& s, std::size_t e) {
   if (len > nudge) x += nudge * (px - x) / len, y += nudge * (py - y) / len;
   if (!(clearance_at_point(s.g, s.clearance_now, x, y) > 0)) return kInvalid;
   if (!s.may_reach[p]) return static_cast<float>(s.cap);
-  Node nd{p, x, y, 0, 0, 0, 0, false, false};
+  Node nd{p, x, y, 0, 0, 0, 0, false, false, true};
   if (!sample_pair(s, s.u0, s.v0, x, y, nd.u, nd.v) || !sample_current(s, x, y, nd.wx, nd.wy)) return kInvalid;
   float hx = std::numeric_limits<float>::quiet_NaN(), hy = 0;
   return update_point(s, -1, -1, nd, true, hx, hy);
