@@ -296,6 +296,43 @@ inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
   return sample_later(s, xf, yf);
 }
 
+// The cost of heading h as value_after_heading, for a step in open water whose foot point falls
+// in an ordinary cell (four corners with values, away from the disc), and the heading that the
+// first-order condition points to: the cost is V(F(h)) with F the foot point, whose derivative
+// in the heading angle is dt r (I + dt/2 Dw) e_perp (Dw: the current's gradient at the step's
+// midpoint), so it is stationary where e is opposite to (I + dt/2 Dw)^T grad V(F). false where
+// this does not apply (the full search then decides).
+inline bool value_and_descent_after_heading(const Step& s, const Node& nd, Heading h, float& value, Heading& next,
+                                            double& xf, double& yf) {
+  const double xm = nd.x + 0.5 * s.dt * (nd.u + s.r * h.ex), ym = nd.y + 0.5 * s.dt * (nd.v + s.r * h.ey);
+  std::size_t p;
+  double a, b;
+  if (!bilinear_cell(s, xm, ym, p, a, b)) return false;
+  const std::size_t n = s.g.nx;
+  const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
+  const float *U = s.uh, *W = s.vh;
+  const double um = w00 * U[p] + w10 * U[p + 1] + w01 * U[p + n] + w11 * U[p + n + 1];
+  const double vm = w00 * W[p] + w10 * W[p + 1] + w01 * W[p + n] + w11 * W[p + n + 1];
+  const double ux = ((1 - b) * (U[p + 1] - U[p]) + b * (U[p + n + 1] - U[p + n])) * s.inv_dx;
+  const double uy = ((1 - a) * (U[p + n] - U[p]) + a * (U[p + n + 1] - U[p + 1])) * s.inv_dy;
+  const double vx = ((1 - b) * (W[p + 1] - W[p]) + b * (W[p + n + 1] - W[p + n])) * s.inv_dx;
+  const double vy = ((1 - a) * (W[p + n] - W[p]) + a * (W[p + n + 1] - W[p + 1])) * s.inv_dy;
+  xf = nd.x + s.dt * (um + s.r * h.ex), yf = nd.y + s.dt * (vm + s.r * h.ey);
+  const double tx = s.target.x_m - xf, ty = s.target.y_m - yf;
+  if (tx * tx + ty * ty <= s.disc_zone_m2 || !bilinear_cell(s, xf, yf, p, a, b)) return false;
+  const float c0 = s.later[p], c1 = s.later[p + 1], c2 = s.later[p + n], c3 = s.later[p + n + 1];
+  if (!(std::min(std::min(c0, c1), std::min(c2, c3)) >= 0 && c0 + c1 + c2 + c3 < kInvalid)) return false;
+  value = static_cast<float>((1 - a) * (1 - b) * c0 + a * (1 - b) * c1 + (1 - a) * b * c2 + a * b * c3);
+  const double gx = ((1 - b) * (c1 - c0) + b * (c3 - c2)) * s.inv_dx;
+  const double gy = ((1 - a) * (c2 - c0) + a * (c3 - c1)) * s.inv_dy;
+  const double k = 0.5 * s.dt;
+  const double dx = gx + k * (ux * gx + vx * gy), dy = gy + k * (uy * gx + vy * gy);
+  const double norm = std::sqrt(dx * dx + dy * dy);
+  if (!(norm > 0)) return false;
+  next = {-dx / norm, -dy / norm};
+  return true;
+}
+
 // A step that turns half-way, heading h1 and then h2, each half a midpoint step in the current
 // at t + dt/2: the step of a shore point. A straight step from a point on a convex shore must
 // leave it along the tangent (every chord crosses land), which with 350 m steps round a 1 km
@@ -386,13 +423,46 @@ inline const Heading* coarse_headings() {
 struct HeadingSearch {
   float value = kInvalid;  // V(t + dt) at the foot point of the best heading
   Heading heading{1, 0};
+  bool foot_known = false;  // the foot point of that heading, when the search has it
+  double fx = 0, fy = 0;
+  bool value_at_heading = true;  // false: `value` is that of a heading within 0.01 rad of it
 };
 
 // The heading minimising the cost of a step from the node: the previous step's heading and
 // the local descent direction are tried (and 16 headings where `scan`, or where neither is
 // known), then a parabola through three headings refines the best.
 inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd, Heading previous, bool has_previous,
-                             bool scan) {
+                                   bool scan) {
+  // The refinement below explores +-kDelta around the start, so a descent direction within
+  // half of that of the previous heading adds nothing. A shore point has no neighbours to take
+  // a gradient from.
+  constexpr double kDelta = 0.15;
+  static const double kNearPrevious = std::cos(0.5 * kDelta);
+  Heading descent;
+  const bool has_descent = !nd.shore_point && descent_heading(s, i, j, descent);
+  const bool descent_new = has_descent && !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > kNearPrevious);
+  // Open water, the heading known from the later step and the local descent agreeing with it:
+  // follow the first-order condition from it (value_and_descent_after_heading), one or two
+  // evaluations instead of the five of the search below, which takes over wherever this does
+  // not settle within a few steps of the heading.
+  if (has_previous && !descent_new && !scan && !nd.check_legs && !nd.near_target && !nd.shore_point) {
+    // The first-order heading from the previous one: within 0.01 rad of it, taken (the cost is
+    // flat there: 0.01 rad costs dt r |grad V| 5e-5, about 0.01 s for a 200 s step); within
+    // 0.1 rad, one more step of the condition, kept when lower and settled.
+    static const double kConverged = std::cos(0.01), kSettled = std::cos(0.1);
+    float v0, v1;
+    Heading n0, n1;
+    double fx, fy;
+    if (value_and_descent_after_heading(s, nd, previous, v0, n0, fx, fy)) {
+      const double turn = n0.ex * previous.ex + n0.ey * previous.ey;
+      // Settled: the condition's heading is the better one, and its value is the cubic's at
+      // its foot point (update_point); the previous heading's value stands where no cubic applies.
+      if (turn > kConverged) return {v0, n0, false, 0, 0, false};
+      if (turn > kSettled && value_and_descent_after_heading(s, nd, n0, v1, n1, fx, fy) && v1 <= v0 &&
+          n1.ex * n0.ex + n1.ey * n0.ey > kConverged)
+        return {v1, n0, true, fx, fy};
+    }
+  }
   float g0 = kInvalid;
   Heading h0{1, 0};
   auto value = [&](Heading h) { return value_after_heading(s, nd, h); };
@@ -401,14 +471,7 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
     if (v < g0) g0 = v, h0 = h;
   };
   if (has_previous) consider(previous);
-  Heading descent;
-  // The refinement below explores +-kDelta around the start, so a descent direction
-  // within that of the previous heading adds nothing. A shore point has no neighbours to
-  // take a gradient from.
-  constexpr double kDelta = 0.15;
-  if (!nd.shore_point && descent_heading(s, i, j, descent) &&
-      !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > std::cos(0.5 * kDelta)))
-    consider(descent);
+  if (descent_new) consider(descent);
   // A node with no heading yet has just come within reach (or is still outside): its
   // neighbourhood mixes reachable values with capped or extended ones, and the local
   // gradient cannot be trusted.
@@ -524,15 +587,20 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
     double xm, ym, mx, my;
     // Not for a step that enters the disc (its value is the entry's), nor next to the disc,
     // where V is a cone whose curvature the cubic undershoots.
-    if (s.cubic && !nd.shore_point && midpoint_step(s, nd, found.heading, xm, ym, mx, my) &&
+    if (found.foot_known) {
+      xm = ym = 0, mx = found.fx - nd.x, my = found.fy - nd.y;
+    }
+    if (s.cubic && !nd.shore_point && (found.foot_known || midpoint_step(s, nd, found.heading, xm, ym, mx, my)) &&
         !(nd.near_target && entry_fraction(s.target, nd.x, nd.y, mx, my) < 1)) {
       const double fx = nd.x + mx, fy = nd.y + my;
       const double near_disc = s.target.radius_m + 3 * std::max(s.g.dx_m, s.g.dy_m);
       if ((fx - s.target.x_m) * (fx - s.target.x_m) + (fy - s.target.y_m) * (fy - s.target.y_m) > near_disc * near_disc) {
         const double cubic = sample_later_cubic(s, fx, fy);
-        if (!std::isnan(cubic)) value = cubic;
+        if (!std::isnan(cubic)) value = cubic, found.value_at_heading = true;
       }
     }
+    // The legs of the heading itself were checked above where land is near.
+    if (!found.value_at_heading) value = value_after_heading(s, nd, found.heading);
     best = std::min(best, s.dt + value);
     heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
                                            : std::numeric_limits<float>::quiet_NaN();
