@@ -126,3 +126,19 @@ TEST_CASE("a stage value with waiting is never more than without, and waits out 
   CHECK(strict(1600) == 1e5);                       // after the next stage's last departure
   CHECK(patient(900) == Approx(300 + 1000));
 }
+
+TEST_CASE("leaving on the next stage's last reachable departure is a way on, whatever follows it") {
+  ValueFunction next;
+  next.grid = {3, 3, 0.0, 0.0, 100.0, 100.0};
+  next.departures = {0, 600, 1200, 1800};
+  next.unreachable_s = 1e5;
+  next.horizon_end = 1800;
+  const float layer[4] = {5000, 1000, 1e5, 1e5};  // the way on closes after 600 s
+  next.seconds.resize(4 * 9);
+  for (int k = 0; k < 4; ++k)
+    for (int p = 0; p < 9; ++p) next.seconds[k * 9 + p] = layer[k];
+  const TargetValue g = stage_target_value(next, 100, 100, 300, false);
+  CHECK(g(300) == Approx(300 + 1000));  // leaves at 600 s, on the layer itself
+  CHECK(g(300.5) == 1e5);               // half a second later: no way on
+  CHECK(g(0) == Approx(300 + 0.5 * (5000 + 1000)));
+}
