@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <exception>
 #include <utility>
 
@@ -9,6 +10,7 @@
 #include "io/gdal_errors.hpp"
 #include "io/input_record.hpp"
 #include "io/log.hpp"
+#include "io/write_failure.hpp"
 #include "pipeline/stage/stage_guard.hpp"
 #include "tideplan/version.hpp"
 
@@ -61,6 +63,7 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
     return kExitBadInput;
   }
   if (verbose) Log::set_level(LogLevel::debug);
+  std::filesystem::path work_folder;  // for the message when writing fails
   try {
     if (forecast.empty())
       if (const char* env = std::getenv("FORECAST")) forecast = env;
@@ -104,6 +107,9 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
       std::printf("up-to-date\n");
       return kExitOk;
     }
+    work_folder = s.work_dir;
+    // A read-only or unwritable work folder is refused now, not after the solve.
+    if (!io.outputs.empty()) check_work_folder_writable(s.work_dir);
     // Hashed before they are read and confirmed after: the record is of what was read.
     InputRecord read = record_inputs(all_inputs(s, io), s.work_dir);
     stage.run(ctx);
@@ -120,8 +126,17 @@ int run_stage(int argc, char** argv, const StageDefinition& stage) {
     return kExitBadInput;
   } catch (const std::exception& e) {
     wait_if_stage_ending();
-    Log::error(std::string("failed: ") + e.what());
-    return kExitFailure;
+    // The libraries name a full disk "HDF error" or "Permission denied": say what it is.
+    const std::string why = work_folder.empty() ? "" : write_failure_reason(work_folder);
+    Log::error(std::string("failed: ") + e.what() + (why.empty() ? "" : " - the work folder's file system: " + why));
+    // A file whose writing failed stays open inside HDF5 (its close failed too), and HDF5's
+    // exit handler then crashes closing it (SIGSEGV in H5F__close_cb, found with a full disk):
+    // the stage ends without the libraries' exit handlers. Its own temporaries are gone with
+    // the stack that held them.
+    std::fflush(nullptr);
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(kExitFailure);
   }
 }
 
