@@ -5,7 +5,6 @@
 #include <limits>
 #include <utility>
 
-#include "core/errors.hpp"
 #include "core/solver/stage_target_value.hpp"
 
 namespace tideplan {

@@ -1,0 +1,34 @@
+#pragma once
+// The plan of a multi-stage mission from a launch (t0, x0): each leg flown by the feedback law
+// of its own stage's V (core/solver/mission_solver.hpp), the survey at each site started when
+// the rest of the mission is best served (at arrival, or later where the site allows waiting
+// and waiting pays), the wait for the recovery window at the end (docs/planners.md).
+#include <string>
+#include <vector>
+
+#include "core/products/trajectories.hpp"
+#include "core/solver/mission_solver.hpp"
+#include "planners/current_sampler.hpp"
+
+namespace tideplan {
+
+struct MissionLeg {
+  Trajectory path;               // from the launch or the previous site's centre onto this disc
+  double wait_s = 0;             // from arrival to the survey's start (or to the recovery window)
+  UtcSeconds survey_start = 0;   // sites only; = survey_end at the recovery area
+  UtcSeconds survey_end = 0;
+};
+
+struct MissionPlan {
+  TrajectoryStatus status = TrajectoryStatus::unreachable;
+  UtcSeconds launch = 0, end = 0;  // end: recovered (inside its window)
+  double expected_s = 0;           // V of the first stage at the launch: the planned total
+  std::vector<MissionLeg> legs;    // one per site, then the recovery leg
+  double total_s() const { return end - launch; }
+};
+
+// `stages`: solve_mission's value functions for `mission`.
+MissionPlan plan_mission(const std::vector<ValueFunction>& stages, const Mission& mission,
+                         const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m);
+
+}  // namespace tideplan
