@@ -378,12 +378,32 @@ inline float best_bent_step(const Step& s, const Node& nd, Heading h) {
     for (int k = 0; k < 7; ++k) t[k] = {std::cos(a[k]), std::sin(a[k])};
     return t;
   }();
-  float best = kInvalid;
+  // The 35 bent steps are valued as if their legs were clear, and the legs checked from the
+  // best down until one is: the same minimum over the steps in water, for a few leg checks
+  // instead of 70 (the checks were half the Sado solve).
+  struct Try {
+    float value;
+    Heading h1, h2;
+  };
+  std::array<Try, 35> tries;
+  Node open = nd;
+  open.check_legs = false;
+  int m = 0;
   for (int k = 0; k < 5; ++k) {
     const Heading h1 = h.rotated(turns[k].ex, turns[k].ey);
-    for (const Heading& turn : turns) best = std::min(best, value_after_bend(s, nd, h1, h1.rotated(turn.ex, turn.ey)));
+    for (const Heading& turn : turns) {
+      const Heading h2 = h1.rotated(turn.ex, turn.ey);
+      tries[m++] = {value_after_bend(s, open, h1, h2), h1, h2};
+    }
   }
-  return best;
+  std::sort(tries.begin(), tries.end(), [](const Try& a, const Try& b) { return a.value < b.value; });
+  if (!nd.check_legs) return tries.front().value;
+  for (const Try& t : tries) {
+    if (!(t.value < kInvalid)) break;
+    const float v = value_after_bend(s, nd, t.h1, t.h2);
+    if (v < kInvalid) return v;
+  }
+  return kInvalid;
 }
 
 // Direction of steepest descent of V(t + dt) at node p, from central (or one-sided)
