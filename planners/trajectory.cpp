@@ -96,7 +96,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   while (t < t_limit) {
     double u, v;
     if (!current.current(t, x, y, u, v)) return tr;
-    const double dt = L / (r + std::hypot(u, v));
+    const double dt = L / (r + std::sqrt(u * u + v * v));  // sqrt, not hypot, in this loop: 15 % of a gain map
 
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double dcx = target.x_m - x, dcy = target.y_m - y;
@@ -127,11 +127,11 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
       ok = in.clear(t, x, y, next.x, next.y) && in.clear(t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
-    if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));
+    if (first) record(t, x, y, ex, ey, std::sqrt((u + r * ex) * (u + r * ex) + (v + r * ey) * (v + r * ey)));
     first = false;
 
     // Crossing into the disc during the step: where the segment meets the circle.
-    const double sx = next.x - x, sy = next.y - y, seg = std::hypot(sx, sy);
+    const double sx = next.x - x, sy = next.y - y, seg = std::sqrt(sx * sx + sy * sy);
     if (target.contains(next.x, next.y)) {
       const double a = sx * sx + sy * sy, b = 2 * (sx * (x - target.x_m) + sy * (y - target.y_m));
       const double c = dcx * dcx + dcy * dcy - target.radius_m * target.radius_m;
@@ -150,7 +150,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     if (options.record_points) {
       double u1, v1, e1x, e1y;
       if (current.current(t, x, y, u1, v1) && value.descent(t, x, y, e1x, e1y))
-        record(t, x, y, e1x, e1y, std::hypot(u1 + r * e1x, v1 + r * e1y));
+        record(t, x, y, e1x, e1y, std::sqrt((u1 + r * e1x) * (u1 + r * e1x) + (v1 + r * e1y) * (v1 + r * e1y)));
       else
         record(t, x, y, ex, ey, seg / dt);
     }

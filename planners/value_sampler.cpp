@@ -130,7 +130,7 @@ bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double&
   // time: it then takes the direction of the latest earlier layer that gives one (up to
   // kLookBack layers).
   constexpr int kLookBack = 6;
-  for (int back = 0; back <= kLookBack && !(wsum > 0 && std::hypot(sx, sy) > 0); ++back) {
+  for (int back = 0; back <= kLookBack && !(wsum > 0 && sx * sx + sy * sy > 0); ++back) {
     if (back > 0) {
       if (br.k0 == 0) break;
       br = {br.k0 - 1, br.k0 - 1, 0.0};
@@ -152,7 +152,7 @@ bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double&
   }
   }
   if (wsum <= 0) return false;
-  const double norm = std::hypot(sx, sy);
+  const double norm = std::sqrt(sx * sx + sy * sy);  // not hypot: it was 15 % of a gain map
   if (!(norm > 0)) return false;
   ex = -sx / norm;
   ey = -sy / norm;

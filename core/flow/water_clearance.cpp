@@ -5,15 +5,6 @@
 
 namespace tideplan {
 
-double clearance_at_point(const PlaneGrid& g, const float* c, double x, double y) {
-  const double fi = g.fi(x), fj = g.fj(y);
-  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return -1;
-  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
-  const double a = fi - i0, b = fj - j0;
-  const std::size_t p = g.index(i0, j0), n = g.nx;
-  return (1 - b) * ((1 - a) * c[p] + a * c[p + 1]) + b * ((1 - a) * c[p + n] + a * c[p + n + 1]);
-}
-
 void clearance_from_level(const PlaneGrid& g, const float* level, int max_cells, std::vector<float>& out) {
   const std::size_t n = g.size();
   const float far = static_cast<float>(max_cells * std::min(g.dx_m, g.dy_m));

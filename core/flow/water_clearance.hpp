@@ -12,15 +12,23 @@
 
 namespace tideplan {
 
-// Bilinear clearance at (x, y); a point off the grid is in an obstacle (returns -1).
-double clearance_at_point(const PlaneGrid& g, const float* clearance, double x, double y);
+// Bilinear clearance at (x, y); a point off the grid is in an obstacle (returns -1). Inline:
+// leg checks call it some 10^8 times a solve and 10^7 times a gain map.
+inline double clearance_at_point(const PlaneGrid& g, const float* c, double x, double y) {
+  const double fi = g.fi(x), fj = g.fj(y);
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return -1;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  const double a = fi - i0, b = fj - j0;
+  const std::size_t p = g.index(i0, j0), n = g.nx;
+  return (1 - b) * ((1 - a) * c[p] + a * c[p + 1]) + b * ((1 - a) * c[p + n] + a * c[p + n + 1]);
+}
 
 // True when the straight leg (x0, y0) -> (x1, y1) stays in water (clearance(x, y) > 0):
 // marched with steps of the clearance itself (a distance cannot fall to zero sooner), at
 // least an eighth of a cell, so open water costs a few samples and shores are checked closely.
 template <class Clearance>
 bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
-  const double len = std::hypot(x1 - x0, y1 - y0);
+  const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
   // diagonal: steps of clearance / 1.5 cannot pass over its zero.
