@@ -1,7 +1,7 @@
 // Faults (issue 16, items 6 and 8): a stage hung inside the NetCDF library is ended by
 // run.stage_timeout with one line naming the file it was reading, and the run publishes
-// nothing; a SIGTERM'd stage leaves no .tmp-PID-* file and no child process behind; a value
-// quoted into an error stays one short line.
+// nothing, nor does a run whose stage aborts; a SIGTERM'd stage leaves no .tmp-PID-* file and
+// no child process behind; a value quoted into an error stays one short line.
 #include <catch2/catch.hpp>
 
 #include <signal.h>
@@ -117,6 +117,38 @@ TEST_CASE("a run whose stage hangs ends non-zero within the time limit and publi
   CHECK_THAT(r.output, Catch::Contains("failed in stage ingest"));
   CHECK(fs::read_symlink(work) == published);
   CHECK(read_text(work / "run.json") == manifest);
+}
+
+TEST_CASE("a run whose stage aborts (SIGABRT, as HDF5 inside nc_open on one corrupted file) ends non-zero and publishes nothing") {
+  const fs::path dir = temp_dir("fault-run-abort");
+  write_text(dir / "s.yaml", small_forecast_scenario(dir, (dir / "map.nc").string(), ""));
+  const fs::path work = dir / "out" / "fc";
+  ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "s.yaml").string()});
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const fs::path published = fs::read_symlink(work);
+  const std::string manifest = read_text(work / "run.json");
+  // The stages of this build, but ingest aborts where it would open the forecast (the library
+  // fault cannot be had on demand: the corrupted file of the issue is not at hand).
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  for (const auto& e : fs::directory_iterator(TIDEPLAN_BIN_DIR))
+    if (e.path().filename().string().rfind("tideplan-", 0) == 0 && e.path().filename() != "tideplan-ingest")
+      fs::create_symlink(e.path(), bin / e.path().filename());
+  write_text(bin / "tideplan-ingest",
+             "#!/bin/bash\n"
+             "for a in \"$@\"; do [ \"$a\" = --print-io ] && exec " TIDEPLAN_BIN_DIR "/tideplan-ingest \"$@\"; done\n"
+             "for a in \"$@\"; do [ \"$a\" = --up-to-date ] && { echo 'stale: a new forecast'; exit 3; }; done\n"
+             "kill -ABRT $$\n");
+  fs::permissions(bin / "tideplan-ingest", fs::perms::owner_all);
+  r = run_in(dir, {"BIN=" + bin.string(), kRunScenarioScript, (dir / "s.yaml").string()});
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Catch::Contains("tideplan-ingest exited with status 134"));
+  CHECK_THAT(r.output, Catch::Contains("failed in stage ingest"));
+  CHECK(fs::read_symlink(work) == published);
+  CHECK(read_text(work / "run.json") == manifest);
+  CHECK(files_named(dir / "out", ".tmp-").empty());
 }
 
 TEST_CASE("a SIGTERM'd stage leaves no .tmp-PID-* file") {
