@@ -19,6 +19,9 @@ foreach(src ${TEST_SOURCES})
   catch_discover_tests(${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()
 
+# The mutation smoke run calls the scenario fuzz target's entry point (a plain function here).
+target_sources(test_fuzz_smoke PRIVATE ${CMAKE_SOURCE_DIR}/fuzz/fuzz_scenario.cpp)
+
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
