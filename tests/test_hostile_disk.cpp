@@ -1,7 +1,7 @@
 // A full disk and a read-only output folder (issue 16, item 8): the libraries say "NetCDF: HDF
 // error" and "Permission denied"; the stages and the runner say what it is, in one line, and
 // leave no partial product. The file systems are real: a small tmpfs mounted for the test
-// (root only, as CI runs; elsewhere the tests say they were skipped).
+// (root with the right to mount, as CI runs; elsewhere the tests say they were skipped).
 #include <catch2/catch.hpp>
 
 #include <sys/statvfs.h>
@@ -61,13 +61,21 @@ bool root() {
   return false;
 }
 
+// Root in a container without CAP_SYS_ADMIN cannot mount either: said, and skipped there. On
+// the project's machines (and in CI) the mount works and the test runs.
+bool mounted(const TmpfsMount& disk) {
+  if (disk.mounted()) return true;
+  WARN("mount -t tmpfs failed (no CAP_SYS_ADMIN here?): the test is skipped");
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("a full disk is reported as such when the value function is written, and no partial file stays") {
   if (!root()) return;
   const fs::path dir = temp_dir("hostile-disk-full");
   TmpfsMount disk(dir / "disk", "2m");
-  REQUIRE(disk.mounted());
+  if (!mounted(disk)) return;
   const fs::path work = dir / "disk" / "out" / "tiny";
   const TinyScenario s = tiny_scenario_at("hostile-disk-full-model", work, dir / "tiny.yaml", kQuiet);
   fill(dir / "disk", 8192);
@@ -85,7 +93,7 @@ TEST_CASE("a read-only work folder is refused before the solve, in one line, wit
   if (!root()) return;
   const fs::path dir = temp_dir("hostile-disk-ro");
   TmpfsMount disk(dir / "disk", "4m");
-  REQUIRE(disk.mounted());
+  if (!mounted(disk)) return;
   const fs::path work = dir / "disk" / "out" / "tiny";
   // A solve of some seconds: the refusal must come before it.
   const TinyScenario s = tiny_scenario_at("hostile-disk-ro-model", work, dir / "tiny.yaml", kQuiet, "1h", 4);
@@ -106,7 +114,7 @@ TEST_CASE("the runner says in one line that the output folder is read-only, and 
   if (!root()) return;
   const fs::path dir = temp_dir("hostile-disk-ro-run");
   TmpfsMount disk(dir / "disk", "4m");
-  REQUIRE(disk.mounted());
+  if (!mounted(disk)) return;
   const fs::path work = dir / "disk" / "out" / "tiny";
   const TinyScenario s = tiny_scenario_at("hostile-disk-ro-run-model", work, dir / "tiny.yaml", kQuiet);
   REQUIRE(disk.read_only());
