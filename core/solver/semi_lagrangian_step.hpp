@@ -128,6 +128,18 @@ inline bool sample_pair(const Step& s, const float* fu, const float* fv, double 
   return true;
 }
 
+// A field's bilinear value and gradient in the cell with lower-left node p, at fractions (a, b).
+struct Sloped {
+  double value, dx, dy;
+};
+inline Sloped bilinear_sloped(const Step& s, const float* f, std::size_t p, double a, double b) {
+  const std::size_t n = s.g.nx;
+  const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
+  return {w00 * f[p] + w10 * f[p + 1] + w01 * f[p + n] + w11 * f[p + n + 1],
+          ((1 - b) * (f[p + 1] - f[p]) + b * (f[p + n + 1] - f[p + n])) * s.inv_dx,
+          ((1 - a) * (f[p + n] - f[p]) + a * (f[p + n + 1] - f[p + 1])) * s.inv_dy};
+}
+
 // The current at t + dt/2 (the midpoint's).
 inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
   return sample_pair(s, s.uh, s.vh, x, y, u, v);
@@ -308,25 +320,17 @@ inline bool value_and_descent_after_heading(const Step& s, const Node& nd, Headi
   std::size_t p;
   double a, b;
   if (!bilinear_cell(s, xm, ym, p, a, b)) return false;
-  const std::size_t n = s.g.nx;
-  const double w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
-  const float *U = s.uh, *W = s.vh;
-  const double um = w00 * U[p] + w10 * U[p + 1] + w01 * U[p + n] + w11 * U[p + n + 1];
-  const double vm = w00 * W[p] + w10 * W[p + 1] + w01 * W[p + n] + w11 * W[p + n + 1];
-  const double ux = ((1 - b) * (U[p + 1] - U[p]) + b * (U[p + n + 1] - U[p + n])) * s.inv_dx;
-  const double uy = ((1 - a) * (U[p + n] - U[p]) + a * (U[p + n + 1] - U[p + 1])) * s.inv_dy;
-  const double vx = ((1 - b) * (W[p + 1] - W[p]) + b * (W[p + n + 1] - W[p + n])) * s.inv_dx;
-  const double vy = ((1 - a) * (W[p + n] - W[p]) + a * (W[p + n + 1] - W[p + 1])) * s.inv_dy;
-  xf = nd.x + s.dt * (um + s.r * h.ex), yf = nd.y + s.dt * (vm + s.r * h.ey);
+  const Sloped u = bilinear_sloped(s, s.uh, p, a, b), v = bilinear_sloped(s, s.vh, p, a, b);
+  xf = nd.x + s.dt * (u.value + s.r * h.ex), yf = nd.y + s.dt * (v.value + s.r * h.ey);
   const double tx = s.target.x_m - xf, ty = s.target.y_m - yf;
   if (tx * tx + ty * ty <= s.disc_zone_m2 || !bilinear_cell(s, xf, yf, p, a, b)) return false;
+  const std::size_t n = s.g.nx;
   const float c0 = s.later[p], c1 = s.later[p + 1], c2 = s.later[p + n], c3 = s.later[p + n + 1];
   if (!(std::min(std::min(c0, c1), std::min(c2, c3)) >= 0 && c0 + c1 + c2 + c3 < kInvalid)) return false;
-  value = static_cast<float>((1 - a) * (1 - b) * c0 + a * (1 - b) * c1 + (1 - a) * b * c2 + a * b * c3);
-  const double gx = ((1 - b) * (c1 - c0) + b * (c3 - c2)) * s.inv_dx;
-  const double gy = ((1 - a) * (c2 - c0) + a * (c3 - c1)) * s.inv_dy;
+  const Sloped V = bilinear_sloped(s, s.later, p, a, b);
+  value = static_cast<float>(V.value);
   const double k = 0.5 * s.dt;
-  const double dx = gx + k * (ux * gx + vx * gy), dy = gy + k * (uy * gx + vy * gy);
+  const double dx = V.dx + k * (u.dx * V.dx + v.dx * V.dy), dy = V.dy + k * (u.dy * V.dx + v.dy * V.dy);
   const double norm = std::sqrt(dx * dx + dy * dy);
   if (!(norm > 0)) return false;
   next = {-dx / norm, -dy / norm};
@@ -397,7 +401,6 @@ inline float best_bent_step(const Step& s, const Node& nd, Heading h) {
     }
   }
   std::sort(tries.begin(), tries.end(), [](const Try& a, const Try& b) { return a.value < b.value; });
-  if (!nd.check_legs) return tries.front().value;
   for (const Try& t : tries) {
     if (!(t.value < kInvalid)) break;
     const float v = value_after_bend(s, nd, t.h1, t.h2);
@@ -591,8 +594,9 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
   if (near_land && found.value < kInvalid) {
     Node checked = nd;
     checked.check_legs = true;
-    if (value_after_heading(s, checked, found.heading) == kInvalid)
-      found = search_heading(s, i, j, checked, previous, has_previous, true);
+    const float v = value_after_heading(s, checked, found.heading);
+    if (v == kInvalid) found = search_heading(s, i, j, checked, previous, has_previous, true);
+    else if (!found.value_at_heading) found.value = v, found.value_at_heading = true;
   }
   // A shore point: the straight steps' best, then bent ones near it (value_after_bend).
   if (nd.shore_point && found.value < kInvalid) {
@@ -619,7 +623,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
         if (!std::isnan(cubic)) value = cubic, found.value_at_heading = true;
       }
     }
-    // The legs of the heading itself were checked above where land is near.
+    // In open water (near land the check above has valued the heading itself).
     if (!found.value_at_heading) value = value_after_heading(s, nd, found.heading);
     best = std::min(best, s.dt + value);
     heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
