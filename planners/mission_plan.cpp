@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "planners/trajectory.hpp"
-#include "planners/value_sampler.hpp"
 
 namespace tideplan {
 namespace {
@@ -37,28 +36,26 @@ std::optional<UtcSeconds> survey_start(const SurveySite& site, const ValueSample
 
 }  // namespace
 
-MissionPlan plan_mission(const std::vector<ValueFunction>& stages, const Mission& mission,
+MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
                          const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m) {
   MissionPlan plan;
   plan.launch = t0;
-  std::vector<ValueSampler> values;
-  values.reserve(stages.size());
-  for (const ValueFunction& v : stages) values.emplace_back(v);
-  const auto first = values.front().value(t0, x0_m, y0_m);
+  const auto first = stages.front().value(t0, x0_m, y0_m);
   if (!first) return plan;
   plan.expected_s = *first;
+  auto lost = [&](MissionLeg leg) {
+    plan.status = TrajectoryStatus::lost;
+    plan.legs.push_back(std::move(leg));
+    return plan;
+  };
   UtcSeconds t = t0;
   double x = x0_m, y = y0_m;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const bool recovery = k + 1 == stages.size();
     const TargetDisc& disc = recovery ? mission.recovery : mission.sites[k].disc;
     MissionLeg leg;
-    leg.path = optimal_trajectory(values[k], current, disc, t, x, y);
-    if (leg.path.status != TrajectoryStatus::reached) {
-      plan.status = TrajectoryStatus::lost;
-      plan.legs.push_back(std::move(leg));
-      return plan;
-    }
+    leg.path = optimal_trajectory(stages[k], current, disc, t, x, y);
+    if (leg.path.status != TrajectoryStatus::reached) return lost(std::move(leg));
     const UtcSeconds arrival = leg.path.arrival;
     if (recovery) {
       const ArrivalWindow& w = mission.recovery_window;
@@ -66,17 +63,14 @@ MissionPlan plan_mission(const std::vector<ValueFunction>& stages, const Mission
       leg.survey_start = leg.survey_end = std::max(arrival, w.start);
       leg.wait_s = leg.survey_end - arrival;
       plan.end = leg.survey_end;
-      plan.status = in_time ? TrajectoryStatus::reached : TrajectoryStatus::lost;
+      if (!in_time) return lost(std::move(leg));
+      plan.status = TrajectoryStatus::reached;
       plan.legs.push_back(std::move(leg));
       return plan;
     }
     const SurveySite& site = mission.sites[k];
-    const auto start = survey_start(site, values[k + 1], arrival);
-    if (!start) {
-      plan.status = TrajectoryStatus::lost;
-      plan.legs.push_back(std::move(leg));
-      return plan;
-    }
+    const auto start = survey_start(site, stages[k + 1], arrival);
+    if (!start) return lost(std::move(leg));
     leg.survey_start = *start;
     leg.survey_end = *start + site.survey_s;
     leg.wait_s = *start - arrival;

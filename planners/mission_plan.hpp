@@ -9,6 +9,7 @@
 #include "core/products/trajectories.hpp"
 #include "core/solver/mission_solver.hpp"
 #include "planners/current_sampler.hpp"
+#include "planners/value_sampler.hpp"
 
 namespace tideplan {
 
@@ -27,8 +28,9 @@ struct MissionPlan {
   double total_s() const { return end - launch; }
 };
 
-// `stages`: solve_mission's value functions for `mission`.
-MissionPlan plan_mission(const std::vector<ValueFunction>& stages, const Mission& mission,
+// `stages`: samplers of solve_mission's value functions for `mission`, built once for all the
+// plans made from them (a sampler's gradients cost a pass over every layer).
+MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
                          const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m);
 
 }  // namespace tideplan

@@ -22,10 +22,11 @@ TEST_CASE("in a uniform steady current a mission plan's legs are the exact legs,
   const DepartureWindow launch = DepartureWindow::from_duration(0, 3600, 600, 6.5 * 3600);
   const std::vector<ValueFunction> V = solve_mission(flow, m, 1.0, launch, SolverSettings{});
   const CurrentSampler current(flow);
+  const std::vector<ValueSampler> stages(V.begin(), V.end());
   const double leg2 = exact_uniform_steady(5000, 4000, 8500, 8000, 150, 1.0, wx, wy);
   int planned = 0;
   for (const auto& [x, y] : {std::pair{1500.0, 1500.0}, {1000.0, 8000.0}, {9000.0, 1000.0}, {6000.0, 9000.0}}) {
-    const MissionPlan p = plan_mission(V, m, current, 600, x, y);
+    const MissionPlan p = plan_mission(stages, m, current, 600, x, y);
     const double leg1 = exact_uniform_steady(x, y, 5000, 4000, 150, 1.0, wx, wy);
     INFO("from (" << x << ", " << y << "): legs " << p.legs[0].path.travel_time_s() << " s and "
                   << (p.legs.size() > 1 ? p.legs[1].path.travel_time_s() : -1) << " s, exact " << leg1 << " s and " << leg2
@@ -53,6 +54,7 @@ TEST_CASE("in a tidal current the mission plans end inside the recovery window, 
   const DepartureWindow launch = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
   const std::vector<ValueFunction> V = solve_mission(flow, m, 1.0, launch, SolverSettings{});
   const CurrentSampler current(flow);
+  const std::vector<ValueSampler> stages(V.begin(), V.end());
   int reached = 0, tried = 0, waited = 0;
   double worst = 0;
   for (std::size_t k = 0; k < V[0].departures.size(); k += 6)
@@ -60,7 +62,7 @@ TEST_CASE("in a tidal current the mission plans end inside the recovery window, 
       for (int i = 10; i < 101; i += 30) {
         if (!V[0].reachable(V[0].at(k, i, j))) continue;
         ++tried;
-        const MissionPlan p = plan_mission(V, m, current, V[0].departures[k], V[0].grid.x(i), V[0].grid.y(j));
+        const MissionPlan p = plan_mission(stages, m, current, V[0].departures[k], V[0].grid.x(i), V[0].grid.y(j));
         INFO("launch +" << V[0].departures[k] << " s at node (" << i << ", " << j << "): plan " << p.total_s()
                         << " s, V " << p.expected_s << " s, status " << to_string(p.status));
         REQUIRE(p.status == TrajectoryStatus::reached);

@@ -10,12 +10,7 @@
 namespace tideplan {
 
 DepartureWindow later_stage_window(const DepartureWindow& launch) {
-  DepartureWindow w;
-  w.start = launch.start;
-  w.step_s = launch.step_s;
-  w.count = static_cast<int>(std::floor((launch.horizon_end - launch.start) / launch.step_s + 1e-9)) + 1;
-  w.horizon_end = launch.horizon_end;
-  return w;
+  return DepartureWindow::from_duration(launch.start, launch.horizon_end - launch.start, launch.step_s, 0);
 }
 
 TargetValue within_arrival_window(TargetValue g, const ArrivalWindow& window, bool may_wait, double M) {
@@ -69,11 +64,11 @@ UtcSeconds last_useful_arrival(const TargetValue& g, const ValueFunction& next, 
   return -std::numeric_limits<double>::infinity();
 }
 
-// Stage V on the departures of `w`, arrivals on the disc up to `last_arrival` (g = M after it).
+// Stage V on the departures of `w`, arrivals on the disc up to `last_arrival` (g = M after it);
+// M: the mission's unreachable value, the same in every stage (a stage's own horizon is shorter).
 ValueFunction solve_stage(const FlowField& flow, const TargetDisc& disc, double speed_mps, const DepartureWindow& w,
-                          UtcSeconds last_arrival, const SolverSettings& settings, const ProgressFn& progress,
+                          UtcSeconds last_arrival, double M, const SolverSettings& settings, const ProgressFn& progress,
                           const TargetValue& g) {
-  const double M = unreachable_value_for(w, settings);
   const bool possible = last_arrival >= w.start && g(last_arrival) < M;
   const DepartureWindow solved =
       possible ? until_deadline(w, last_arrival, last_arrival + g(last_arrival)) : DepartureWindow{};
@@ -83,13 +78,10 @@ ValueFunction solve_stage(const FlowField& flow, const TargetDisc& disc, double 
     v.grid = flow.grid;
     v.speed_mps = speed_mps;
     v.unreachable_s = M;
-    v.seconds.clear();
-    v.departures.clear();
     if (progress) progress(1.0);
     return padded(std::move(v), w);
   }
   SolverSettings s = settings;
-  // The same M in every stage, that of the whole mission (a stage's own horizon is shorter).
   s.unreachable_s = M;
   return padded(solve_value_function(flow, disc, speed_mps, solved, s, progress, nullptr, g), w);
 }
@@ -109,7 +101,7 @@ std::vector<ValueFunction> solve_mission(const FlowField& flow, const Mission& m
   };
   // The last stage first: to the recovery area, arrivals inside its window.
   const std::size_t last = stages - 1;
-  V[last] = solve_stage(flow, mission.recovery, speed_mps, last == 0 ? launch : later, mission.recovery_window.end,
+  V[last] = solve_stage(flow, mission.recovery, speed_mps, last == 0 ? launch : later, mission.recovery_window.end, M,
                         settings, stage_progress(0), recovery_value(mission.recovery_window, mission.wait_for_recovery, M));
   for (std::size_t k = last; k-- > 0;) {
     const SurveySite& site = mission.sites[k];
@@ -117,7 +109,8 @@ std::vector<ValueFunction> solve_mission(const FlowField& flow, const Mission& m
     TargetValue g = within_arrival_window(stage_target_value(next, site.disc.x_m, site.disc.y_m, site.survey_s, site.may_wait),
                                           site.arrive, site.may_wait, M);
     const UtcSeconds deadline = std::min(site.arrive.end, last_useful_arrival(g, next, site.survey_s));
-    V[k] = solve_stage(flow, site.disc, speed_mps, k == 0 ? launch : later, deadline, settings, stage_progress(last - k), g);
+    V[k] = solve_stage(flow, site.disc, speed_mps, k == 0 ? launch : later, deadline, M, settings, stage_progress(last - k),
+                       g);
   }
   return V;
 }

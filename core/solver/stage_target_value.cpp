@@ -50,13 +50,12 @@ TargetValue stage_target_value(const ValueFunction& next, double site_x_m, doubl
       return survey_s + (t.front() - d) + v.front();
     }
     const std::size_t k = std::min<std::size_t>(std::upper_bound(t.begin(), t.end(), d) - t.begin(), t.size() - 1);
-    // On a layer (to a microsecond) only that layer counts: the last reachable departure is
-    // itself a way on, whatever follows it.
-    if (std::fabs(d - t[k - 1]) < 1e-6) return v[k - 1] < M ? survey_s + v[k - 1] : M;
-    if (std::fabs(d - t[k]) < 1e-6) return v[k] < M ? survey_s + v[k] : M;
-    const double w = (d - t[k - 1]) / (t[k] - t[k - 1]);
-    if (!(v[k - 1] < M) || !(v[k] < M)) return M;
-    return survey_s + (1 - w) * v[k - 1] + w * v[k];
+    // A layer without weight does not count (within a microsecond of the other): the last
+    // reachable departure is itself a way on, whatever follows it.
+    const double span = t[k] - t[k - 1], w = std::clamp((d - t[k - 1]) / span, 0.0, 1.0);
+    const bool uses_before = (1 - w) * span > 1e-6, uses_after = w * span > 1e-6;
+    if ((uses_before && !(v[k - 1] < M)) || (uses_after && !(v[k] < M))) return M;
+    return survey_s + (uses_before ? (1 - w) * v[k - 1] : 0.0) + (uses_after ? w * v[k] : 0.0);
   };
 }
 
