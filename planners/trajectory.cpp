@@ -12,6 +12,9 @@ namespace {
 
 constexpr int kFallbackHeadings = 48;
 
+// |(x, y)|: a square root, not std::hypot, whose care for overflow made it 15 % of a gain map.
+inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
+
 struct State {
   double x, y;
 };
@@ -96,7 +99,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   while (t < t_limit) {
     double u, v;
     if (!current.current(t, x, y, u, v)) return tr;
-    const double dt = L / (r + std::sqrt(u * u + v * v));  // sqrt, not hypot, in this loop: 15 % of a gain map
+    const double dt = L / (r + length(u, v));
 
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double dcx = target.x_m - x, dcy = target.y_m - y;
@@ -127,11 +130,11 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
       ok = in.clear(t, x, y, next.x, next.y) && in.clear(t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
-    if (first) record(t, x, y, ex, ey, std::sqrt((u + r * ex) * (u + r * ex) + (v + r * ey) * (v + r * ey)));
+    if (first) record(t, x, y, ex, ey, length(u + r * ex, v + r * ey));
     first = false;
 
     // Crossing into the disc during the step: where the segment meets the circle.
-    const double sx = next.x - x, sy = next.y - y, seg = std::sqrt(sx * sx + sy * sy);
+    const double sx = next.x - x, sy = next.y - y, seg = length(sx, sy);
     if (target.contains(next.x, next.y)) {
       const double a = sx * sx + sy * sy, b = 2 * (sx * (x - target.x_m) + sy * (y - target.y_m));
       const double c = dcx * dcx + dcy * dcy - target.radius_m * target.radius_m;
@@ -150,7 +153,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     if (options.record_points) {
       double u1, v1, e1x, e1y;
       if (current.current(t, x, y, u1, v1) && value.descent(t, x, y, e1x, e1y))
-        record(t, x, y, e1x, e1y, std::sqrt((u1 + r * e1x) * (u1 + r * e1x) + (v1 + r * e1y) * (v1 + r * e1y)));
+        record(t, x, y, e1x, e1y, length(u1 + r * e1x, v1 + r * e1y));
       else
         record(t, x, y, ex, ey, seg / dt);
     }
