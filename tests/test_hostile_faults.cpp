@@ -78,6 +78,23 @@ bool running(pid_t pid) {
   return close != std::string::npos && line.size() > close + 2 && line[close + 2] != 'Z';
 }
 
+// A first run of the small forecast scenario in `dir` that publishes a set: its link and its
+// run.json, which the failing run after it must leave as they are.
+struct PublishedSet {
+  fs::path yaml, work, link;
+  std::string manifest;
+};
+PublishedSet published_run(const fs::path& dir, const std::string& extra) {
+  PublishedSet p{dir / "s.yaml", dir / "out" / "fc", {}, {}};
+  write_text(p.yaml, small_forecast_scenario(dir, (dir / "map.nc").string(), extra));
+  const ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, p.yaml.string()});
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  p.link = fs::read_symlink(p.work);
+  p.manifest = read_text(p.work / "run.json");
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("a stage hung reading a forecast is ended by run.stage_timeout, naming the file") {
@@ -101,33 +118,21 @@ TEST_CASE("a stage hung reading a forecast is ended by run.stage_timeout, naming
 
 TEST_CASE("a run whose stage hangs ends non-zero within the time limit and publishes nothing") {
   const fs::path dir = temp_dir("fault-run-timeout");
-  write_text(dir / "s.yaml", small_forecast_scenario(dir, (dir / "map.nc").string(), "run:\n  stage_timeout: 3s\n"));
-  const fs::path work = dir / "out" / "fc";
-  ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "s.yaml").string()});
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  const fs::path published = fs::read_symlink(work);
-  const std::string manifest = read_text(work / "run.json");
+  const PublishedSet before = published_run(dir, "run:\n  stage_timeout: 3s\n");
   const fs::path fifo = hanging_forecast(dir);
-  r = run_in(dir, {"FORECAST=" + fifo.string(), "BIN=" TIDEPLAN_BIN_DIR, "/usr/bin/timeout", "60", kRunScenarioScript,
-                   (dir / "s.yaml").string()});
+  const ProgramRun r = run_in(dir, {"FORECAST=" + fifo.string(), "BIN=" TIDEPLAN_BIN_DIR, "/usr/bin/timeout", "60",
+                                    kRunScenarioScript, before.yaml.string()});
   INFO(r.output);
   CHECK(r.status == 1);
   CHECK_THAT(r.output, Catch::Contains("run.stage_timeout (3s) reached while reading " + fifo.string()));
   CHECK_THAT(r.output, Catch::Contains("failed in stage ingest"));
-  CHECK(fs::read_symlink(work) == published);
-  CHECK(read_text(work / "run.json") == manifest);
+  CHECK(fs::read_symlink(before.work) == before.link);
+  CHECK(read_text(before.work / "run.json") == before.manifest);
 }
 
 TEST_CASE("a run whose stage aborts (SIGABRT, as HDF5 inside nc_open on one corrupted file) ends non-zero and publishes nothing") {
   const fs::path dir = temp_dir("fault-run-abort");
-  write_text(dir / "s.yaml", small_forecast_scenario(dir, (dir / "map.nc").string(), ""));
-  const fs::path work = dir / "out" / "fc";
-  ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "s.yaml").string()});
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  const fs::path published = fs::read_symlink(work);
-  const std::string manifest = read_text(work / "run.json");
+  const PublishedSet before = published_run(dir, "");
   // The stages of this build, but ingest aborts where it would open the forecast (the library
   // fault cannot be had on demand: the corrupted file of the issue is not at hand).
   const fs::path bin = dir / "bin";
@@ -141,13 +146,13 @@ TEST_CASE("a run whose stage aborts (SIGABRT, as HDF5 inside nc_open on one corr
              "for a in \"$@\"; do [ \"$a\" = --up-to-date ] && { echo 'stale: a new forecast'; exit 3; }; done\n"
              "kill -ABRT $$\n");
   fs::permissions(bin / "tideplan-ingest", fs::perms::owner_all);
-  r = run_in(dir, {"BIN=" + bin.string(), kRunScenarioScript, (dir / "s.yaml").string()});
+  const ProgramRun r = run_in(dir, {"BIN=" + bin.string(), kRunScenarioScript, before.yaml.string()});
   INFO(r.output);
   CHECK(r.status == 1);
   CHECK_THAT(r.output, Catch::Contains("tideplan-ingest exited with status 134"));
   CHECK_THAT(r.output, Catch::Contains("failed in stage ingest"));
-  CHECK(fs::read_symlink(work) == published);
-  CHECK(read_text(work / "run.json") == manifest);
+  CHECK(fs::read_symlink(before.work) == before.link);
+  CHECK(read_text(before.work / "run.json") == before.manifest);
   CHECK(files_named(dir / "out", ".tmp-").empty());
 }
 
