@@ -73,6 +73,13 @@ deployment:
 
 rendezvous: []            # list of rendezvous plans (docs/scenario.md)
 
+mission:                  # a multi-stage mission to the target, which is the recovery area (docs/missions.md)
+  sites: []               # in visiting order: {name, lon/lat or x_m/y_m, radius_m, survey, may_wait, arrive_between}
+  recovery_between: null  # [ISO, ISO]: recovery only inside this window; null = any time by the horizon
+  wait_for_recovery: true # an early arrival waits at the recovery area for the window to open
+  compare_greedy: true    # also plan each leg as early as possible (one more solve per leg) for the report
+  launch: null            # {lon, lat} or {x_m, y_m}: plan from here; null = the best cell of deployment.candidate_area
+
 export:
   figures: true
   report: true

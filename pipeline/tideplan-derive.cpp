@@ -9,6 +9,7 @@
 #include "io/scenario/derive_request.hpp"
 #include "pipeline/stage/stage_main.hpp"
 #include "planners/derive_products.hpp"
+#include "planners/mission_products.hpp"
 
 using namespace tideplan;
 namespace names = tideplan::artefacts;
@@ -19,13 +20,16 @@ void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
   const ValueArtefact values = read_values(s.artefact(names::kValue));
   const FlowField flow = read_flow(s.artefact(names::kFlow));
-  const DeriveRequest request = derive_request(s, values);
   if (!flow.grid.same_as(values.by_speed.front().grid))
     throw InputError(s.artefact(names::kValue).string() + ": grid differs from " + s.artefact(names::kFlow).string() +
                      " (expected value.nc solved from this flow.nc; rerun tideplan-solve)");
+  DeriveRequest request = derive_request(s, values);
+  request.mission = mission_request(s, values, flow);
 
   std::vector<DeriveNote> notes;
   DerivedProducts out = derive_products(request, values.by_speed, flow, values.target, notes);
+  if (request.mission)
+    derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
   for (const DeriveNote& n : notes) n.warning ? Log::warn(n.text) : Log::info(n.text);
   out.crs_wkt = values.crs_wkt;
   write_maps(s.artefact(names::kMaps), out, {"tideplan-derive", s.name, ""});

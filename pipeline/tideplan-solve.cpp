@@ -1,12 +1,15 @@
 // Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
+#include "core/solver/mission_solver.hpp"
 #include "core/solver/value_solver.hpp"
 #include "io/artefacts/artefact_names.hpp"
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/log.hpp"
 #include "io/scenario/scenario_window.hpp"
+#include "io/stages/mission_in_water.hpp"
 #include "io/stages/target_in_water.hpp"
 #include "io/artefacts/value_artefact.hpp"
 #include "pipeline/stage/stage_main.hpp"
@@ -16,12 +19,42 @@ namespace names = tideplan::artefacts;
 
 namespace {
 
+// The stages of the scenario's mission for the main vehicle, and the greedy legs to compare.
+void solve_mission_stages(const Scenario& s, const FlowField& flow, const DepartureWindow& window,
+                          const Mission& mission, ValueArtefact& out) {
+  {
+    Progress progress("solve mission");
+    out.mission_stages = solve_mission(flow, mission, s.vehicle.speed_mps, window, s.solver,
+                                       [&](double f) { progress.update(f); });
+    progress.finish();
+  }
+  std::size_t reachable = 0;
+  for (float v : out.mission_stages.front().seconds) reachable += out.mission_stages.front().reachable(v);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "mission: %zu stages, %.1f %% of the launch window's space-time can complete it",
+                out.mission_stages.size(), 100.0 * reachable / out.mission_stages.front().seconds.size());
+  Log::info(buf);
+  if (!s.mission.compare_greedy || mission.sites.empty()) return;
+  Progress progress("solve greedy legs");
+  out.greedy_legs = solve_greedy_legs(flow, mission, s.vehicle.speed_mps, window, s.solver,
+                                      [&](double f) { progress.update(f); });
+  progress.finish();
+}
+
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
   const auto flow_path = s.artefact(names::kFlow);
   const FlowHeader header = read_flow_header(flow_path);
   const std::size_t departures = static_cast<std::size_t>(s.window.duration_s / s.window.departure_step_s) + 1;
-  s.check_memory(solver_memory_bytes(header.grid, header.times, departures, s.speeds().size()),
+  // A mission's stages each hold a value function on departures up to the horizon, at most
+  // kMissionStepS apart (counted as at most a minute, the finest internal step likely).
+  const DepartureWindow launch = DepartureWindow::from_duration(0, s.window.duration_s, s.window.departure_step_s,
+                                                                s.window.arrival_margin_s);
+  const std::size_t mission_departures =
+      static_cast<std::size_t>(later_stage_window(launch, mission_step_s(launch, 60)).count);
+  const std::size_t mission_layers =
+      s.mission.enabled() ? (2 * s.mission.sites.size() + 1) * mission_departures : 0;
+  s.check_memory(solver_memory_bytes(header.grid, header.times, departures * s.speeds().size() + mission_layers, 1),
                  flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
                      std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");
@@ -29,6 +62,9 @@ void run(const StageContext& ctx) {
   const DepartureWindow window =
       resolve_window(s, flow.times, read_flow_window_start(flow_path), flow_path.string());
   const TargetDisc target = target_in_water(s, flow);
+  // Checked before any solve, so that a site on land fails in a second.
+  const std::optional<Mission> mission =
+      s.mission.enabled() ? std::optional(mission_in_water(s, flow, window, target)) : std::nullopt;
   Log::info("window " + format_iso8601(window.start) + " + " + format_duration(window.last_departure() - window.start) +
             ", " + std::to_string(window.count) + " departures every " + format_duration(window.step_s) +
             ", grid " + std::to_string(flow.grid.nx) + " x " + std::to_string(flow.grid.ny) + " at " +
@@ -54,6 +90,7 @@ void run(const StageContext& ctx) {
                   100.0 * reachable / out.by_speed.back().seconds.size());
     Log::info(buf);
   }
+  if (mission) solve_mission_stages(s, flow, window, *mission, out);
   write_values(s.artefact(names::kValue), out, {"tideplan-solve", s.name, ""});
   Log::info("wrote " + s.artefact(names::kValue).string());
 }

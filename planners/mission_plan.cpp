@@ -12,12 +12,15 @@ namespace {
 // When to start the survey at a site reached at `arrival`: at once (or when its window opens),
 // or, where waiting is allowed, at the departure layer of the next stage that gives the
 // earliest end; the same choice as the stage's boundary value (core/solver/stage_target_value.cpp).
-std::optional<UtcSeconds> survey_start(const SurveySite& site, const ValueSampler& next, UtcSeconds arrival) {
+// Greedy: the earliest start, whatever comes after.
+std::optional<UtcSeconds> survey_start(const SurveySite& site, const ValueSampler& next, UtcSeconds arrival,
+                                       MissionPolicy policy) {
   if (arrival > site.arrive.end + 1e-6) return std::nullopt;
   const UtcSeconds earliest = std::max(arrival, site.arrive.start);
   if (earliest > arrival && !site.may_wait) return std::nullopt;
+  if (policy == MissionPolicy::greedy) return earliest;
   auto end_if = [&](UtcSeconds start) -> std::optional<double> {
-    const auto v = next.value(start + site.survey_s, site.disc.x_m, site.disc.y_m);
+    const auto v = next.value_near_front(start + site.survey_s, site.disc.x_m, site.disc.y_m);
     if (!v) return std::nullopt;
     return start + site.survey_s + *v;
   };
@@ -37,7 +40,8 @@ std::optional<UtcSeconds> survey_start(const SurveySite& site, const ValueSample
 }  // namespace
 
 MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
-                         const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m) {
+                         const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m,
+                         MissionPolicy policy) {
   MissionPlan plan;
   plan.launch = t0;
   const auto first = stages.front().value(t0, x0_m, y0_m);
@@ -69,7 +73,7 @@ MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission&
       return plan;
     }
     const SurveySite& site = mission.sites[k];
-    const auto start = survey_start(site, stages[k + 1], arrival);
+    const auto start = survey_start(site, stages[k + 1], arrival, policy);
     if (!start) return lost(std::move(leg));
     leg.survey_start = *start;
     leg.survey_end = *start + site.survey_s;

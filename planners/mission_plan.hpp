@@ -23,14 +23,21 @@ struct MissionLeg {
 struct MissionPlan {
   TrajectoryStatus status = TrajectoryStatus::unreachable;
   UtcSeconds launch = 0, end = 0;  // end: recovered (inside its window)
-  double expected_s = 0;           // V of the first stage at the launch: the planned total
+  double expected_s = 0;           // V of the first stage at the launch: the planned total (optimal)
   std::vector<MissionLeg> legs;    // one per site, then the recovery leg
   double total_s() const { return end - launch; }
 };
 
-// `stages`: samplers of solve_mission's value functions for `mission`, built once for all the
-// plans made from them (a sampler's gradients cost a pass over every layer).
+enum class MissionPolicy {
+  optimal,  // `stages` are solve_mission's: each leg serves the rest of the mission
+  greedy,   // `stages` are solve_greedy_legs' then the recovery stage: each leg as early as
+            // possible, each survey started on arrival (or when its window opens)
+};
+
+// `stages`: samplers of the value functions of `policy`, built once for all the plans made
+// from them (a sampler's gradients cost a pass over every layer).
 MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
-                         const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m);
+                         const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m,
+                         MissionPolicy policy = MissionPolicy::optimal);
 
 }  // namespace tideplan

@@ -86,7 +86,9 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     record(t0, x0, y0, 0, 1, 0);
     return tr;
   }
-  const auto V0 = value.value(t0, x0, y0);
+  // Near the front where the horizon (or a later stage's deadline) cuts reachability off
+  // between two departure layers, the layer that reaches lends its value, as along the path.
+  const auto V0 = value.value_near_front(t0, x0, y0);
   if (!V0) return tr;  // unreachable: no path
   tr.expected_time_s = *V0;
   tr.status = TrajectoryStatus::lost;

@@ -93,18 +93,28 @@ TEST_CASE("a mission with two surveys and a recovery window equals the best choi
   const DepartureWindow launch = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
   const std::vector<ValueFunction> V = solve_mission(flow, m, 1.0, launch, SolverSettings{});
   REQUIRE(V.size() == 3);
-  REQUIRE(V[0].departures.size() == 19);
-  REQUIRE(V[2].departures.size() == 55);  // the later stages: every 10 min up to the horizon
+  // Finer than the launch window's 10 min where the solver's internal step allows (here it is
+  // 5 min): over the launch window, then to the horizon.
+  const double step = V[0].departures[1] - V[0].departures[0];
+  REQUIRE(step == Approx(mission_step_s(launch, internal_step_s(flow, 1.0, launch, SolverSettings{}))));
+  REQUIRE(step == Approx(300));
+  REQUIRE(std::fmod(launch.step_s, step) == Approx(0).margin(1e-6));
+  REQUIRE(V[0].departures.back() == Approx(launch.last_departure()));
+  REQUIRE(V[2].departures.back() == Approx(launch.horizon_end));
 
   const BruteForce brute(m, launch.horizon_end);
-  // The stages' values are known at their departures, every 10 min: the last departure before
-  // a deadline may fall up to a step short of it at each of the two survey sites.
-  Mission earlier = m;
-  earlier.recovery_window.end -= 2 * launch.step_s;
-  const BruteForce margin(earlier, launch.horizon_end);
-  std::size_t compared = 0, unreachable_both = 0, lost_at_deadline = 0;
+  // The stages' values are known at their departures: the last departure before a deadline
+  // may fall up to a step short of it at each of the two survey sites. And the solver's own
+  // error (0.06 % mean, a few minutes over the mission) lets it make a deadline that the exact
+  // legs miss by less than one of the scenario's departure steps.
+  Mission earlier = m, later = m;
+  earlier.recovery_window.end -= 2 * step;
+  later.recovery_window.end += launch.step_s;
+  const BruteForce margin(earlier, launch.horizon_end), slack(later, launch.horizon_end);
+  std::size_t compared = 0, unreachable_both = 0, lost_at_deadline = 0, made_at_deadline = 0;
   double sum_rel = 0, worst_s = 0;
-  for (std::size_t k = 0; k < V[0].departures.size(); k += 3)
+  const std::size_t every_30_min = static_cast<std::size_t>(std::lround(1800 / step));
+  for (std::size_t k = 0; k < V[0].departures.size(); k += every_30_min)
     for (int j = 5; j < 101; j += 15)
       for (int i = 5; i < 101; i += 15) {
         const double t0 = V[0].departures[k], x = V[0].grid.x(i), y = V[0].grid.y(j);
@@ -113,8 +123,12 @@ TEST_CASE("a mission with two surveys and a recovery window equals the best choi
         INFO("launch at +" << t0 << " s from (" << x << ", " << y << "): V " << v << " s, brute force " << want << " s");
         if (!std::isfinite(want)) {
           // Only a launch whose every plan misses the recovery window may be unreachable.
-          CHECK_FALSE(V[0].reachable(v));
-          ++unreachable_both;
+          if (V[0].reachable(v)) {
+            CHECK(std::isfinite(slack.mission_time(t0, x, y)));
+            ++made_at_deadline;
+          } else {
+            ++unreachable_both;
+          }
           continue;
         }
         if (!V[0].reachable(v) && !std::isfinite(margin.mission_time(t0, x, y))) {
@@ -127,13 +141,15 @@ TEST_CASE("a mission with two surveys and a recovery window equals the best choi
         ++compared;
       }
   INFO(compared << " launches compared, " << unreachable_both << " unreachable in both, " << lost_at_deadline
-                << " within 30 min of the deadline and unreachable; mean relative difference " << sum_rel / compared
-                << ", worst " << worst_s << " s");
+                << " within two steps (" << 2 * step << " s) of the deadline and unreachable, " << made_at_deadline
+                << " within " << launch.step_s << " s past it and reachable; mean relative difference " << sum_rel / compared << ", worst "
+                << worst_s << " s");
   CHECK(compared > 200);
   CHECK(unreachable_both > 10);
   CHECK(lost_at_deadline < compared / 20);
+  CHECK(made_at_deadline < compared / 20);
   CHECK(sum_rel / compared < 0.002);
-  // The stages' values are linear in time between departures 10 min apart, across the kinks
-  // where waiting for the recovery window starts or stops paying: within one departure step.
+  // Within one step of the scenario's departures (the stages' values are linear in time
+  // between layers, across the kinks where waiting for a window starts or stops paying).
   CHECK(worst_s < launch.step_s);
 }

@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "core/departure_window.hpp"
+#include "core/mission.hpp"
 #include "core/grid/plane_grid.hpp"
 #include "core/products/deployment.hpp"
 #include "core/products/isochrone_maps.hpp"
 #include "core/products/map_layer.hpp"
+#include "core/products/mission_products.hpp"
 #include "core/products/rendezvous_maps.hpp"
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"
@@ -35,6 +37,15 @@ struct RendezvousRequest {
   std::vector<FollowerRequest> followers;
 };
 
+// A multi-stage mission to plan (docs/missions.md), its sites in the plane of the grid.
+struct MissionRequest {
+  Mission mission;
+  std::vector<std::string> site_names;
+  std::optional<PlanePoint> launch;  // none: the candidate cell of least total mission time
+  bool greedy = false;               // also the greedy schedule (value.nc has its legs)
+  double launch_step_s = 600;        // the scenario's departure step: the schedules compared at each
+};
+
 // Every speed named here has a value function, every time lies in the departure window and
 // every place in the grid (io/scenario/derive_request.cpp checks).
 struct DeriveRequest {
@@ -45,6 +56,7 @@ struct DeriveRequest {
   std::vector<UtcSeconds> isochrone_departures;
   double isochrone_step_s = 600;
   std::vector<RendezvousRequest> rendezvous;
+  std::optional<MissionRequest> mission;
   int threads = 0;
 };
 
@@ -63,8 +75,10 @@ struct DerivedProducts {
   std::optional<BestDeployment> best;  // within the candidate area; none when no cell reaches
   Isochrones isochrones;               // no departures: no isochrone variables
   std::vector<RendezvousPair> rendezvous;
-  // The best deployment's path first ("deployment/<vehicle>"), then the rendezvous vehicles'.
+  // The best deployment's path first ("deployment/<vehicle>"), then the rendezvous vehicles',
+  // then a mission's legs ("<schedule>/<n>-<stop>").
   std::vector<NamedTrajectory> trajectories;
+  std::optional<MissionProducts> mission;  // with a `mission:` section
 
   const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };

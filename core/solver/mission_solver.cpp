@@ -9,9 +9,33 @@
 
 namespace tideplan {
 
-DepartureWindow later_stage_window(const DepartureWindow& launch) {
-  return DepartureWindow::from_duration(launch.start, launch.horizon_end - launch.start, launch.step_s, 0);
+double mission_step_s(const DepartureWindow& launch, double internal_step_s) {
+  const int n = std::max(1, static_cast<int>(std::ceil(launch.step_s / internal_step_s - 1e-9)));
+  for (int d = 1; d <= n; ++d)  // the coarsest divisor step within kMissionStepS
+    if (n % d == 0 && launch.step_s / d <= kMissionStepS + 1e-9) return launch.step_s / d;
+  return launch.step_s / n;
 }
+
+DepartureWindow mission_launch_window(const DepartureWindow& launch, double step_s) {
+  return DepartureWindow::from_duration(launch.start, launch.last_departure() - launch.start, step_s,
+                                        launch.horizon_end - launch.last_departure());
+}
+
+DepartureWindow later_stage_window(const DepartureWindow& launch, double step_s) {
+  return DepartureWindow::from_duration(launch.start, launch.horizon_end - launch.start, step_s, 0);
+}
+
+namespace {
+
+// Both stage windows for this flow, speed and launch window.
+std::pair<DepartureWindow, DepartureWindow> stage_windows(const FlowField& flow, double speed_mps,
+                                                          const DepartureWindow& launch,
+                                                          const SolverSettings& settings) {
+  const double step = mission_step_s(launch, internal_step_s(flow, speed_mps, launch, settings));
+  return {mission_launch_window(launch, step), later_stage_window(launch, step)};
+}
+
+}  // namespace
 
 TargetValue within_arrival_window(TargetValue g, const ArrivalWindow& window, bool may_wait, double M) {
   return [g = std::move(g), window, may_wait, M](UtcSeconds t) {
@@ -92,7 +116,7 @@ std::vector<ValueFunction> solve_mission(const FlowField& flow, const Mission& m
                                          const DepartureWindow& launch, const SolverSettings& settings,
                                          const ProgressFn& progress) {
   const std::size_t stages = mission.sites.size() + 1;
-  const DepartureWindow later = later_stage_window(launch);
+  const auto [first, later] = stage_windows(flow, speed_mps, launch, settings);
   const double M = unreachable_value_for(launch, settings);
   std::vector<ValueFunction> V(stages);
   auto stage_progress = [&](std::size_t done) -> ProgressFn {
@@ -101,7 +125,7 @@ std::vector<ValueFunction> solve_mission(const FlowField& flow, const Mission& m
   };
   // The last stage first: to the recovery area, arrivals inside its window.
   const std::size_t last = stages - 1;
-  V[last] = solve_stage(flow, mission.recovery, speed_mps, last == 0 ? launch : later, mission.recovery_window.end, M,
+  V[last] = solve_stage(flow, mission.recovery, speed_mps, last == 0 ? first : later, mission.recovery_window.end, M,
                         settings, stage_progress(0), recovery_value(mission.recovery_window, mission.wait_for_recovery, M));
   for (std::size_t k = last; k-- > 0;) {
     const SurveySite& site = mission.sites[k];
@@ -109,10 +133,26 @@ std::vector<ValueFunction> solve_mission(const FlowField& flow, const Mission& m
     TargetValue g = within_arrival_window(stage_target_value(next, site.disc.x_m, site.disc.y_m, site.survey_s, site.may_wait),
                                           site.arrive, site.may_wait, M);
     const UtcSeconds deadline = std::min(site.arrive.end, last_useful_arrival(g, next, site.survey_s));
-    V[k] = solve_stage(flow, site.disc, speed_mps, k == 0 ? launch : later, deadline, M, settings, stage_progress(last - k),
+    V[k] = solve_stage(flow, site.disc, speed_mps, k == 0 ? first : later, deadline, M, settings, stage_progress(last - k),
                        g);
   }
   return V;
+}
+
+std::vector<ValueFunction> solve_greedy_legs(const FlowField& flow, const Mission& mission, double speed_mps,
+                                             const DepartureWindow& launch, const SolverSettings& settings,
+                                             const ProgressFn& progress) {
+  const auto [first, later] = stage_windows(flow, speed_mps, launch, settings);
+  SolverSettings s = settings;
+  s.unreachable_s = unreachable_value_for(launch, settings);  // the mission's M, as in solve_mission
+  std::vector<ValueFunction> legs;
+  const std::size_t n = mission.sites.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    ProgressFn leg_progress;
+    if (progress) leg_progress = [&progress, k, n](double f) { progress((double(k) + f) / double(n)); };
+    legs.push_back(solve_value_function(flow, mission.sites[k].disc, speed_mps, k == 0 ? first : later, s, leg_progress));
+  }
+  return legs;
 }
 
 }  // namespace tideplan

@@ -84,6 +84,13 @@ double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) 
   return std::max(86400.0, 10.0 * (w.horizon_end - w.start));
 }
 
+double internal_step_s(const FlowField& flow, double speed_mps, const DepartureWindow& window,
+                       const SolverSettings& settings) {
+  const double target = settings.internal_step_s > 0 ? settings.internal_step_s
+                                                     : step_length_m(settings, flow.grid) / (speed_mps + flow.max_speed_mps());
+  return window.count > 1 ? window.step_s / std::max(1.0, std::ceil(window.step_s / target - 1e-9)) : target;
+}
+
 double solver_memory_bytes(const PlaneGrid& g, std::size_t flow_times, std::size_t departures,
                            std::size_t speeds) {
   // Flow: u, v, clearance (3 x 4) and obstacle (1) per layer; value: 4 per departure and speed;

@@ -68,6 +68,12 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
 // Longest move of one internal step: max_step_length_m, at most max_step_cells cells.
 double step_length_m(const SolverSettings& settings, const PlaneGrid& grid);
 
+// The internal step solve_value_function takes over `window`'s departures: settings'
+// internal_step_s, or the step that moves the vehicle at most step_length_m, dividing the
+// departure step.
+double internal_step_s(const FlowField& flow, double speed_mps, const DepartureWindow& window,
+                       const SolverSettings& settings);
+
 // Unreachable value M for a window when the settings leave it automatic.
 double unreachable_value_for(const DepartureWindow& window, const SolverSettings& settings);
 

@@ -1,5 +1,6 @@
 #include "io/artefacts/artefact_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -118,6 +119,31 @@ void put_target_attributes(NcFile& nc, const TargetDisc& target) {
 TargetDisc read_target_attributes(const NcFile& nc) {
   return {required_global_number(nc, "target_x_m"), required_global_number(nc, "target_y_m"),
           required_global_number(nc, "target_radius_m")};
+}
+
+void put_text(NcFile& nc, const std::string& var, const std::vector<std::string>& names, std::size_t width) {
+  std::vector<char> buf(names.size() * width, '\0');
+  for (std::size_t k = 0; k < names.size(); ++k) std::copy(names[k].begin(), names[k].end(), &buf[k * width]);
+  nc.check(nc_put_var_text(nc.id(), nc.var(var), buf.data()), "writing '" + var + "'");
+}
+
+std::vector<std::string> get_text(const NcFile& nc, const std::string& var) {
+  const auto shape = nc.var_shape(var);
+  if (shape.size() != 2) nc.fail("variable '" + var + "' must be (item, strlen) characters");
+  std::vector<char> buf(shape[0] * shape[1]);
+  nc.check(nc_get_var_text(nc.id(), nc.var(var), buf.data()), "reading '" + var + "'", true);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < shape[0]; ++k) {
+    const char* s = &buf[k * shape[1]];
+    out.emplace_back(s, std::find(s, s + shape[1], '\0'));
+  }
+  return out;
+}
+
+std::size_t max_name(const std::vector<std::string>& names) {
+  std::size_t w = 1;
+  for (const auto& n : names) w = std::max(w, n.size());
+  return w;
 }
 
 }  // namespace tideplan

@@ -36,5 +36,10 @@ double required_global_number(const NcFile& nc, const std::string& att);
 // The target disc as global attributes target_x_m, target_y_m, target_radius_m.
 void put_target_attributes(NcFile& nc, const TargetDisc& target);
 TargetDisc read_target_attributes(const NcFile& nc);
+// Names as an (item, length) character variable: written with the width of the longest
+// (max_name), read back without their padding.
+void put_text(NcFile& nc, const std::string& var, const std::vector<std::string>& names, std::size_t width);
+std::vector<std::string> get_text(const NcFile& nc, const std::string& var);
+std::size_t max_name(const std::vector<std::string>& names);
 
 }  // namespace tideplan

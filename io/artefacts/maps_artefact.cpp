@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/artefacts/mission_schedules.hpp"
 #include "io/atomic_output.hpp"
 #include "io/cf_time.hpp"
 
@@ -49,25 +50,6 @@ void flags(NcFile& nc, const std::string& var, const std::vector<int>& values, c
   nc.put_att(var, "flag_meanings", meanings);
 }
 
-void put_text(NcFile& nc, const std::string& var, const std::vector<std::string>& names, std::size_t width) {
-  std::vector<char> buf(names.size() * width, '\0');
-  for (std::size_t k = 0; k < names.size(); ++k) std::copy(names[k].begin(), names[k].end(), &buf[k * width]);
-  nc.check(nc_put_var_text(nc.id(), nc.var(var), buf.data()), "writing '" + var + "'");
-}
-
-std::vector<std::string> get_text(const NcFile& nc, const std::string& var) {
-  const auto shape = nc.var_shape(var);
-  if (shape.size() != 2) nc.fail("variable '" + var + "' must be (item, strlen) characters");
-  std::vector<char> buf(shape[0] * shape[1]);
-  nc.check(nc_get_var_text(nc.id(), nc.var(var), buf.data()), "reading '" + var + "'", true);
-  std::vector<std::string> out;
-  for (std::size_t k = 0; k < shape[0]; ++k) {
-    const char* s = &buf[k * shape[1]];
-    out.emplace_back(s, std::find(s, s + shape[1], '\0'));
-  }
-  return out;
-}
-
 std::string intervals_text(const std::vector<DepartureInterval>& allowed) {
   if (allowed.empty()) return "whole window";
   std::string s;
@@ -75,11 +57,6 @@ std::string intervals_text(const std::vector<DepartureInterval>& allowed) {
   return s;
 }
 
-std::size_t max_name(const std::vector<std::string>& names) {
-  std::size_t w = 1;
-  for (const auto& n : names) w = std::max(w, n.size());
-  return w;
-}
 
 // The best deployment as global attributes (times in UTC seconds): absent when none.
 void put_best_deployment(NcFile& nc, const std::optional<BestDeployment>& b) {
@@ -240,6 +217,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       put_text(nc, "trajectory_name", names, max_name(names));
       nc.check(nc_redef(nc.id()), "re-entering define mode");
     }
+    if (a.mission) define_mission_schedules(nc, *a.mission);
     nc.end_definitions();
     write_plane_axes(nc, g);
 
@@ -343,6 +321,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       nc.write("trajectory_speed_over_ground", sog.data());
       nc.write("trajectory_path_length", s.data());
     }
+    if (a.mission) write_mission_schedules(nc, *a.mission);
     nc.close();
   }
   out.commit();
@@ -444,6 +423,7 @@ MapsArtefact read_maps(const fs::path& path) {
       a.trajectories.push_back(std::move(t));
     }
   }
+  a.mission = read_mission_schedules(nc);
   return a;
 }
 

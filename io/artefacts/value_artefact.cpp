@@ -9,6 +9,50 @@
 namespace fs = std::filesystem;
 
 namespace tideplan {
+namespace {
+
+// A stack of value functions on a shared grid, the first possibly on fewer departures than the
+// others (the launch window, the start of the later stages' departures): stored on the later
+// departures, the first padded with M, its own count in the attribute `launch_departures`.
+void define_stack(NcFile& nc, const std::string& var, const std::string& dim, const std::vector<ValueFunction>& stack,
+                  const std::string& long_name) {
+  nc.define_dim(dim, stack.size());
+  nc.define_var(var, NC_FLOAT, {dim, "mission_time", "y", "x"}, true);
+  nc.put_att(var, "long_name", long_name);
+  nc.put_att(var, "units", "s");
+  nc.put_att_typed(var, "_FillValue", NC_FLOAT, {stack.front().unreachable_s});
+  nc.put_att(var, "launch_departures", double(stack.front().departures.size()));
+  attach_grid_mapping(nc, var);
+}
+
+void write_stack(NcFile& nc, const std::string& var, const std::vector<ValueFunction>& stack, std::size_t times) {
+  const ValueFunction& any = stack.front();
+  const std::size_t layer = any.grid.size();
+  for (std::size_t k = 0; k < stack.size(); ++k) {
+    std::vector<float> padded = stack[k].seconds;
+    padded.resize(layer * times, static_cast<float>(any.unreachable_s));
+    nc.write_slab(var, {k, 0, 0, 0}, {1, times, std::size_t(any.grid.ny), std::size_t(any.grid.nx)}, padded.data());
+  }
+}
+
+std::vector<ValueFunction> read_stack(const NcFile& nc, const std::string& var, const std::string& dim,
+                                      const ValueFunction& like, const std::vector<UtcSeconds>& times) {
+  std::vector<ValueFunction> out;
+  if (!nc.has_var(var)) return out;
+  const std::size_t first = static_cast<std::size_t>(nc.number_att(var, "launch_departures").value_or(0));
+  if (first < 1 || first > times.size()) nc.fail("variable '" + var + "': attribute 'launch_departures' out of range");
+  const PlaneGrid& g = like.grid;
+  for (std::size_t k = 0; k < nc.dim_length(dim); ++k) {
+    ValueFunction v = like;
+    const std::size_t n = k == 0 ? first : times.size();
+    v.departures.assign(times.begin(), times.begin() + n);
+    v.seconds = nc.read_floats(var, {k, 0, 0, 0}, {1, n, std::size_t(g.ny), std::size_t(g.nx)});
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace
 
 void write_values(const fs::path& path, const ValueArtefact& a, const Provenance& prov) {
   if (a.by_speed.empty()) throw std::logic_error("write_values: no value function");
@@ -45,6 +89,15 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
                "unreachable cells (the target cannot be reached by horizon_end, obstacles, cells cut off) "
                "hold unreachable_value, which is also the _FillValue");
     attach_grid_mapping(nc, "value_function");
+    const std::vector<UtcSeconds>& later =
+        a.mission_stages.empty() ? first.departures : a.mission_stages.back().departures;
+    if (!a.mission_stages.empty()) {
+      define_time_axis(nc, "mission_time", later.size(), "departure time of a mission stage");
+      define_stack(nc, "mission_value", "stage", a.mission_stages,
+                   "least time to the end of the mission from leaving at this time for this stage's site");
+      if (!a.greedy_legs.empty())
+        define_stack(nc, "greedy_value", "greedy_leg", a.greedy_legs, "least time to this leg's site, nothing after");
+    }
     nc.end_definitions();
     nc.write("time", first.departures.data());
     std::vector<double> speeds;
@@ -56,6 +109,11 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       nc.write_slab("value_function", {s, 0, 0, 0},
                     {1, nt, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
                     a.by_speed[s].seconds.data());
+    if (!a.mission_stages.empty()) {
+      nc.write("mission_time", later.data());
+      write_stack(nc, "mission_value", a.mission_stages, later.size());
+      if (!a.greedy_legs.empty()) write_stack(nc, "greedy_value", a.greedy_legs, later.size());
+    }
     nc.close();
   }
   out.commit();
@@ -85,6 +143,16 @@ ValueArtefact read_values(const fs::path& path) {
     v.seconds = nc.read_floats("value_function", {s, 0, 0, 0},
                                {1, times.size(), std::size_t(g.ny), std::size_t(g.nx)});
     a.by_speed.push_back(std::move(v));
+  }
+  if (nc.has_var("mission_value")) {
+    const std::vector<UtcSeconds> later = read_cf_times(nc, "mission_time");
+    ValueFunction like;
+    like.grid = g;
+    like.speed_mps = speeds.front();
+    like.unreachable_s = M;
+    like.horizon_end = horizon;
+    a.mission_stages = read_stack(nc, "mission_value", "stage", like, later);
+    a.greedy_legs = read_stack(nc, "greedy_value", "greedy_leg", like, later);
   }
   return a;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // value.nc: V(speed, time, y, x), one value function per distinct vehicle speed, at every
-// departure time of the window (docs/artefacts.md).
+// departure time of the window; with a mission, each stage's V(stage, mission_time, y, x) for
+// the main vehicle and each greedy leg's (docs/artefacts.md).
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -18,6 +19,10 @@ struct ValueArtefact {
   TargetDisc target;
   std::string crs_wkt;
   SolverSettings settings;
+  // A mission's stages, first to last (core/solver/mission_solver.hpp), and the greedy legs to
+  // each site (solve_greedy_legs); empty without a mission. The first of each on the launch
+  // window, the others on the later stages' departures.
+  std::vector<ValueFunction> mission_stages, greedy_legs;
 
   // The value function of a vehicle speed (same_speed); nullptr when value.nc has none.
   const ValueFunction* for_speed(double speed_mps) const { return value_function_for_speed(by_speed, speed_mps); }

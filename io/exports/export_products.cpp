@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <cstdlib>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "io/artefacts/artefact_names.hpp"
@@ -94,6 +95,7 @@ VectorProducts write_vectors(const Scenario& s, const FlowField& flow, const Map
   if (!maps.isochrones.departures.empty()) v.isochrones = &maps.isochrones;
   for (const auto& r : maps.rendezvous) v.rendezvous.push_back(&r);
   flow.obstacles_at(origin, v.land);
+  if (maps.mission) v.mission = &*maps.mission;
   v.provenance = meta;
   write_geopackage(s.artefact(artefacts::kGeoPackage), v);
   Log::info("wrote " + s.artefact(artefacts::kGeoPackage).string() + " (" + std::to_string(v.trajectories.size()) +
@@ -101,11 +103,39 @@ VectorProducts write_vectors(const Scenario& s, const FlowField& flow, const Map
   return v;
 }
 
+// The optimal mission's legs as one path for the vehicle ("mission/<vehicle>"): each leg
+// ends on a site's disc and the next starts from its centre when the survey ends, so the
+// waypoints run through the whole mission in time order. None when a leg was not flown.
+std::optional<NamedTrajectory> whole_mission(const MapsArtefact& maps) {
+  NamedTrajectory whole;
+  whole.name = "mission/" + maps.vehicle_name;
+  whole.speed_mps = maps.speed_mps;
+  whole.mismatch_s = NAN;
+  double length = 0;
+  for (const NamedTrajectory& t : maps.trajectories) {
+    if (t.name.rfind("mission/", 0) != 0) continue;
+    if (t.path.status != TrajectoryStatus::reached) return std::nullopt;
+    if (whole.path.points.empty()) whole.path.departure = t.path.departure;
+    for (TrajectoryPoint q : t.path.points) {
+      q.path_length_m += length;
+      whole.path.points.push_back(q);
+    }
+    length += t.path.path_length_m;
+    whole.path.arrival = t.path.arrival;
+  }
+  if (whole.path.points.empty()) return std::nullopt;
+  whole.path.status = TrajectoryStatus::reached;
+  whole.path.path_length_m = length;
+  return whole;
+}
+
 void write_waypoints(const Scenario& s, const MapsArtefact& maps) {
   const Projection projection(maps.crs_wkt);
   const fs::path dir = s.work_dir / artefacts::kWaypointFolder;
   fs::create_directories(dir);
-  for (const NamedTrajectory& t : maps.trajectories) {
+  std::vector<NamedTrajectory> paths = maps.trajectories;
+  if (auto whole = whole_mission(maps)) paths.push_back(std::move(*whole));
+  for (const NamedTrajectory& t : paths) {
     if (t.path.points.empty()) continue;
     const std::string stem = file_stem(t.name.substr(0, t.name.find('/')), t.name.substr(t.name.find('/') + 1));
     write_waypoints_csv(dir / (stem + ".csv"), t, projection);

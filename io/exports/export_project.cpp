@@ -107,6 +107,11 @@ QgisProject export_project(const ExportProvenance& prov, const VectorProducts& v
     rendezvous.layers.push_back(vector_layer("rendezvous_level_sets", "same-time arrival lines"));
     rendezvous.layers.push_back(vector_layer("rendezvous_bands", "arrival bands (within eps)"));
   }
+  ProjectGroup mission{"Mission: sites, stops and total time", {}};
+  if (v.mission) {
+    mission.layers.push_back(vector_layer("mission_stops", "stops (arrival, wait, survey)"));
+    mission.layers.push_back(vector_layer("mission_sites", "survey sites and recovery area"));
+  }
   ProjectGroup maps{"Decision maps", {}};
   ProjectGroup values{"Value function per departure", {}};
   for (const auto& [file, name] : kMapNames)
@@ -121,13 +126,15 @@ QgisProject export_project(const ExportProvenance& prov, const VectorProducts& v
       value_layers(r, prov.vehicle_name, values);
     else if (r.file.rfind("value_", 0) == 0)
       value_layers(r, stem(r.file).substr(6), values);
+    else if (r.file.rfind("mission_", 0) == 0)
+      mission.layers.push_back(raster_layer(r, r.title.empty() ? stem(r.file) : r.title, r.file == "mission_time.tif"));
     else if (!known_map(r.file))
       maps.layers.push_back(raster_layer(r, r.title.empty() ? stem(r.file) : r.title, false));
   }
   ProjectGroup inputs{"Inputs", {}};
   if (!v.land.empty()) inputs.layers.push_back(vector_layer("land", "land and obstacles at the window start"));
 
-  for (ProjectGroup* g : {&plans, &rendezvous, &maps, &values, &inputs})
+  for (ProjectGroup* g : {&plans, &mission, &rendezvous, &maps, &values, &inputs})
     if (!g->layers.empty()) p.groups.push_back(std::move(*g));
   return p;
 }

@@ -38,6 +38,38 @@ std::string position(const Projection& p, double x, double y) {
   return buf;
 }
 
+// The mission's schedules: per stop its window and the plan's times, with the totals.
+std::string mission_json(const Projection& proj, const MissionProducts& m) {
+  std::ostringstream j;
+  j << "{\"schedules\": [";
+  for (std::size_t k = 0; k < m.schedules.size(); ++k) {
+    const MissionSchedule& s = m.schedules[k];
+    j << (k ? ",\n    " : "\n    ") << "{\"name\": " << quoted(s.name) << ", \"status\": " << quoted(to_string(s.status))
+      << ", \"launch\": " << time_or_null(s.launch) << ", \"launch_position\": " << position(proj, s.launch_x_m, s.launch_y_m)
+      << ", \"end\": " << time_or_null(s.end) << ", \"total_s\": " << num(s.total_s())
+      << ", \"expected_s\": " << num(s.expected_s) << ", \"stops\": [";
+    for (std::size_t q = 0; q < s.stops.size(); ++q) {
+      const MissionStop& p = s.stops[q];
+      j << (q ? ", " : "") << "{\"name\": " << quoted(p.name) << ", \"position\": " << position(proj, p.x_m, p.y_m)
+        << ", \"radius_m\": " << num(p.radius_m) << ", \"survey_s\": " << num(p.survey_s)
+        << ", \"window\": [" << time_or_null(p.window_start) << ", " << time_or_null(p.window_end) << "]"
+        << ", \"arrival\": " << time_or_null(p.arrival) << ", \"survey_start\": " << time_or_null(p.survey_start)
+        << ", \"survey_end\": " << time_or_null(p.survey_end) << ", \"wait_s\": " << num(p.wait_s())
+        << ", \"leg_length_m\": " << num(p.leg_length_m) << ", \"window_met\": " << (p.window_met() ? "true" : "false")
+        << "}";
+    }
+    j << "]}";
+  }
+  j << "],\n    \"by_launch_time\": [";
+  for (std::size_t k = 0; k < m.by_launch_time.size(); ++k) {
+    const LaunchComparison& c = m.by_launch_time[k];
+    j << (k ? ", " : "") << "{\"launch\": " << time_or_null(c.launch) << ", \"optimal_s\": " << num(c.optimal_s)
+      << ", \"greedy_s\": " << num(c.greedy_s) << "}";
+  }
+  j << "]}";
+  return j.str();
+}
+
 }  // namespace
 
 void write_export_summary(const std::filesystem::path& path, const Scenario& s, const ExportProvenance& prov,
@@ -94,7 +126,8 @@ void write_export_summary(const std::filesystem::path& path, const Scenario& s, 
       << ", \"start\": "
       << (t.path.points.empty() ? "null" : position(proj, t.path.points[0].x_m, t.path.points[0].y_m)) << "}";
   }
-  j << "],\n  \"rasters\": [";
+  j << "],\n  \"mission\": " << (maps.mission ? mission_json(proj, *maps.mission) : "null");
+  j << ",\n  \"rasters\": [";
   for (std::size_t k = 0; k < rasters.size(); ++k) j << (k ? ", " : "") << quoted(rasters[k]);
   j << "]\n}\n";
   AtomicOutput file(path);

@@ -10,51 +10,12 @@
 
 #include "io/atomic_output.hpp"
 #include "io/exports/geopackage_styles.hpp"
+#include "io/exports/mission_stops_layer.hpp"
+#include "io/exports/ogr_layer.hpp"
 #include "io/exports/raster_contours.hpp"
 
 namespace tideplan {
 namespace {
-
-struct Closer {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-
-class Layer {
- public:
-  Layer(GDALDataset& ds, const std::string& name, OGRwkbGeometryType type, OGRSpatialReference& srs,
-        const std::vector<std::pair<std::string, OGRFieldType>>& fields)
-      : name_(name) {
-    layer_ = ds.CreateLayer(name.c_str(), &srs, type, nullptr);
-    if (!layer_) throw std::runtime_error("GeoPackage: cannot create layer " + name + ": " + CPLGetLastErrorMsg());
-    for (const auto& [n, t] : fields) {
-      OGRFieldDefn f(n.c_str(), t);
-      if (layer_->CreateField(&f) != OGRERR_NONE) throw std::runtime_error("GeoPackage: field " + n + " of " + name);
-    }
-  }
-  OGRFeature* feature() { return new OGRFeature(layer_->GetLayerDefn()); }
-  void add(OGRFeature* f) {
-    const OGRErr e = layer_->CreateFeature(f);
-    delete f;
-    if (e != OGRERR_NONE) throw std::runtime_error("GeoPackage: cannot write a feature of " + name_);
-  }
-
- private:
-  std::string name_;
-  OGRLayer* layer_ = nullptr;
-};
-
-void set_time(OGRFeature* f, const char* field, UtcSeconds t) {
-  if (!std::isfinite(t)) return;
-  const std::time_t whole = static_cast<std::time_t>(std::floor(t));
-  std::tm tm{};
-  gmtime_r(&whole, &tm);
-  f->SetField(field, tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min,
-              static_cast<float>(tm.tm_sec + (t - whole)), 100);  // 100: UTC
-}
-
-void set_number(OGRFeature* f, const char* field, double v) {
-  if (std::isfinite(v)) f->SetField(field, v);
-}
 
 // "50 min", "1 h", "1 h 30 min": an isochrone's level as an analyst reads it on the map.
 std::string duration_label(double seconds) {
@@ -70,12 +31,12 @@ std::string duration_label(double seconds) {
 const char* role_name(TrajectoryRole r) { return r == TrajectoryRole::leader ? "leader" : "follower"; }
 
 void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
-  Layer lines(ds, "trajectories", wkbLineString, srs,
+  OgrLayer lines(ds, "trajectories", wkbLineString, srs,
               {{"name", OFTString}, {"vehicle", OFTString}, {"plan", OFTString}, {"role", OFTString},
                {"status", OFTString}, {"speed_mps", OFTReal}, {"departure", OFTDateTime}, {"arrival", OFTDateTime},
                {"departure_iso", OFTString}, {"arrival_iso", OFTString}, {"duration_s", OFTReal},
                {"length_m", OFTReal}, {"mismatch_s", OFTReal}});
-  Layer points(ds, "trajectory_points", wkbPoint, srs,
+  OgrLayer points(ds, "trajectory_points", wkbPoint, srs,
                {{"trajectory", OFTString}, {"seq", OFTInteger}, {"time", OFTDateTime}, {"time_iso", OFTString},
                 {"heading_deg", OFTReal}, {"speed_over_ground_mps", OFTReal}, {"path_length_m", OFTReal}});
   for (const NamedTrajectory& t : v.trajectories) {
@@ -123,7 +84,7 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
 }
 
 void write_isochrones(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
-  Layer layer(ds, "isochrones", wkbMultiLineString, srs,
+  OgrLayer layer(ds, "isochrones", wkbMultiLineString, srs,
               {{"departure", OFTDateTime}, {"departure_iso", OFTString}, {"level_s", OFTReal}, {"level_h", OFTReal},
                {"level_label", OFTString}});
   if (!v.isochrones) return;
@@ -152,8 +113,8 @@ void write_rendezvous(GDALDataset& ds, OGRSpatialReference& srs, const VectorPro
       {"plan", OFTString},           {"follower", OFTString},           {"leader_departure", OFTDateTime},
       {"leader_arrival", OFTDateTime}, {"leader_departure_iso", OFTString}, {"leader_arrival_iso", OFTString},
       {"band_s", OFTReal},           {"mismatch_min_s", OFTReal},       {"mismatch_max_s", OFTReal}};
-  Layer sets(ds, "rendezvous_level_sets", wkbMultiLineString, srs, fields);
-  Layer bands(ds, "rendezvous_bands", wkbMultiPolygon, srs, fields);
+  OgrLayer sets(ds, "rendezvous_level_sets", wkbMultiLineString, srs, fields);
+  OgrLayer bands(ds, "rendezvous_bands", wkbMultiPolygon, srs, fields);
   for (const RendezvousPair* r : v.rendezvous) {
     if (!r->leader_reachable) continue;
     const RendezvousMaps& m = r->maps;
@@ -186,14 +147,14 @@ void write_rendezvous(GDALDataset& ds, OGRSpatialReference& srs, const VectorPro
 }
 
 void write_points(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
-  Layer target(ds, "target", wkbPoint, srs, {{"name", OFTString}, {"radius_m", OFTReal}});
+  OgrLayer target(ds, "target", wkbPoint, srs, {{"name", OFTString}, {"radius_m", OFTReal}});
   OGRFeature* f = target.feature();
   f->SetField("name", "target");
   f->SetField("radius_m", v.target.radius_m);
   OGRPoint c(v.target.x_m, v.target.y_m);
   f->SetGeometry(&c);
   target.add(f);
-  Layer deps(ds, "departure_points", wkbPoint, srs,
+  OgrLayer deps(ds, "departure_points", wkbPoint, srs,
              {{"name", OFTString}, {"kind", OFTString}, {"vehicle", OFTString}, {"time", OFTDateTime},
               {"time_iso", OFTString}});
   for (const DeparturePoint& d : v.departures) {
@@ -211,7 +172,7 @@ void write_points(GDALDataset& ds, OGRSpatialReference& srs, const VectorProduct
 
 void write_land(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts& v) {
   if (v.land.empty()) return;
-  Layer land(ds, "land", wkbMultiPolygon, srs, {{"kind", OFTString}});
+  OgrLayer land(ds, "land", wkbMultiPolygon, srs, {{"kind", OFTString}});
   for (auto& g : mask_polygons(v.grid, v.land)) {
     OGRFeature* f = land.feature();
     f->SetField("kind", "obstacle at the window start");
@@ -232,7 +193,7 @@ void write_geopackage(const std::filesystem::path& path, const VectorProducts& v
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   AtomicOutput file(path);
   {
-    std::unique_ptr<GDALDataset, Closer> ds(gpkg->Create(file.temporary().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    std::unique_ptr<GDALDataset, GdalCloser> ds(gpkg->Create(file.temporary().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) throw std::runtime_error(path.string() + ": GDAL GPKG: " + CPLGetLastErrorMsg());
     for (const auto& [k, val] : v.provenance) ds->SetMetadataItem(k.c_str(), val.c_str());
     ds->StartTransaction();
@@ -241,6 +202,7 @@ void write_geopackage(const std::filesystem::path& path, const VectorProducts& v
     write_rendezvous(*ds, srs, v);
     write_points(*ds, srs, v);
     write_land(*ds, srs, v);
+    if (v.mission) write_mission_stops(*ds, srs, *v.mission);
     write_layer_styles(*ds, vector_layer_styles(v));
     if (ds->CommitTransaction() != OGRERR_NONE) throw std::runtime_error(path.string() + ": GeoPackage commit failed");
   }

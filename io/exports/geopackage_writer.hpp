@@ -3,7 +3,8 @@
 // trajectories (LineString), trajectory_points (time-stamped, for QGIS's temporal
 // controller), isochrones (contour lines of V at a departure time), rendezvous_level_sets
 // (lines where the follower arrives with the leader), rendezvous_bands (polygons within eps),
-// land (polygons of the obstacle mask at the window start), target and departure points.
+// land (polygons of the obstacle mask at the window start), target and departure points,
+// and a mission's sites and stops (io/exports/mission_stops_layer.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -31,6 +32,7 @@ struct VectorProducts {
   std::vector<const RendezvousPair*> rendezvous;
   std::vector<DeparturePoint> departures;
   std::vector<std::uint8_t> land;  // [y][x], 1 = obstacle; empty: no land layer
+  const MissionProducts* mission = nullptr;  // mission_sites and mission_stops when set
   RasterMetadata provenance;
 };
 

@@ -36,17 +36,26 @@ std::size_t plan_index(const std::vector<std::string>& all, const std::string& p
   return std::find(all.begin(), all.end(), plan) - all.begin();
 }
 
+// A mission's legs: the optimal schedule's in dark blue, the greedy comparison's dashed orange.
+Colour mission_colour(const std::string& plan) {
+  return plan == "mission" ? Colour{0, 70, 150} : Colour{230, 120, 0};
+}
+
 VectorLayerStyle trajectories(const VectorProducts& v, const std::vector<std::string>& all) {
   std::vector<qgis::Category> cats;
   for (const auto& t : v.trajectories) {
     const std::string k = std::to_string(cats.size());
-    const bool best = t.plan_index < 0;
+    const std::string plan = plan_of(t.name), rest = t.name.substr(t.name.find('/') + 1);
+    const bool best = plan == "deployment";
+    const bool leg = plan == "mission" || plan == "greedy";
     const bool leader = t.role == TrajectoryRole::leader;
-    const Colour c = best ? Colour{20, 20, 20} : plan_colour(plan_index(all, plan_of(t.name)));
-    cats.push_back({t.name, best ? "best deployment (" + t.name.substr(t.name.find('/') + 1) + ")" : t.name,
-                    qgis::line_symbol(k, c, leader ? 0.9 : 0.6, !leader, true)});
+    const Colour c = best ? Colour{20, 20, 20} : leg ? mission_colour(plan) : plan_colour(plan_index(all, plan));
+    const std::string label = best ? "best deployment (" + rest + ")" : leg ? plan + " leg " + rest : t.name;
+    cats.push_back({t.name, label, qgis::line_symbol(k, c, leader ? 0.9 : 0.6, !leader || plan == "greedy", true)});
   }
-  return {"trajectories", "Line", "optimal paths, one colour per plan (the best deployment black), followers dashed",
+  return {"trajectories", "Line",
+          "optimal paths, one colour per plan (the best deployment black, mission legs blue, greedy legs dashed orange), "
+          "followers dashed",
           qgis::categorized_renderer("name", cats) + qgis::labeling("name", false, true, {40, 40, 40}, 7) +
               qgis::utc_fields({"departure", "arrival"}),
           true};
@@ -115,6 +124,23 @@ VectorLayerStyle departures() {
           true};
 }
 
+VectorLayerStyle mission_sites() {
+  return {"mission_sites", "Polygon", "the mission's survey sites and recovery area, to scale",
+          qgis::single_symbol_renderer(qgis::fill_symbol("0", {0, 70, 150, 50}, {0, 70, 150}, 0.4)) +
+              qgis::labeling("name", false, false, {0, 70, 150}, 8) + qgis::utc_fields({"window_start", "window_end"}),
+          true};
+}
+
+VectorLayerStyle mission_stops() {
+  return {"mission_stops", "Point", "per schedule and stop: arrival, wait and survey times (optimal blue, greedy orange)",
+          qgis::categorized_renderer(
+              "schedule", {{"optimal", "optimal schedule", qgis::marker_symbol("0", "circle", mission_colour("mission"), {255, 255, 255}, 3)},
+                           {"greedy", "greedy schedule", qgis::marker_symbol("1", "circle", mission_colour("greedy"), {255, 255, 255}, 2.2)}}) +
+              qgis::labeling("\"stop\" || ' ' || substr(\"survey_start_iso\", 12, 5)", true, false, {20, 20, 20}, 7) +
+              qgis::utc_fields({"arrival", "survey_start", "survey_end"}),
+          true};
+}
+
 VectorLayerStyle land() {
   return {"land", "Polygon", "obstacles at the window start: land, dry flats and water too shallow",
           qgis::single_symbol_renderer(qgis::fill_symbol("0", {222, 214, 194}, {150, 140, 120}, 0.2)), false};
@@ -132,6 +158,7 @@ std::vector<VectorLayerStyle> vector_layer_styles(const VectorProducts& v) {
   const std::vector<std::string> all = plans(v);
   std::vector<VectorLayerStyle> out{trajectories(v, all), trajectory_points(v), isochrones(),
                                     rendezvous(v, all, false), rendezvous(v, all, true), target(v), departures()};
+  if (v.mission) out.insert(out.end(), {mission_sites(), mission_stops()});
   if (!v.land.empty()) out.push_back(land());
   return out;
 }

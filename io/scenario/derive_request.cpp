@@ -6,6 +6,7 @@
 #include "io/artefacts/artefact_names.hpp"
 #include "io/geo/polygon_raster.hpp"
 #include "io/scenario/place.hpp"
+#include "io/stages/mission_in_water.hpp"
 
 namespace tideplan {
 namespace {
@@ -92,6 +93,29 @@ DeriveRequest derive_request(const Scenario& s, const ValueArtefact& values) {
     }
     r.rendezvous.push_back(std::move(q));
   }
+  return r;
+}
+
+std::optional<MissionRequest> mission_request(const Scenario& s, const ValueArtefact& values, const FlowField& flow) {
+  if (!s.mission.enabled()) return std::nullopt;
+  const std::string value_nc = s.artefact(artefacts::kValue).string();
+  const std::size_t stops = s.mission.sites.size() + 1;
+  if (values.mission_stages.size() != stops)
+    throw InputError(value_nc + ": " + std::to_string(values.mission_stages.size()) + " mission stages (expected " +
+                     std::to_string(stops) + ", one per site and the recovery area, as the scenario's mission has; "
+                     "rerun tideplan-solve)");
+  const ValueFunction& first = values.mission_stages.front();
+  DepartureWindow launch;
+  launch.start = first.departures.front();
+  launch.step_s = first.departures.size() > 1 ? first.departures[1] - first.departures[0] : s.window.departure_step_s;
+  launch.count = static_cast<int>(first.departures.size());
+  launch.horizon_end = first.horizon_end;
+  MissionRequest r;
+  r.mission = mission_in_water(s, flow, launch, values.target);
+  for (const MissionSiteSpec& site : s.mission.sites) r.site_names.push_back(site.name);
+  if (s.mission.launch) r.launch = Checks{s, values}.place(*s.mission.launch, "mission.launch");
+  r.launch_step_s = s.window.departure_step_s;
+  r.greedy = s.mission.compare_greedy && values.greedy_legs.size() == s.mission.sites.size() && !s.mission.sites.empty();
   return r;
 }
 

@@ -10,55 +10,14 @@
 #include "core/value_function.hpp"
 #include "io/geo/projection.hpp"
 #include "io/readers/model_layouts.hpp"
+#include "io/scenario/mission_spec.hpp"
+#include "io/scenario/scenario_keys.hpp"
 
 namespace fs = std::filesystem;
 
 namespace tideplan {
 namespace {
 
-Place read_place(const ScenarioFile& f, const std::string& key, bool required) {
-  Place p;
-  p.key = key;
-  const auto lon = f.optional_number(key + ".lon"), lat = f.optional_number(key + ".lat");
-  const auto x = f.optional_number(key + ".x_m"), y = f.optional_number(key + ".y_m");
-  if (lon.has_value() != lat.has_value()) f.fail(key + (lon ? ".lat" : ".lon"), "a number (lon and lat go together)");
-  if (x.has_value() != y.has_value()) f.fail(key + (x ? ".y_m" : ".x_m"), "a number (x_m and y_m go together)");
-  if (lon && x) f.fail(key + ".x_m", "nothing: give either lon/lat or x_m/y_m, not both");
-  if (lon) {
-    if (*lon < -180 || *lon > 360) f.fail(key + ".lon", "a longitude in degrees");
-    if (*lat < -90 || *lat > 90) f.fail(key + ".lat", "a latitude in degrees");
-    p.geo = GeoPoint{*lon, *lat};
-  } else if (x) {
-    p.x_m = x;
-    p.y_m = y;
-  } else if (required) {
-    f.fail(key + ".lon", "a position: lon/lat in degrees or x_m/y_m in metres");
-  }
-  return p;
-}
-
-// Reads a key of a list item that the defaults cannot describe, rejecting unknown keys.
-void check_keys(const ScenarioFile& f, const std::string& key, const std::vector<std::string>& known) {
-  for (const std::string& k : f.map_keys(key))
-    if (std::find(known.begin(), known.end(), k) == known.end()) {
-      std::string list;
-      for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(f.where(key + "." + k) + ": unknown key '" + key + "." + k +
-                       "' (expected one of: " + list + ")");
-    }
-}
-
-// The name becomes part of the output folder (out/NAME) and file names, so it is a plain word.
-const std::string kPlainName =
-    "a plain name: letters, digits, '-', '_' and '.', at most 100 characters, not starting with '.'";
-
-bool plain_name(const std::string& name) {
-  if (name.empty() || name.size() > 100 || name[0] == '.') return false;
-  return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-           c == '.';
-  });
-}
 
 // "122 kB", "3.8 MB", "1.2 GiB": sizes a person reads at a glance.
 std::string size_text(double bytes) {
@@ -302,6 +261,7 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   read_solver(f, s);
   read_deployment(f, s);
   read_rendezvous(f, s);
+  read_mission(f, s);
   s.exports.figures = f.flag("export.figures");
   s.exports.report = f.flag("export.report");
   s.exports.value_contours_after_s = f.duration_s("export.value_contours_after");

@@ -99,6 +99,26 @@ struct RendezvousPlan {
   std::vector<RendezvousFollower> followers;
 };
 
+// A multi-stage mission (docs/missions.md): from the launch through the survey sites in order
+// to the recovery area, which is the scenario's target disc.
+struct MissionSiteSpec {
+  std::string name;
+  Place centre;
+  double radius_m = 100;
+  double survey_s = 0;
+  bool may_wait = false;  // may start the survey later than it arrives
+  std::optional<std::pair<UtcSeconds, UtcSeconds>> arrive_between;
+};
+
+struct MissionSpec {
+  std::vector<MissionSiteSpec> sites;
+  std::optional<std::pair<UtcSeconds, UtcSeconds>> recovery_between;
+  bool wait_for_recovery = true;  // an early arrival waits at the recovery area for its window
+  bool compare_greedy = true;     // also plan each leg as early as possible, for the report
+  std::optional<Place> launch;    // plan from here; none: the best cell of the candidate area
+  bool enabled() const { return !sites.empty() || recovery_between.has_value(); }
+};
+
 struct ExportSpec {
   bool figures = true, report = true;
   // value_contours.png: V at the departure this long after the window start, with level
@@ -120,6 +140,7 @@ struct Scenario {
   double max_memory_bytes = 0;
   DeploymentSpec deployment;
   std::vector<RendezvousPlan> rendezvous;
+  MissionSpec mission;
   ExportSpec exports;
   // run.stage_timeout: a stage still running after it is ended (pipeline/stage/stage_guard.hpp).
   double stage_timeout_s = 7200;

@@ -1,6 +1,7 @@
 """PNG quicklooks of a scenario's exported products, in the manner of the reference study's
 figures: value-function contours at a departure time with an optimal path, t*, time to target,
-velocity gain, same-time and eps rendezvous sets, t_r and the rendezvous trajectories. Reads
+velocity gain, same-time and eps rendezvous sets, t_r and the rendezvous trajectories, and a
+mission's map and timeline (mission_figures.py). Reads
 the exported GeoTIFFs, tideplan.gpkg and export.json, and flow.nc for the obstacles at each
 figure's time (Debian's python3-gdal and matplotlib: run with /usr/bin/python3).
 
@@ -27,6 +28,9 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Circle, Patch, PathPatch  # noqa: E402
 from matplotlib.path import Path  # noqa: E402
 from osgeo import gdal, ogr  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mission_figures  # noqa: E402
 
 gdal.UseExceptions()
 ogr.UseExceptions()
@@ -312,14 +316,18 @@ class Figures:
         fig.text(0.01, 0.005, "tideplan %s, scenario %s, times UTC" % (
             self.summary["provenance"].get("TIDEPLAN_VERSION", ""), self.name), fontsize=6, color="#555")
         fig.tight_layout()
+        self.save(fig, file)
+        if hidden is not None:
+            self.hidden.append((file, hidden))
+
+    def save(self, fig, file):
+        """Under a temporary name first: a run killed here leaves the last good figure."""
         path = os.path.join(self.out, file)
         tmp = os.path.join(self.out, ".tmp-%d-%s" % (os.getpid(), file))
         fig.savefig(tmp, format="png")
         plt.close(fig)
         os.replace(tmp, path)
         self.written.append(file)
-        if hidden is not None:
-            self.hidden.append((file, hidden))
 
     def value_contours(self):
         # The departure layer nearest export.value_contours_after past the window start (the
@@ -466,6 +474,9 @@ def main():
                  "RdBu_r", "velocity gain (1; > 0 the current helps)", symmetric=True)
     f.rendezvous()
     f.trajectories()
+    mission_figures.mission_map(f, Raster, layer_features, lines)
+    mission_figures.mission_timeline(f, plt)
+    mission_figures.mission_comparison(f, plt)
     print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
     if f.hidden:
         print("make_figures: mapped cells under an obstacle fill: %s" % ", ".join(

@@ -10,7 +10,8 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["qgis_time_to_target", "qgis_rendezvous", "value_contours", "deploy_time", "time_to_target",
+FIGURE_ORDER = ["mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "qgis_time_to_target", "qgis_rendezvous",
+                "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
 
 # What each figure shows, by its name (rendezvous and t_r figures by prefix).
@@ -27,6 +28,15 @@ CAPTIONS = {
     "velocity_gain": "Velocity gain s / (r V) - 1: how much the currents shorten the trip (negative: they oppose).",
     "rendezvous_trajectories": "The rendezvous plans' paths, leader and followers, to the target.",
     "forecast_overview": "The forecast: land, depth and the currents at peak flood and ebb.",
+    "qgis_mission": "tideplan.qgs as QGIS draws it: total mission time with the optimal (blue) and greedy (dashed "
+                    "orange) legs, the sites to scale and the stops labelled with their survey start.",
+    "mission_timeline": "The mission from its launch: legs, waits and surveys of the optimal schedule (one value "
+                        "function over all the stages) and of the greedy one (each leg as early as possible), the "
+                        "recovery window shaded, and the water depth at the recovery area beneath.",
+    "mission_comparison": "Total mission time by launch time from the launch point: the optimal schedule and the "
+                          "greedy one; crosses where flying each leg as early as possible misses a window.",
+    "mission_time": "Least total mission time from each cell at its best launch time, with the optimal (blue) and "
+                    "greedy (dashed orange) legs and the sites to scale.",
 }
 PREFIX_CAPTIONS = [
     ("rendezvous_", "Rendezvous %s: arrival mismatch when leaving with the leader, the same-time line and the "
@@ -105,6 +115,59 @@ def figures(work):
     return out
 
 
+def mission_section(mission):
+    """The mission plan: per schedule and stop its times, and what planning it as one value
+    function gained over flying each leg as early as possible."""
+    out = ["<h2>Mission plan</h2>"]
+    schedules = mission.get("schedules", [])
+    if not schedules:
+        return out + ["<p class=warn>No launch can complete the mission inside its windows.</p>"]
+    optimal = schedules[0]
+    p = optimal["launch_position"]
+    if optimal["status"] == "reached":
+        out.append("<div class=best><p><b>Launch at %s UTC</b> from %s; recovered at <b>%s UTC</b>, total <b>%s</b>.</p>"
+                   "</div>" % (nobreak(optimal["launch"]), esc(position(p)), nobreak(optimal["end"]),
+                               esc(duration(optimal["total_s"]))))
+    else:
+        out.append("<p class=warn>The optimal schedule from %s at %s is %s.</p>" % (
+            esc(position(p)), esc(optimal["launch"]), esc(optimal["status"])))
+    rows = []
+    for s in schedules:
+        for stop in s["stops"]:
+            window = "%s to %s" % tuple(w or "-" for w in stop["window"]) if any(stop["window"]) else "any time"
+            rows.append((s["name"], stop["name"], stop["arrival"] or "-", duration(stop["wait_s"]),
+                         stop["survey_start"] or "-", stop["survey_end"] or "-", duration(stop["survey_s"]),
+                         "%.0f" % stop["leg_length_m"] if stop["leg_length_m"] is not None else "-", window,
+                         "yes" if stop["window_met"] else "no"))
+    out.append(table(rows, ["schedule", "stop", "arrives (UTC)", "waits", "survey starts (UTC)", "survey ends (UTC)",
+                            "survey", "leg length (m)", "arrival window", "window met"]))
+    greedy = next((s for s in schedules if s["name"] == "greedy"), None)
+    if greedy:
+        if greedy["status"] == "reached" and optimal["status"] == "reached":
+            saved = greedy["total_s"] - optimal["total_s"]
+            if abs(saved) <= 0.005 * optimal["total_s"]:
+                verdict = "the same within the plans' accuracy (%+.0f s)" % -saved
+            else:
+                verdict = "planning it as one value function saves <b>%s</b>" % esc(duration(saved))
+            out.append("<p>Flown greedily from the same launch (each leg as early and as fast as possible), the "
+                       "mission takes %s: %s.</p>" % (esc(duration(greedy["total_s"])), verdict))
+        else:
+            out.append("<p>Flown greedily from the same launch the mission is %s (it misses a window).</p>" %
+                       esc(greedy["status"]))
+    rows = mission.get("by_launch_time") or []
+    both = [r for r in rows if r["optimal_s"] is not None and r["greedy_s"] is not None]
+    only = [r for r in rows if r["optimal_s"] is not None and r["greedy_s"] is None]
+    if rows:
+        text = "Over the %d allowed launch times from this point: " % len(rows)
+        if both:
+            most = max(both, key=lambda r: r["greedy_s"] - r["optimal_s"])
+            text += "where both complete the mission, the optimal plan is shorter by up to %s (leaving at %s); " % (
+                esc(duration(max(0.0, most["greedy_s"] - most["optimal_s"]))), esc(most["launch"]))
+        text += "at %d launch times only the optimal plan completes it inside its windows." % len(only)
+        out.append("<p>%s</p>" % text)
+    return out
+
+
 def report(work):
     ex = load(os.path.join(work, "export.json")) or {}
     run = load(os.path.join(work, "run.json")) or {}
@@ -152,6 +215,8 @@ def report(work):
                 for r in ex["rendezvous"]]
         parts.append(table(rows, ["plan", "follower", "departure rule", "leader start", "leader leaves (UTC)",
                                   "leader arrives (UTC)", "band eps", "cells in band", "cells with a matching t_r"]))
+    if ex.get("mission"):
+        parts.extend(mission_section(ex["mission"]))
     if ex.get("trajectories"):
         parts.append("<h2>Trajectories</h2>")
         rows = [(t["name"], t["status"], t["speed_mps"], position(t["start"]), t["departure"], t["arrival"] or "-",

@@ -1,7 +1,8 @@
 """Opens a product folder's tideplan.qgs in QGIS headless (Debian's python3-qgis, no display)
 as an analyst would, checks what they would see, and renders two maps into figures/ that the
 report embeds: qgis_time_to_target.png (time to target with the paths, isochrones and target)
-and qgis_rendezvous.png (the rendezvous bands and lines, the plans' paths).
+and qgis_rendezvous.png (the rendezvous bands and lines, the plans' paths) when there are
+rendezvous plans, qgis_mission.png (total mission time, legs, sites and stops) with a mission.
 
 Checks, each a line on stderr and exit status 1 when it fails: every layer valid and in the
 project's CRS, the styles of the project and of the GeoPackage's layer_styles applied, the
@@ -50,6 +51,17 @@ def layers_by_source(project):
     return out
 
 
+def features(gpkg, layer):
+    """Features of a GeoPackage layer; 0 when it has no such layer."""
+    db = sqlite3.connect(gpkg)
+    try:
+        if not db.execute("SELECT 1 FROM gpkg_contents WHERE table_name = ?", (layer,)).fetchone():
+            return 0
+        return db.execute('SELECT count(*) FROM "%s"' % layer).fetchone()[0]
+    finally:
+        db.close()
+
+
 def check_project(work, project, expect_crs):
     layers = project.mapLayers().values()
     check(len(layers) > 0, "the project has layers")
@@ -58,8 +70,16 @@ def check_project(work, project, expect_crs):
         check(layer.crs().authid() == expect_crs, "layer %s in %s (is %s)" % (layer.name(), expect_crs, layer.crs().authid()))
     check(project.crs().authid() == expect_crs, "project CRS %s (is %s)" % (expect_crs, project.crs().authid()))
     by = layers_by_source(project)
+    gpkg = os.path.join(work, "tideplan.gpkg")
     expected = {"trajectories": "categorizedSymbol", "departure_points": "categorizedSymbol",
-                "rendezvous_bands": "categorizedSymbol", "isochrones": "singleSymbol"}
+                "isochrones": "singleSymbol"}
+    # Layers a scenario has only with rendezvous plans or a mission.
+    if features(gpkg, "rendezvous_bands"):
+        expected["rendezvous_bands"] = "categorizedSymbol"
+    if features(gpkg, "mission_stops"):
+        expected.update({"mission_stops": "categorizedSymbol", "mission_sites": "singleSymbol"})
+        check("mission_time.tif" in by and by["mission_time.tif"].renderer().type() == "singlebandpseudocolor",
+              "mission_time.tif styled as pseudocolour")
     for name, renderer in expected.items():
         layer = by.get(name)
         check(layer is not None and layer.renderer().type() == renderer,
@@ -76,7 +96,6 @@ def check_project(work, project, expect_crs):
                   "legend of %s in its units (%s)" % (name, "; ".join(labels[:3])))
 
     # The same styles when the GeoPackage is opened alone (its layer_styles table).
-    gpkg = os.path.join(work, "tideplan.gpkg")
     for name, renderer in expected.items():
         alone = QgsVectorLayer("%s|layername=%s" % (gpkg, name), name, "ogr")
         check(alone.isValid() and alone.renderer().type() == renderer,
@@ -167,10 +186,16 @@ def main():
     render(project, by, ["departure_points", "target", "trajectories", "isochrones", "land", "time_to_target.tif"],
            os.path.join(work, "figures", "qgis_time_to_target.png"),
            "QGIS: time to target V(t*, x), optimal paths, isochrones, target" + synthetic)
-    render(project, by, ["departure_points", "target", "trajectories", "rendezvous_level_sets", "rendezvous_bands",
-                         "land"],
-           os.path.join(work, "figures", "qgis_rendezvous.png"),
-           "QGIS: rendezvous bands and same-time lines, the plans' paths" + synthetic)
+    gpkg = os.path.join(work, "tideplan.gpkg")
+    if features(gpkg, "rendezvous_bands") or features(gpkg, "rendezvous_level_sets"):
+        render(project, by, ["departure_points", "target", "trajectories", "rendezvous_level_sets", "rendezvous_bands",
+                             "land"],
+               os.path.join(work, "figures", "qgis_rendezvous.png"),
+               "QGIS: rendezvous bands and same-time lines, the plans' paths" + synthetic)
+    if features(gpkg, "mission_stops"):
+        render(project, by, ["mission_stops", "mission_sites", "target", "trajectories", "land", "mission_time.tif"],
+               os.path.join(work, "figures", "qgis_mission.png"),
+               "QGIS: total mission time, the mission's legs, sites and stops" + synthetic)
     app.exitQgis()
     print("%d checks failed" % len(failures) if failures else "all checks passed", file=sys.stderr)
     sys.exit(1 if failures else 0)
