@@ -1,10 +1,11 @@
 // scenarios/sado-mission.yaml end to end as an operator runs it (scripts/run-scenario: the
-// synthetic forecast, every stage, QGIS's checks and the report), then the mission's V on the
+// synthetic forecast, every stage, QGIS's checks and the report, read back in Chromium), then the mission's V on the
 // real job against a brute force over the times the north-channel survey may start, with the
 // single-leg value functions of the greedy legs (solved without any later stage) as the legs.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <vector>
 
@@ -80,11 +81,15 @@ TEST_CASE("sado-mission: the plan meets every window, never loses to the greedy 
 
   // What the operator reads: the plan in the report, the timeline and comparison figures.
   const std::string html = read_text(out / "report.html");
-  CHECK(html.find("<h2>Mission plan</h2>") != std::string::npos);
+  CHECK(html.find("<h2>Recommendation: mission plan</h2>") != std::string::npos);
   CHECK(html.find("only the optimal plan completes it") != std::string::npos);
   for (const char* png : {"mission_timeline.png", "mission_comparison.png", "qgis_mission.png"})
     CHECK(html.find(std::string("alt='") + png + "'") != std::string::npos);
   CHECK(fs::exists(out / "waypoints" / "mission_lauv-1.csv"));
+  // As Chromium lays it out: every figure embedded, no URL, no word broken.
+  const std::string check = "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/tests/report/check_report.py " + out.string() + " 2>&1";
+  INFO(check);
+  CHECK(std::system(check.c_str()) == 0);
 }
 
 TEST_CASE("sado-mission: V of the whole mission equals the best choice of survey start over the single-leg value functions") {

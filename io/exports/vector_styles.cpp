@@ -51,7 +51,9 @@ VectorLayerStyle trajectories(const VectorProducts& v, const std::vector<std::st
     const bool leader = t.role == TrajectoryRole::leader;
     const Colour c = best ? Colour{20, 20, 20} : leg ? mission_colour(plan) : plan_colour(plan_index(all, plan));
     const std::string label = best ? "best deployment (" + rest + ")" : leg ? plan + " leg " + rest : t.name;
-    cats.push_back({t.name, label, qgis::line_symbol(k, c, leader ? 0.9 : 0.6, !leader || plan == "greedy", true)});
+    // The optimal legs wider than the greedy ones drawn over them: both show where they agree.
+    const double width = plan == "mission" ? 1.4 : leader && plan != "greedy" ? 0.9 : 0.6;
+    cats.push_back({t.name, label, qgis::line_symbol(k, c, width, !leader || plan == "greedy", true)});
   }
   return {"trajectories", "Line",
           "optimal paths, one colour per plan (the best deployment black, mission legs blue, greedy legs dashed orange), "

@@ -32,7 +32,7 @@ CAPTIONS = {
                     "orange) legs, the sites to scale and the stops labelled with their survey start.",
     "mission_timeline": "The mission from its launch: legs, waits and surveys of the optimal schedule (one value "
                         "function over all the stages) and of the greedy one (each leg as early as possible), the "
-                        "recovery window shaded, and the water depth at the recovery area beneath.",
+                        "recovery window shaded, and the forecast's water level at the recovery area beneath.",
     "mission_comparison": "Total mission time by launch time from the launch point: the optimal schedule and the "
                           "greedy one; crosses where flying each leg as early as possible misses a window.",
     "mission_time": "Least total mission time from each cell at its best launch time, with the optimal (blue) and "
@@ -118,7 +118,7 @@ def figures(work):
 def mission_section(mission):
     """The mission plan: per schedule and stop its times, and what planning it as one value
     function gained over flying each leg as early as possible."""
-    out = ["<h2>Mission plan</h2>"]
+    out = ["<h2>Recommendation: mission plan</h2>"]
     schedules = mission.get("schedules", [])
     if not schedules:
         return out + ["<p class=warn>No launch can complete the mission inside its windows.</p>"]
@@ -161,8 +161,9 @@ def mission_section(mission):
         text = "Over the %d allowed launch times from this point: " % len(rows)
         if both:
             most = max(both, key=lambda r: r["greedy_s"] - r["optimal_s"])
+            saved = max(0.0, most["greedy_s"] - most["optimal_s"])
             text += "where both complete the mission, the optimal plan is shorter by up to %s (leaving at %s); " % (
-                esc(duration(max(0.0, most["greedy_s"] - most["optimal_s"]))), esc(most["launch"]))
+                esc(duration(saved) if saved >= 60 else "%.0f s" % saved), esc(most["launch"]))
         text += "at %d launch times only the optimal plan completes it inside its windows." % len(only)
         out.append("<p>%s</p>" % text)
     return out
@@ -184,7 +185,12 @@ def report(work):
                      esc(prov.get("WINDOW_START")), esc(prov.get("WINDOW_LAST_DEPARTURE")), esc(prov.get("HORIZON_END")),
                      esc(ex.get("vehicle", {}).get("name")), esc(ex.get("vehicle", {}).get("speed_mps")),
                      esc(run.get("run_id")), esc(run.get("finished"))))
-    parts.append("<h2>Recommendation: best deployment</h2>")
+    if ex.get("mission"):
+        # With a mission the plan is the recommendation; the single leg follows it, named for what it is.
+        parts.extend(mission_section(ex["mission"]))
+        parts.append("<h2>Direct to the recovery area (single leg, no surveys)</h2>")
+    else:
+        parts.append("<h2>Recommendation: best deployment</h2>")
     area = ex.get("candidate_area") or "all water cells"
     if best:
         gain = best.get("velocity_gain")
@@ -215,8 +221,6 @@ def report(work):
                 for r in ex["rendezvous"]]
         parts.append(table(rows, ["plan", "follower", "departure rule", "leader start", "leader leaves (UTC)",
                                   "leader arrives (UTC)", "band eps", "cells in band", "cells with a matching t_r"]))
-    if ex.get("mission"):
-        parts.extend(mission_section(ex["mission"]))
     if ex.get("trajectories"):
         parts.append("<h2>Trajectories</h2>")
         rows = [(t["name"], t["status"], t["speed_mps"], position(t["start"]), t["departure"], t["arrival"] or "-",
