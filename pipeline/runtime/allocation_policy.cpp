@@ -12,7 +12,14 @@
 // default operator delete calls free(), which accepts memory from aligned_alloc.
 // Not in a sanitizer build (make sanitize): AddressSanitizer brings its own allocator, and an
 // operator new of ours beside its operator delete is a mismatch it reports at every free.
-#if !defined(__SANITIZE_ADDRESS__)
+// gcc says so with __SANITIZE_ADDRESS__, clang (make fuzz, the smoke of make test) with
+// __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TIDEPLAN_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if !defined(__SANITIZE_ADDRESS__) && !defined(TIDEPLAN_ADDRESS_SANITIZER)
 #include <malloc.h>
 #include <sys/mman.h>
 
