@@ -41,7 +41,7 @@ std::optional<UtcSeconds> survey_start(const SurveySite& site, const ValueSample
 
 MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
                          const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m,
-                         MissionPolicy policy) {
+                         MissionPolicy policy, const std::vector<ValueSampler>* fastest_legs) {
   MissionPlan plan;
   plan.launch = t0;
   const auto first = stages.front().value(t0, x0_m, y0_m);
@@ -58,7 +58,8 @@ MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission&
     const bool recovery = k + 1 == stages.size();
     const TargetDisc& disc = recovery ? mission.recovery : mission.sites[k].disc;
     MissionLeg leg;
-    leg.path = optimal_trajectory(stages[k], current, disc, t, x, y);
+    const bool fastest = !recovery && fastest_legs && k < fastest_legs->size() && mission.sites[k].may_wait;
+    leg.path = optimal_trajectory(fastest ? (*fastest_legs)[k] : stages[k], current, disc, t, x, y);
     if (leg.path.status != TrajectoryStatus::reached) return lost(std::move(leg));
     const UtcSeconds arrival = leg.path.arrival;
     if (recovery) {

@@ -35,9 +35,15 @@ enum class MissionPolicy {
 };
 
 // `stages`: samplers of the value functions of `policy`, built once for all the plans made
-// from them (a sampler's gradients cost a pass over every layer).
+// from them (a sampler's gradients cost a pass over every layer). `fastest_legs` (optional,
+// optimal policy): each site's least-time leg (solve_greedy_legs). With them the leg onto a
+// site that allows waiting is flown as fast as possible and the vehicle waits there: as good
+// as the stage's own path (an earlier arrival at such a site can always wait for the best
+// start), and what an operator would rather do than dawdle on the way, which the stage's V,
+// indifferent to when the vehicle arrives before that start, may steer.
 MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission& mission,
                          const CurrentSampler& current, UtcSeconds t0, double x0_m, double y0_m,
-                         MissionPolicy policy = MissionPolicy::optimal);
+                         MissionPolicy policy = MissionPolicy::optimal,
+                         const std::vector<ValueSampler>* fastest_legs = nullptr);
 
 }  // namespace tideplan

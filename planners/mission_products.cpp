@@ -110,7 +110,7 @@ std::vector<LaunchComparison> compare_by_launch_time(const std::vector<ValueSamp
     if (!allowed(t) || std::fabs(steps - std::round(steps)) > 1e-6) continue;
     LaunchComparison c;
     c.launch = t;
-    const MissionPlan o = plan_mission(optimal, mission, current, t, x0, y0);
+    const MissionPlan o = plan_mission(optimal, mission, current, t, x0, y0, MissionPolicy::optimal, &greedy);
     const MissionPlan g = plan_mission(greedy, mission, current, t, x0, y0, MissionPolicy::greedy);
     if (o.status == TrajectoryStatus::reached) c.optimal_s = o.total_s();
     if (g.status == TrajectoryStatus::reached) c.greedy_s = g.total_s();
@@ -161,16 +161,19 @@ void derive_mission_products(const DeriveRequest& request, const std::vector<Val
     return;
   }
 
+  // The greedy legs: the comparison's, and the fastest way onto a site that allows waiting.
+  std::vector<ValueSampler> greedy;
+  for (const ValueFunction& v : greedy_legs) greedy.emplace_back(v);
+  const std::vector<ValueSampler>* fastest = greedy.empty() ? nullptr : &greedy;
+
   MissionProducts products;
-  const MissionPlan plan = plan_mission(optimal, r.mission, current, t0, x0, y0);
+  const MissionPlan plan = plan_mission(optimal, r.mission, current, t0, x0, y0, MissionPolicy::optimal, fastest);
   products.schedules.push_back(schedule_of("optimal", plan, r, x0, y0));
   add_legs("mission", plan, r, request.speed_mps, out);
   notes.push_back({plan.status != TrajectoryStatus::reached,
                    "mission: launch " + format_iso8601(t0) + fmt(" at (%.0f", x0) + fmt(", %.0f) m, ", y0) +
                        outcome(products.schedules.back()) + fmt("; V planned %.0f s", plan.expected_s)});
   if (r.greedy && !greedy_legs.empty()) {
-    std::vector<ValueSampler> greedy;
-    for (const ValueFunction& v : greedy_legs) greedy.emplace_back(v);
     greedy.emplace_back(stages.back());  // the recovery leg is a least-time problem already
     const MissionPlan g = plan_mission(greedy, r.mission, current, t0, x0, y0, MissionPolicy::greedy);
     products.schedules.push_back(schedule_of("greedy", g, r, x0, y0));

@@ -55,8 +55,12 @@ TEST_CASE("in a tidal current the mission plans end inside the recovery window, 
   const std::vector<ValueFunction> V = solve_mission(flow, m, 1.0, launch, SolverSettings{});
   const CurrentSampler current(flow);
   const std::vector<ValueSampler> stages(V.begin(), V.end());
+  // Both sites allow waiting: with the fastest legs the plan arrives at them no later than on
+  // the stages' paths, for the same total.
+  const std::vector<ValueFunction> legs = solve_greedy_legs(flow, m, 1.0, launch, SolverSettings{});
+  const std::vector<ValueSampler> fastest(legs.begin(), legs.end());
   int reached = 0, tried = 0, waited = 0, beyond_1pc = 0;
-  double worst = 0;
+  double worst = 0, worst_fastest = 0;
   // Launches inside the grid: from its edge the optimal path of the open-water problem leaves
   // the modelled area, which the solver's V (the area's problem) does not know.
   const std::size_t hourly = static_cast<std::size_t>(std::lround(3600 / (V[0].departures[1] - V[0].departures[0])));
@@ -77,9 +81,19 @@ TEST_CASE("in a tidal current the mission plans end inside the recovery window, 
         worst = std::max(worst, off);
         beyond_1pc += off > 0.01;
         CHECK(off <= 0.025);
+
+        const MissionPlan f = plan_mission(stages, m, current, V[0].departures[k], V[0].grid.x(i), V[0].grid.y(j),
+                                           MissionPolicy::optimal, &fastest);
+        INFO("with the fastest legs: plan " << f.total_s() << " s, status " << to_string(f.status));
+        REQUIRE(f.status == TrajectoryStatus::reached);
+        CHECK(f.end <= m.recovery_window.end + 1e-6);
+        for (std::size_t l = 0; l + 1 < f.legs.size() && l + 1 < p.legs.size(); ++l)
+          CHECK(f.legs[l].path.arrival <= p.legs[l].path.arrival + 60);  // never later than the stage's path
+        worst_fastest = std::max(worst_fastest, std::fabs(f.total_s() - f.expected_s) / f.expected_s);
+        CHECK(std::fabs(f.total_s() - f.expected_s) <= 0.025 * f.expected_s);
       }
   INFO(reached << " of " << tried << " plans reached; " << waited << " waits; worst |plan - V| / V " << worst << ", "
-               << beyond_1pc << " beyond 1 %");
+               << beyond_1pc << " beyond 1 %; with the fastest legs worst " << worst_fastest);
   // Within 1 % but next to a deadline, where V interpolates between launches that make it and
   // launches that do not (docs/missions.md, "Accuracy").
   CHECK(beyond_1pc <= tried / 20);
