@@ -22,21 +22,41 @@ using namespace tideplan::test;
 
 namespace {
 
-// The published products of one run (once per test process).
+// scenarios/sado-mission.yaml in `dir`, its data files named by absolute paths, its products
+// under dir/out/sado-mission.
+fs::path scenario_in(const fs::path& dir) {
+  std::string yaml = read_text(std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado-mission.yaml");
+  for (std::size_t p = 0; (p = yaml.find(" sado/", p)) != std::string::npos;)
+    yaml.replace(p, 6, " " + std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado/");
+  write_text(dir / "sado-mission.yaml", "work_dir: " + (dir / "out" / "sado-mission").string() + "\n" + yaml);
+  return dir / "sado-mission.yaml";
+}
+
+// The published products of one operator's run (once per test process).
 const fs::path& published() {
   static const fs::path out = [] {
     const fs::path dir = temp_dir("sado-mission");
-    std::string yaml = read_text(std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado-mission.yaml");
-    for (std::size_t p = 0; (p = yaml.find(" sado/", p)) != std::string::npos;)
-      yaml.replace(p, 6, " " + std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado/");
-    write_text(dir / "sado-mission.yaml", "work_dir: " + (dir / "out" / "sado-mission").string() + "\n" + yaml);
-    const ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "sado-mission.yaml").string()});
+    const ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, scenario_in(dir).string()});
     INFO(r.output);
     REQUIRE(r.status == 0);
     CHECK(r.output.find("found problems") == std::string::npos);  // QGIS's checks
     return dir / "out" / "sado-mission";
   }();
   return out;
+}
+
+// value.nc and maps.nc only: the stages up to derive, without exports, QGIS or the report.
+fs::path derived() {
+  const fs::path dir = temp_dir("sado-mission-values");
+  const fs::path yaml = scenario_in(dir), work = dir / "out" / "sado-mission";
+  for (const std::string stage : {"synth-forecast", "ingest", "regrid", "solve", "derive"}) {
+    // forecast.path follows work_dir only as loaded from the file, so name the generated file.
+    const std::string extra = stage == "ingest" ? " --forecast " + (work / "synthetic" / "sado-map.nc").string() : "";
+    const StageRun run = run_stage_exe("tideplan-" + stage, "--scenario " + yaml.string() + extra);
+    INFO(stage << ": " << run.output);
+    REQUIRE(run.status == 0);
+  }
+  return work;
 }
 
 UtcSeconds utc(const char* iso) { return *parse_iso8601(iso); }
@@ -93,7 +113,7 @@ TEST_CASE("sado-mission: the plan meets every window, never loses to the greedy 
 }
 
 TEST_CASE("sado-mission: V of the whole mission equals the best choice of survey start over the single-leg value functions") {
-  const fs::path& out = published();
+  const fs::path out = derived();
   const ValueArtefact values = read_values(out / "value.nc");
   REQUIRE(values.mission_stages.size() == 3);
   REQUIRE(values.greedy_legs.size() == 2);
