@@ -1,4 +1,5 @@
 // Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -46,12 +47,13 @@ void run(const StageContext& ctx) {
   const auto flow_path = s.artefact(names::kFlow);
   const FlowHeader header = read_flow_header(flow_path);
   const std::size_t departures = static_cast<std::size_t>(s.window.duration_s / s.window.departure_step_s) + 1;
-  // A mission's stages each hold a value function on departures up to the horizon, at most
-  // kMissionStepS apart (counted as at most a minute, the finest internal step likely).
+  // A mission's stages and greedy legs each hold a value function on departures up to the
+  // horizon at the mission step (docs/solver.md), counted here at one minute: the step is
+  // rarely finer, and the internal step it follows is not known before the flow is read.
   const DepartureWindow launch = DepartureWindow::from_duration(0, s.window.duration_s, s.window.departure_step_s,
                                                                 s.window.arrival_margin_s);
   const std::size_t mission_departures =
-      static_cast<std::size_t>(later_stage_window(launch, mission_step_s(launch, 60)).count);
+      static_cast<std::size_t>(later_stage_window(launch, std::min(launch.step_s, 60.0)).count);
   const std::size_t mission_layers =
       s.mission.enabled() ? (2 * s.mission.sites.size() + 1) * mission_departures : 0;
   s.check_memory(solver_memory_bytes(header.grid, header.times, departures * s.speeds().size() + mission_layers, 1),
