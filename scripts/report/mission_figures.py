@@ -41,8 +41,10 @@ def mission_map(f, Raster, layer_features, lines):
             if a["plan"] != ("mission" if s["name"] == "optimal" else "greedy"):
                 continue
             for seg in lines(g):
-                ax.plot(seg[:, 0], seg[:, 1], color=LEG[s["name"]], linewidth=1.8 if s["name"] == "optimal" else 1.3,
-                        linestyle="-" if s["name"] == "optimal" else "--", zorder=6,
+                # The optimal legs wide beneath, the greedy ones thin and dashed on top: both show where they agree.
+                optimal = s["name"] == "optimal"
+                ax.plot(seg[:, 0], seg[:, 1], color=LEG[s["name"]], linewidth=2.4 if optimal else 1.2,
+                        linestyle="-" if optimal else "--", zorder=6.4 if optimal else 6.5,
                         label=("%s schedule, %s" % (s["name"], total_text(s))) if first else None)
                 first = False
         p = s["launch_position"]
