@@ -169,7 +169,7 @@ void derive_mission_products(const DeriveRequest& request, const std::vector<Val
   MissionProducts products;
   const MissionPlan plan = plan_mission(optimal, r.mission, current, t0, x0, y0, MissionPolicy::optimal, fastest);
   products.schedules.push_back(schedule_of("optimal", plan, r, x0, y0));
-  add_legs("mission", plan, r, request.speed_mps, out);
+  add_legs(kOptimalLegsPlan, plan, r, request.speed_mps, out);
   notes.push_back({plan.status != TrajectoryStatus::reached,
                    "mission: launch " + format_iso8601(t0) + fmt(" at (%.0f", x0) + fmt(", %.0f) m, ", y0) +
                        outcome(products.schedules.back()) + fmt("; V planned %.0f s", plan.expected_s)});
@@ -177,7 +177,7 @@ void derive_mission_products(const DeriveRequest& request, const std::vector<Val
     greedy.emplace_back(stages.back());  // the recovery leg is a least-time problem already
     const MissionPlan g = plan_mission(greedy, r.mission, current, t0, x0, y0, MissionPolicy::greedy);
     products.schedules.push_back(schedule_of("greedy", g, r, x0, y0));
-    add_legs("greedy", g, r, request.speed_mps, out);
+    add_legs(kGreedyLegsPlan, g, r, request.speed_mps, out);
     std::string text = "mission, greedy from the same launch: " + outcome(products.schedules.back());
     if (g.status == TrajectoryStatus::reached && plan.status == TrajectoryStatus::reached)
       text += fmt("; optimal minus greedy %+.0f s", plan.end - g.end) +

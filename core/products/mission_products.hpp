@@ -13,6 +13,11 @@
 
 namespace tideplan {
 
+// The plan part of the legs' trajectory names ("<plan>/<n>-<stop>"): the optimal schedule's
+// and the greedy comparison's.
+inline constexpr const char* kOptimalLegsPlan = "mission";
+inline constexpr const char* kGreedyLegsPlan = "greedy";
+
 // A survey site, or the recovery area as the last stop.
 struct MissionStop {
   std::string name;  // the site's name; "recovery" last

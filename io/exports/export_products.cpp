@@ -108,12 +108,13 @@ VectorProducts write_vectors(const Scenario& s, const FlowField& flow, const Map
 // waypoints run through the whole mission in time order. None when a leg was not flown.
 std::optional<NamedTrajectory> whole_mission(const MapsArtefact& maps) {
   NamedTrajectory whole;
-  whole.name = "mission/" + maps.vehicle_name;
+  const std::string legs = std::string(kOptimalLegsPlan) + "/";
+  whole.name = legs + maps.vehicle_name;
   whole.speed_mps = maps.speed_mps;
   whole.mismatch_s = NAN;
   double length = 0;
   for (const NamedTrajectory& t : maps.trajectories) {
-    if (t.name.rfind("mission/", 0) != 0) continue;
+    if (t.name.rfind(legs, 0) != 0) continue;
     if (t.path.status != TrajectoryStatus::reached) return std::nullopt;
     if (whole.path.points.empty()) whole.path.departure = t.path.departure;
     for (TrajectoryPoint q : t.path.points) {

@@ -38,7 +38,7 @@ std::size_t plan_index(const std::vector<std::string>& all, const std::string& p
 
 // A mission's legs: the optimal schedule's in dark blue, the greedy comparison's dashed orange.
 Colour mission_colour(const std::string& plan) {
-  return plan == "mission" ? Colour{0, 70, 150} : Colour{230, 120, 0};
+  return plan == kOptimalLegsPlan ? Colour{0, 70, 150} : Colour{230, 120, 0};
 }
 
 VectorLayerStyle trajectories(const VectorProducts& v, const std::vector<std::string>& all) {
@@ -47,13 +47,13 @@ VectorLayerStyle trajectories(const VectorProducts& v, const std::vector<std::st
     const std::string k = std::to_string(cats.size());
     const std::string plan = plan_of(t.name), rest = t.name.substr(t.name.find('/') + 1);
     const bool best = plan == "deployment";
-    const bool leg = plan == "mission" || plan == "greedy";
+    const bool leg = plan == kOptimalLegsPlan || plan == kGreedyLegsPlan;
     const bool leader = t.role == TrajectoryRole::leader;
     const Colour c = best ? Colour{20, 20, 20} : leg ? mission_colour(plan) : plan_colour(plan_index(all, plan));
     const std::string label = best ? "best deployment (" + rest + ")" : leg ? plan + " leg " + rest : t.name;
     // The optimal legs wider than the greedy ones drawn over them: both show where they agree.
-    const double width = plan == "mission" ? 1.4 : leader && plan != "greedy" ? 0.9 : 0.6;
-    cats.push_back({t.name, label, qgis::line_symbol(k, c, width, !leader || plan == "greedy", true)});
+    const double width = plan == kOptimalLegsPlan ? 1.4 : leader && plan != kGreedyLegsPlan ? 0.9 : 0.6;
+    cats.push_back({t.name, label, qgis::line_symbol(k, c, width, !leader || plan == kGreedyLegsPlan, true)});
   }
   return {"trajectories", "Line",
           "optimal paths, one colour per plan (the best deployment black, mission legs blue, greedy legs dashed orange), "
@@ -136,8 +136,8 @@ VectorLayerStyle mission_sites() {
 VectorLayerStyle mission_stops() {
   return {"mission_stops", "Point", "per schedule and stop: arrival, wait and survey times (optimal blue, greedy orange)",
           qgis::categorized_renderer(
-              "schedule", {{"optimal", "optimal schedule", qgis::marker_symbol("0", "circle", mission_colour("mission"), {255, 255, 255}, 3)},
-                           {"greedy", "greedy schedule", qgis::marker_symbol("1", "circle", mission_colour("greedy"), {255, 255, 255}, 2.2)}}) +
+              "schedule", {{"optimal", "optimal schedule", qgis::marker_symbol("0", "circle", mission_colour(kOptimalLegsPlan), {255, 255, 255}, 3)},
+                           {"greedy", "greedy schedule", qgis::marker_symbol("1", "circle", mission_colour(kGreedyLegsPlan), {255, 255, 255}, 2.2)}}) +
               qgis::labeling("\"stop\" || ' ' || substr(\"survey_start_iso\", 12, 5)", true, false, {20, 20, 20}, 7) +
               qgis::utc_fields({"arrival", "survey_start", "survey_end"}),
           true};
