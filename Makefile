@@ -1,4 +1,4 @@
-# tideplan: `make scenario=NAME [FORECAST=FILES]` runs a scenario's stage chain, `make test` the test suite.
+# tideplan: `make scenario=NAME [FORECAST=FILES] [MPI_RANKS=N]` runs a scenario's stage chain, `make test` the test suite.
 # Both install missing Debian packages first (scripts/bootstrap) and build.
 
 BUILD    ?= build
@@ -90,9 +90,10 @@ scenario-name:
 scenario-run: private export TIDEPLAN_SCENARIO := $(scenario)
 scenario-run: private export TIDEPLAN_FORECAST := $(FORECAST)
 scenario-run: private export TIDEPLAN_FORECAST_GIVEN := $(forecast_given)
+scenario-run: private export TIDEPLAN_MPI_RANKS := $(MPI_RANKS)
 scenario-run: build
 	@[ -z "$$TIDEPLAN_FORECAST_GIVEN" ] || export FORECAST="$$TIDEPLAN_FORECAST"; \
-	status=0; scripts/run-scenario "$$TIDEPLAN_SCENARIO" || status=$$?; \
+	status=0; MPI_RANKS="$${TIDEPLAN_MPI_RANKS:-1}" scripts/run-scenario "$$TIDEPLAN_SCENARIO" || status=$$?; \
 	if [ $$status -ne 0 ]; then \
 	  case $$status in 2) why='bad usage, scenario or input';; 75) why='another run holds the lock; try again later';; *) why='failure';; esac; \
 	  echo "make: scripts/run-scenario $$TIDEPLAN_SCENARIO exited with status $$status ($$why)" >&2; \

@@ -70,6 +70,7 @@ deployment:
   isochrone_departures: [] # departure times (ISO) at which isochrones are drawn
   isochrone_step: 1h
   candidate_area: ""      # OGR polygons where deployment is possible (report); empty = all water
+  robust: mean            # with an ensemble: the robust t* minimises V's mean | p90 | worst over members
 
 rendezvous: []            # list of rendezvous plans (docs/scenario.md)
 
@@ -79,6 +80,15 @@ mission:                  # a multi-stage mission to the target, which is the re
   wait_for_recovery: true # an early arrival waits at the recovery area for the window to open
   compare_greedy: true    # also plan each leg as early as possible (one more solve per leg) for the report
   launch: null            # {lon, lat} or {x_m, y_m}: plan from here; null = the best cell of deployment.candidate_area
+
+ensemble:                 # forecast uncertainty (docs/ensembles.md); members run on MPI ranks
+  members: 0              # members generated around the forecast (0 = no ensemble)
+  seed: 1                 # of the generator: the same seed draws the same members
+  phase_sd: 15min         # tidal phase error (normal, cut at 2.5 sd)
+  amplitude_sd: 0.15      # relative error of the tide's currents and level (normal, cut at 2.5 sd)
+  wind_drift_sd_mps: 0.05 # uniform wind-driven drift, each component (normal, cut at 2.5 sd)
+  files: []               # instead: one member per forecast file (forecast.layout)
+  deadline: null          # ISO time: also map the probability of arriving by it
 
 export:
   figures: true

@@ -49,6 +49,7 @@ std::string printable(const std::string& text, std::size_t max_chars) {
 
 void Log::set_stage(const std::string& stage) { g_stage = stage; }
 void Log::set_level(LogLevel level) { g_level = level; }
+LogLevel Log::level() { return g_level; }
 bool Log::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 
 void Log::write(LogLevel level, const std::string& message) {

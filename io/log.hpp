@@ -19,6 +19,7 @@ class Log {
  public:
   static void set_stage(const std::string& stage);
   static void set_level(LogLevel level);
+  static LogLevel level();
   static void write(LogLevel level, const std::string& message);
   static void info(const std::string& m) { write(LogLevel::info, m); }
   static void warn(const std::string& m) { write(LogLevel::warn, m); }

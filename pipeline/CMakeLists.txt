@@ -17,3 +17,6 @@ foreach(src ${STAGE_SOURCES})
   set_target_properties(${stage} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
 target_link_libraries(tideplan-synth-forecast PRIVATE tideplan_synthetic)
+# The ensemble stage deals members over MPI ranks (Debian's OpenMPI); without mpirun it is one rank.
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(tideplan-ensemble PRIVATE MPI::MPI_CXX)

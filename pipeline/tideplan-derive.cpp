@@ -1,20 +1,50 @@
 // Stage: value.nc + flow.nc -> maps.nc. Deployment maps and the best deployment, isochrones,
 // rendezvous maps and the optimal trajectories, as the scenario asks for them
 // (planners/derive_products.hpp makes them).
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
 #include "core/errors.hpp"
 #include "io/artefacts/artefact_names.hpp"
+#include "io/artefacts/ensemble_artefact.hpp"
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/artefacts/maps_artefact.hpp"
 #include "io/log.hpp"
 #include "io/scenario/derive_request.hpp"
 #include "pipeline/stage/stage_main.hpp"
+#include "io/stages/ensemble_members.hpp"
 #include "planners/derive_products.hpp"
+#include "planners/ensemble_products.hpp"
 #include "planners/mission_products.hpp"
 
 using namespace tideplan;
 namespace names = tideplan::artefacts;
 
 namespace {
+
+// The members tideplan-ensemble wrote, checked against the central run: same grid, speeds and
+// departures, or the member is stale (InputError naming it).
+struct MemberFiles {
+  std::vector<ValueArtefact> values;
+  std::vector<FlowField> flows;
+};
+MemberFiles read_members(const Scenario& s, const ValueArtefact& central) {
+  MemberFiles m;
+  for (int member = 1; member <= static_cast<int>(s.ensemble.count()); ++member) {
+    const auto folder = member_folder(s, member);
+    m.values.push_back(read_values(folder / names::kValue));
+    m.flows.push_back(read_flow(folder / names::kFlow));
+    const ValueArtefact& v = m.values.back();
+    for (const ValueFunction& c : central.by_speed) {
+      const ValueFunction* mine = v.for_speed(c.speed_mps);
+      if (!mine || !mine->grid.same_as(c.grid) || mine->departures != c.departures)
+        throw InputError((folder / names::kValue).string() + ": expected the central run's grid, speeds and departures "
+                         "(a member of another run; rerun tideplan-ensemble)");
+    }
+  }
+  return m;
+}
 
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
@@ -30,8 +60,27 @@ void run(const StageContext& ctx) {
   DerivedProducts out = derive_products(request, values.by_speed, flow, values.target, notes);
   if (request.mission)
     derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
+  std::optional<EnsembleValueStatistics> ensemble;
+  if (s.ensemble.enabled()) {
+    const MemberFiles m = read_members(s, values);
+    std::vector<EnsembleMember> members;
+    for (std::size_t k = 0; k < m.values.size(); ++k) members.push_back({&m.values[k].by_speed, &m.flows[k]});
+    ensemble = derive_ensemble_products(request, *values.for_speed(request.speed_mps), values.target, members,
+                                        s.deployment.robust, s.ensemble.deadline, out);
+    char buf[200];
+    if (out.ensemble->plan) {
+      int arrived = 0;
+      for (double t : out.ensemble->plan->own_feedback_s) arrived += std::isfinite(t);
+      std::snprintf(buf, sizeof buf, "ensemble: %zu members; the best deployment arrives in %d of them", members.size(), arrived);
+    } else {
+      std::snprintf(buf, sizeof buf, "ensemble: %zu members; no best deployment to fly in them", members.size());
+    }
+    notes.push_back({false, buf});
+  }
   for (const DeriveNote& n : notes) n.warning ? Log::warn(n.text) : Log::info(n.text);
   out.crs_wkt = values.crs_wkt;
+  // ensemble.nc first: maps.nc, the stage's last output, says the set is complete.
+  if (ensemble) write_ensemble(s.artefact(names::kEnsemble), *ensemble, values.crs_wkt, {"tideplan-derive", s.name, ""});
   write_maps(s.artefact(names::kMaps), out, {"tideplan-derive", s.name, ""});
   Log::info("wrote " + s.artefact(names::kMaps).string());
 }
@@ -39,6 +88,11 @@ void run(const StageContext& ctx) {
 StageFiles files(const Scenario& s) {
   StageFiles io{{s.artefact(names::kValue), s.artefact(names::kFlow)}, {s.artefact(names::kMaps)}};
   if (!s.deployment.candidate_area.empty()) io.inputs.push_back(s.deployment.candidate_area);
+  if (s.ensemble.enabled()) {
+    for (int member = 1; member <= static_cast<int>(s.ensemble.count()); ++member)
+      for (const char* f : {names::kValue, names::kFlow}) io.inputs.push_back(member_folder(s, member) / f);
+    io.outputs.insert(io.outputs.begin(), s.artefact(names::kEnsemble));
+  }
   return io;
 }
 

@@ -12,6 +12,7 @@
 #include "core/mission.hpp"
 #include "core/grid/plane_grid.hpp"
 #include "core/products/deployment.hpp"
+#include "core/products/ensemble_products.hpp"
 #include "core/products/isochrone_maps.hpp"
 #include "core/products/map_layer.hpp"
 #include "core/products/mission_products.hpp"
@@ -79,6 +80,7 @@ struct DerivedProducts {
   // then a mission's legs ("<schedule>/<n>-<stop>").
   std::vector<NamedTrajectory> trajectories;
   std::optional<MissionProducts> mission;  // with a `mission:` section
+  std::optional<EnsembleSummary> ensemble;  // with an `ensemble:` section (its maps are layers)
 
   const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };

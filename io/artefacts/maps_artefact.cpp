@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/artefacts/ensemble_summary.hpp"
 #include "io/artefacts/mission_schedules.hpp"
 #include "io/atomic_output.hpp"
 #include "io/cf_time.hpp"
@@ -218,6 +219,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       nc.check(nc_redef(nc.id()), "re-entering define mode");
     }
     if (a.mission) define_mission_schedules(nc, *a.mission);
+    if (a.ensemble) define_ensemble_summary(nc, *a.ensemble);
     nc.end_definitions();
     write_plane_axes(nc, g);
 
@@ -322,6 +324,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       nc.write("trajectory_path_length", s.data());
     }
     if (a.mission) write_mission_schedules(nc, *a.mission);
+    if (a.ensemble) write_ensemble_summary(nc, *a.ensemble);
     nc.close();
   }
   out.commit();
@@ -424,6 +427,7 @@ MapsArtefact read_maps(const fs::path& path) {
     }
   }
   a.mission = read_mission_schedules(nc);
+  a.ensemble = read_ensemble_summary(nc);
   return a;
 }
 

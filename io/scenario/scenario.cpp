@@ -10,6 +10,7 @@
 #include "core/value_function.hpp"
 #include "io/geo/projection.hpp"
 #include "io/readers/model_layouts.hpp"
+#include "io/scenario/ensemble_spec.hpp"
 #include "io/scenario/mission_spec.hpp"
 #include "io/scenario/scenario_keys.hpp"
 
@@ -262,6 +263,7 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   read_deployment(f, s);
   read_rendezvous(f, s);
   read_mission(f, s);
+  read_ensemble(f, s);
   s.exports.figures = f.flag("export.figures");
   s.exports.report = f.flag("export.report");
   s.exports.value_contours_after_s = f.duration_s("export.value_contours_after");

@@ -2,6 +2,7 @@
 // The scenario: what operators describe in YAML (operational area, forecast, vehicle, target,
 // departure window, solver, planners), validated in full when a stage starts so that a
 // typo fails in a second rather than after the solve.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/clock.hpp"
+#include "core/products/ensemble_products.hpp"
 #include "core/solver/solver_settings.hpp"
 #include "io/scenario/scenario_file.hpp"
 
@@ -81,6 +83,7 @@ struct DeploymentSpec {
   std::vector<UtcSeconds> isochrone_departures;
   double isochrone_step_s = 3600;
   std::filesystem::path candidate_area;
+  MemberStatistic robust = MemberStatistic::mean;  // with an ensemble: what the robust t* minimises
 };
 
 struct RendezvousFollower {
@@ -119,6 +122,18 @@ struct MissionSpec {
   bool enabled() const { return !sites.empty() || recovery_between.has_value(); }
 };
 
+// An ensemble of forecasts (docs/ensembles.md): members generated around the scenario's
+// forecast with drawn tidal phase, amplitude and wind-drift errors, or one member per file.
+struct EnsembleSpec {
+  int generated = 0;
+  std::uint64_t seed = 1;
+  double phase_sd_s = 900, amplitude_sd = 0.15, drift_sd_mps = 0.05;
+  std::vector<std::string> files;       // one member each, in forecast.layout
+  std::optional<UtcSeconds> deadline;   // also the probability of arriving by it
+  std::size_t count() const { return files.empty() ? static_cast<std::size_t>(generated) : files.size(); }
+  bool enabled() const { return count() > 0; }
+};
+
 struct ExportSpec {
   bool figures = true, report = true;
   // value_contours.png: V at the departure this long after the window start, with level
@@ -141,6 +156,7 @@ struct Scenario {
   DeploymentSpec deployment;
   std::vector<RendezvousPlan> rendezvous;
   MissionSpec mission;
+  EnsembleSpec ensemble;
   ExportSpec exports;
   // run.stage_timeout: a stage still running after it is ended (pipeline/stage/stage_guard.hpp).
   double stage_timeout_s = 7200;
