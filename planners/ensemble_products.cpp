@@ -177,22 +177,22 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
   std::vector<double> robust_t(n, kNaN), robust_v(n, kNaN), robust_p(n, kNaN), robust_spread(n, kNaN),
       robust_deadline(n, kNaN), excess(n, kNaN), central_p(n, kNaN);
   const MapLayer* central_t = find_layer(out.layers, "deploy_time");
-  const MapLayer* central_v = find_layer(out.layers, "time_to_target");
 #pragma omp parallel for schedule(static)
   for (std::size_t p = 0; p < n; ++p) {
     const BestDeparture b = choice.best(&chosen[p], n, limit);
     if (b.found) {
       robust_t[p] = b.time;
-      robust_v[p] = b.value_s;
+      robust_v[p] = static_cast<float>(b.value_s);  // stored as the deterministic V(t*, x) is
       robust_p[p] = at_time(stats.arrive_probability, layers, n, p, b.time);
       robust_spread[p] = at_time(stats.spread_s, layers, n, p, b.time);
       if (deadline) robust_deadline[p] = at_time(stats.deadline_probability, layers, n, p, b.time);
     }
     // Where the central plan is fragile: leaving at the central t*, how much longer the
     // 90th-percentile member takes than the central forecast promises, and how many arrive.
-    if (central_t && central_v && std::isfinite(central_t->values[p])) {
+    if (central_t && std::isfinite(central_t->values[p])) {
       central_p[p] = at_time(stats.arrive_probability, layers, n, p, central_t->values[p]);
-      excess[p] = at_time(stats.p90_s, layers, n, p, central_t->values[p]) - central_v->values[p];
+      excess[p] = at_time(stats.p90_s, layers, n, p, central_t->values[p]) -
+                  at_time(central.seconds, layers, n, p, central_t->values[p]);  // both linear in time
     }
   }
   const std::string stat = statistic_name(statistic);
@@ -214,7 +214,7 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
                                LayerValues::quantity, "probability of arriving by the deadline", LayerRamp::sequential,
                                std::move(robust_deadline)));
   out.layers.push_back(layer("central_plan_excess",
-                             "90th-percentile member's V minus the central forecast's, leaving at the central t*", "s",
+                             "90th-percentile member's V minus the central forecast's, leaving at the central t* (both linear between departures)", "s",
                              LayerValues::quantity, "fragility: p90 member's extra time at the central t*",
                              LayerRamp::diverging, std::move(excess)));
   out.layers.push_back(layer("central_plan_arrive_probability",
