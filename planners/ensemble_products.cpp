@@ -231,6 +231,11 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
     plan.x_m = out.best->x_m, plan.y_m = out.best->y_m;
     plan.departure = out.best->departure;
     plan.central_time_s = out.best->time_to_target_s;
+    const std::size_t cell = central.grid.index(out.best->i, out.best->j);
+    const MapLayer* robust_at = find_layer(out.layers, "robust_deploy_time");
+    const MapLayer* robust_value = find_layer(out.layers, "robust_time_to_target");
+    plan.robust_departure = robust_at->values[cell];
+    plan.robust_time_s = robust_value->values[cell];
     plan.own_feedback_s.assign(members.size(), kNaN);
     plan.plan_headings_s.assign(members.size(), kNaN);
 #pragma omp parallel for schedule(dynamic, 1)

@@ -36,6 +36,9 @@ struct PlanUnderMembers {
   double x_m = 0, y_m = 0;
   UtcSeconds departure = 0;
   double central_time_s = 0;  // V of the central forecast: what the plan promises
+  // The robust departure from the same cell and the statistic of V there (NaN: none).
+  UtcSeconds robust_departure = 0;
+  double robust_time_s = 0;
   // Per member (1-based member k at k - 1), the time to the target; NaN where it did not arrive:
   std::vector<double> own_feedback_s;   // steered by the member's own value function
   std::vector<double> plan_headings_s;  // the central plan's headings, then homing (docs/ensembles.md)

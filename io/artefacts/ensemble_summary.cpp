@@ -43,6 +43,8 @@ void define_ensemble_summary(NcFile& nc, const EnsembleSummary& e) {
     nc.put_att("ensemble_plan_headings", "plan_departure", e.plan->departure);
     nc.put_att("ensemble_plan_headings", "plan_departure_units", kArtefactTimeUnits);
     nc.put_att("ensemble_plan_headings", "central_time_to_target", e.plan->central_time_s);
+    nc.put_att("ensemble_plan_headings", "robust_departure", e.plan->robust_departure);
+    nc.put_att("ensemble_plan_headings", "robust_time_to_target", e.plan->robust_time_s);
   }
   if (!e.rendezvous.empty()) {
     nc.define_dim("rendezvous_odds", e.rendezvous.size());
@@ -89,6 +91,8 @@ std::optional<EnsembleSummary> read_ensemble_summary(const NcFile& nc) {
     p.y_m = nc.number_att("ensemble_plan_headings", "plan_y").value_or(NAN);
     p.departure = nc.number_att("ensemble_plan_headings", "plan_departure").value_or(NAN);
     p.central_time_s = nc.number_att("ensemble_plan_headings", "central_time_to_target").value_or(NAN);
+    p.robust_departure = nc.number_att("ensemble_plan_headings", "robust_departure").value_or(NAN);
+    p.robust_time_s = nc.number_att("ensemble_plan_headings", "robust_time_to_target").value_or(NAN);
     e.plan = std::move(p);
   }
   if (nc.has_var("rendezvous_member_mismatch")) {

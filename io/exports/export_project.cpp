@@ -49,6 +49,13 @@ const char* kMapNames[][2] = {{"time_to_target.tif", "time to target V(t*, x)"},
                               {"arrival_time.tif", "arrival time t* + V"},
                               {"velocity_gain.tif", "velocity gain"}};
 
+// The ensemble's maps (planners/ensemble_products.cpp names them).
+bool ensemble_map(const std::string& file) {
+  for (const char* prefix : {"robust_", "ensemble_", "central_plan_", "deadline_probability"})
+    if (file.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
 bool known_map(const std::string& file) {
   for (const auto& [f, name] : kMapNames)
     if (file == f) return true;
@@ -112,6 +119,7 @@ QgisProject export_project(const ExportProvenance& prov, const VectorProducts& v
     mission.layers.push_back(vector_layer("mission_stops", "stops (arrival, wait, survey)"));
     mission.layers.push_back(vector_layer("mission_sites", "survey sites and recovery area"));
   }
+  ProjectGroup ensemble{"Ensemble: robust departure, odds and where the central plan is fragile", {}};
   ProjectGroup maps{"Decision maps", {}};
   ProjectGroup values{"Value function per departure", {}};
   for (const auto& [file, name] : kMapNames)
@@ -126,6 +134,8 @@ QgisProject export_project(const ExportProvenance& prov, const VectorProducts& v
       value_layers(r, prov.vehicle_name, values);
     else if (r.file.rfind("value_", 0) == 0)
       value_layers(r, stem(r.file).substr(6), values);
+    else if (ensemble_map(r.file))
+      ensemble.layers.push_back(raster_layer(r, r.title.empty() ? stem(r.file) : r.title, r.file == "robust_deploy_time.tif"));
     else if (r.file.rfind("mission_", 0) == 0)
       mission.layers.push_back(raster_layer(r, r.title.empty() ? stem(r.file) : r.title, r.file == "mission_time.tif"));
     else if (!known_map(r.file))
@@ -134,7 +144,7 @@ QgisProject export_project(const ExportProvenance& prov, const VectorProducts& v
   ProjectGroup inputs{"Inputs", {}};
   if (!v.land.empty()) inputs.layers.push_back(vector_layer("land", "land and obstacles at the window start"));
 
-  for (ProjectGroup* g : {&plans, &mission, &rendezvous, &maps, &values, &inputs})
+  for (ProjectGroup* g : {&plans, &mission, &ensemble, &rendezvous, &maps, &values, &inputs})
     if (!g->layers.empty()) p.groups.push_back(std::move(*g));
   return p;
 }

@@ -38,6 +38,37 @@ std::string position(const Projection& p, double x, double y) {
   return buf;
 }
 
+// The ensemble (docs/ensembles.md): the central best deployment's time to target in each
+// member, both ways of flying it, and the rendezvous odds.
+std::string ensemble_json(const Projection& proj, const EnsembleSummary& e) {
+  const auto list = [](const std::vector<double>& v) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + num(v[k]);
+    return out + "]";
+  };
+  std::ostringstream j;
+  j << "{\"members\": " << e.members << ", \"statistic\": " << quoted(statistic_name(e.statistic))
+    << ", \"deadline\": " << (e.deadline ? time_or_null(*e.deadline) : "null") << ", \"plan\": ";
+  if (e.plan)
+    j << "{\"position\": " << position(proj, e.plan->x_m, e.plan->y_m) << ", \"departure\": "
+      << time_or_null(e.plan->departure) << ", \"central_time_s\": " << num(e.plan->central_time_s)
+      << ", \"robust_departure\": " << time_or_null(e.plan->robust_departure) << ", \"robust_time_s\": "
+      << num(e.plan->robust_time_s)
+      << ", \"own_feedback_s\": " << list(e.plan->own_feedback_s) << ", \"plan_headings_s\": "
+      << list(e.plan->plan_headings_s) << "}";
+  else
+    j << "null";
+  j << ", \"rendezvous\": [";
+  for (std::size_t k = 0; k < e.rendezvous.size(); ++k) {
+    const RendezvousOdds& o = e.rendezvous[k];
+    j << (k ? ", " : "") << "{\"plan\": " << quoted(o.plan) << ", \"follower\": " << quoted(o.follower)
+      << ", \"band_s\": " << num(o.band_s) << ", \"members\": " << o.members << ", \"probability\": "
+      << num(o.probability) << ", \"mismatch_s\": " << list(o.mismatch_s) << "}";
+  }
+  j << "]}";
+  return j.str();
+}
+
 // The mission's schedules: per stop its window and the plan's times, with the totals.
 std::string mission_json(const Projection& proj, const MissionProducts& m) {
   std::ostringstream j;
@@ -127,6 +158,7 @@ void write_export_summary(const std::filesystem::path& path, const Scenario& s, 
       << (t.path.points.empty() ? "null" : position(proj, t.path.points[0].x_m, t.path.points[0].y_m)) << "}";
   }
   j << "],\n  \"mission\": " << (maps.mission ? mission_json(proj, *maps.mission) : "null");
+  j << ",\n  \"ensemble\": " << (maps.ensemble ? ensemble_json(proj, *maps.ensemble) : "null");
   j << ",\n  \"rasters\": [";
   for (std::size_t k = 0; k < rasters.size(); ++k) j << (k ? ", " : "") << quoted(rasters[k]);
   j << "]\n}\n";

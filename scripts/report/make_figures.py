@@ -30,6 +30,7 @@ from matplotlib.path import Path  # noqa: E402
 from osgeo import gdal, ogr  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ensemble_figures  # noqa: E402
 import mission_figures  # noqa: E402
 
 gdal.UseExceptions()
@@ -477,6 +478,8 @@ def main():
     mission_figures.mission_map(f, Raster, layer_features, lines)
     mission_figures.mission_timeline(f, plt)
     mission_figures.mission_comparison(f, plt)
+    ensemble_figures.ensemble_arrivals(f, plt)
+    ensemble_figures.ensemble_fragility(f, Raster)
     print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
     if f.hidden:
         print("make_figures: mapped cells under an obstacle fill: %s" % ", ".join(

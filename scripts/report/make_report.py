@@ -10,7 +10,8 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "qgis_time_to_target", "qgis_rendezvous",
+FIGURE_ORDER = ["mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+                "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
 
@@ -38,6 +39,15 @@ CAPTIONS = {
     "mission_time": "Least total mission time from each cell at its best launch time, with the optimal (blue) and "
                     "greedy (dashed orange) legs and the sites to scale.",
 }
+CAPTIONS.update({
+    "ensemble_arrivals": "The best deployment's arrival time in each forecast member: steered by the member's own "
+                         "value function (what a vehicle re-planning on that forecast would do) and flown by the "
+                         "central plan's headings (what a vehicle that does not re-plan would do); the central "
+                         "forecast's promise and the deadline as lines.",
+    "ensemble_fragility": "Where the central plan is fragile: leaving each cell at the central forecast's t*, how much "
+                          "longer the 90th-percentile member takes than the central forecast promises; outlined, "
+                          "the cells from which some member cannot arrive at all.",
+})
 PREFIX_CAPTIONS = [
     ("rendezvous_", "Rendezvous %s: arrival mismatch when leaving with the leader, the same-time line and the "
                     "band within eps, with the plan's paths."),
@@ -169,6 +179,45 @@ def mission_section(mission):
     return out
 
 
+def ensemble_section(e):
+    """Forecast uncertainty: the best deployment over the members, and the rendezvous odds."""
+    out = ["<h2>Forecast uncertainty: %d members</h2>" % e["members"]]
+    plan = e.get("plan")
+    if not plan:
+        return out + ["<p class=warn>No best deployment to fly in the members.</p>"]
+    central = plan["central_time_s"]
+    rows = []
+    for key, label in (("own_feedback_s", "re-planned on each member (its own value function)"),
+                       ("plan_headings_s", "the central plan's headings, then homing")):
+        values = plan[key]
+        done = sorted(v for v in values if v is not None)
+        if done:
+            rank = -(-9 * len(values) // 10)  # nearest rank, ceil(0.9 n); members that do not arrive rank last
+            p90 = done[rank - 1] if rank <= len(done) else None
+            rows.append((label, "%d of %d" % (len(done), len(values)), duration(done[len(done) // 2]),
+                         duration(p90) if p90 is not None else "more than 10 % do not arrive", duration(done[-1]),
+                         "%+.0f min" % ((done[len(done) // 2] - central) / 60)))
+        else:
+            rows.append((label, "0 of %d" % len(values), "-", "-", "-", "-"))
+    out.append("<p>The best deployment leaves at %s UTC; the central forecast promises %s to the target. Over the "
+               "%d members (statistic for the robust departure: %s):</p>" % (
+                   nobreak(plan["departure"]), esc(duration(central)), e["members"], esc(e["statistic"])))
+    out.append(table(rows, ["flown", "members arriving", "median time", "90th percentile", "worst",
+                            "median minus central"]))
+    if plan.get("robust_departure"):
+        out.append("<p>From the same place the robust departure is %s UTC, with a %s time to target of %s.</p>" % (
+            nobreak(plan["robust_departure"]), esc(e["statistic"]), esc(duration(plan["robust_time_s"]))))
+    if e.get("deadline"):
+        out.append("<p>Deadline %s UTC: the map <i>deadline_probability</i> gives the share of members arriving "
+                   "by it from each cell at its robust departure.</p>" % nobreak(e["deadline"]))
+    if e.get("rendezvous"):
+        rows = [(r["plan"], r["follower"], duration(r["band_s"]), r["members"],
+                 "%.0f %%" % (100 * r["probability"]) if r["probability"] is not None else "-")
+                for r in e["rendezvous"]]
+        out.append(table(rows, ["rendezvous", "follower", "band eps", "members", "arrive within eps"]))
+    return out
+
+
 def report(work):
     ex = load(os.path.join(work, "export.json")) or {}
     run = load(os.path.join(work, "run.json")) or {}
@@ -211,6 +260,8 @@ def report(work):
                          esc(", ".join("%s to %s" % tuple(a) for a in ex.get("allowed_departures", [])) or "whole window")))
     else:
         parts.append("<p class=warn>No candidate cell (%s) can reach the target within the window.</p>" % esc(area))
+    if ex.get("ensemble"):
+        parts.extend(ensemble_section(ex["ensemble"]))
     t = ex.get("target", {})
     parts.append("<p>Target: %s, radius %s m.</p>" % (esc(position(t) if t else "-"), esc(t.get("radius_m"))))
 
