@@ -13,6 +13,7 @@
 #include "io/stages/ensemble_members.hpp"
 #include "planners/derive_products.hpp"
 #include "planners/ensemble_products.hpp"
+#include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;
@@ -26,19 +27,11 @@ const std::vector<double> kPhases{-1800, -900, 0, 600, 1500};
 
 std::pair<double, double> tide(double t) { return {kW0 * std::sin(2 * std::numbers::pi * t / kPeriod), kWy}; }
 
-// Exact least time (case 2) for a tide late by `phase`, +inf past the horizon; the stepping of
-// tests/test_planners_tidal_exact.cpp (never over the first root).
+// Exact least time (case 2, tests/support/exact_solutions.hpp) for a tide late by `phase`:
+// the central tide's at t - phase; +inf when the target cannot be reached by `horizon`.
 double exact_V(double phase, double t, double x, double y, double horizon = kHorizon) {
-  const double wmax = std::hypot(kW0, kWy), k = 2 * std::numbers::pi / kPeriod, s = t - phase;
-  double T = 0;
-  for (int it = 0; it < 100000; ++it) {
-    const double Wx = kW0 / k * (std::cos(k * s) - std::cos(k * (s + T))), Wy = kWy * T;
-    const double f = std::hypot(kTarget.x_m - x - Wx, kTarget.y_m - y - Wy) - kR * T - kTarget.radius_m;
-    if (f <= 1e-4) return t + T <= horizon ? T : INFINITY;
-    T += f / (kR + wmax);
-    if (t + T > horizon) return INFINITY;
-  }
-  return INFINITY;
+  static const test::TideUniform tide{kW0, kPeriod, kWy};
+  return test::exact_tide_uniform(tide, t - phase, x, y, kTarget.x_m, kTarget.y_m, kTarget.radius_m, kR, horizon - t);
 }
 
 struct Members {

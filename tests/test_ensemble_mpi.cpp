@@ -7,6 +7,7 @@
 //   member, and nothing is published: the last good set stays, no member folder is left.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <cstring>
 
 #include "io/artefacts/ensemble_artefact.hpp"
@@ -24,13 +25,14 @@ const std::string kScenarios = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/";
 // sado-small with `ensemble` (YAML of the section) and its work folder at `work`; the
 // scenario's data paths made absolute, since the file is written elsewhere.
 fs::path ensemble_scenario(const fs::path& dir, const std::string& name, const fs::path& work,
-                           const std::string& ensemble) {
+                           const std::string& ensemble, bool report = false) {
   std::string text = test::read_text(kScenarios + "sado-small.yaml");
   for (std::size_t at = 0; (at = text.find(" sado/", at)) != std::string::npos; at += kScenarios.size())
     text.replace(at, 6, " " + kScenarios + "sado/");
   const fs::path yaml = dir / (name + ".yaml");
   test::write_text(yaml, "name: " + name + "\nwork_dir: " + work.string() + "\n" + text +
-                             "\nexport:\n  figures: false\n  report: false\n" + ensemble);
+                             "\nexport:\n  figures: " + (report ? "true" : "false") + "\n  report: " +
+                             (report ? "true" : "false") + "\n" + ensemble);
   return yaml;
 }
 
@@ -71,7 +73,7 @@ TEST_CASE("an ensemble on two MPI ranks: the products of one rank, and a failing
           "[ensemble][mpi]") {
   const fs::path dir = test::temp_dir("ensemble-mpi");
   const fs::path one = dir / "one", two = dir / "two";
-  const test::ProgramRun a = run_scenario(dir, ensemble_scenario(dir, "one", one, kMembers), 1);
+  const test::ProgramRun a = run_scenario(dir, ensemble_scenario(dir, "one", one, kMembers, true), 1);
   INFO(a.output);
   REQUIRE(a.status == 0);
   REQUIRE(a.output.find("4 members on 1 MPI rank(s)") != std::string::npos);
@@ -102,6 +104,16 @@ TEST_CASE("an ensemble on two MPI ranks: the products of one rank, and a failing
   const ValueArtefact central = read_values(one / "value.nc");
   const ValueArtefact m1 = read_values(one / "members/01/value.nc");
   REQUIRE_FALSE(same_bits(central.by_speed.front().seconds, m1.by_speed.front().seconds));
+
+  // What the operator reads: the report's section with the arrival-time histogram, as Chromium
+  // lays it out.
+  const std::string html = test::read_text(one / "report.html");
+  CHECK(html.find("<h2>Forecast uncertainty: 4 members</h2>") != std::string::npos);
+  for (const char* png : {"ensemble_arrivals.png", "ensemble_fragility.png"})
+    CHECK(html.find(std::string("alt='") + png + "'") != std::string::npos);
+  const std::string check = "/usr/bin/python3 " TIDEPLAN_SOURCE_DIR "/tests/report/check_report.py " + one.string() + " 2>&1";
+  INFO(check);
+  CHECK(std::system(check.c_str()) == 0);
 
   // Member 2 (on rank 1 of 2) is not a forecast file; member 1 is the published forecast.
   fs::copy_file(one / "synthetic/sado-map.nc", dir / "good.nc");

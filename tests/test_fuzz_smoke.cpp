@@ -68,7 +68,7 @@ TEST_CASE("the scenario fuzz target survives 1000 seeded mutations of each seed"
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(seeds)) files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  REQUIRE(files.size() >= 5);
+  REQUIRE(files.size() >= 6);
   std::mt19937_64 rng(20261215);
   const fs::path failure = temp_dir("fuzz-smoke") / "failing-input.yaml";
   std::size_t runs = 0;
