@@ -88,6 +88,7 @@ ensemble:                 # forecast uncertainty (docs/ensembles.md); members ru
   amplitude_sd: 0.15      # relative error of the tide's currents and level (normal, cut at 2.5 sd)
   wind_drift_sd_mps: 0.05 # uniform wind-driven drift, each component (normal, cut at 2.5 sd)
   files: []               # instead: one member per forecast file (forecast.layout)
+  realizations: false     # instead: forecast.path is a CF file with a realization dimension, members = its first `members` realizations
   deadline: null          # ISO time: also map the probability of arriving by it
 
 export:

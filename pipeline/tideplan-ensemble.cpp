@@ -114,7 +114,6 @@ void run(const StageContext& ctx) {
     const std::string line = "member " + member_label(member, count) + ": " + text;
     std::strncpy(&messages[(member - 1) * kMessageChars], line.c_str(), kMessageChars - 1);
   };
-  const bool generated = s.ensemble.files.empty();
   std::optional<ModelForecast> central;  // read once per rank, with room for the phase errors
   for (int member = 1 + mpi.rank(); member <= count; member += mpi.size()) {
     const auto started = std::chrono::steady_clock::now();
@@ -122,13 +121,19 @@ void run(const StageContext& ctx) {
     try {
       fs::remove_all(partial);
       std::string what;
-      if (generated) {
+      if (s.ensemble.generated()) {
         if (!central)
           central = read_forecast_span(s, s.forecast.path, window.start, window.horizon_end,
                                        kPerturbationCutSd * s.ensemble.phase_sd_s, "the central run's window");
         const ForecastPerturbation p = draw_member(s.ensemble, member);
         what = perturbation_text(p);
         run_member(s, member, perturbed_forecast(*central, p, window.start, window.horizon_end), window, partial);
+      } else if (s.ensemble.realizations) {
+        what = "realization " + std::to_string(member - 1) + " of " + s.forecast.path;
+        run_member(s, member,
+                   read_forecast_span(s, s.forecast.path, window.start, window.horizon_end, 0, "the central run's window",
+                                      member - 1),
+                   window, partial);
       } else {
         what = member_source(s, member);
         run_member(s, member,

@@ -15,7 +15,7 @@ TEST_CASE("bad ensemble keys are refused with exit 2 and one line naming the key
     std::string yaml, says;
   };
   const std::vector<Case> cases{
-      {"ensemble:\n  members: -1\n", "key 'ensemble.members': expected a count of generated members from 0 to 1000"},
+      {"ensemble:\n  members: -1\n", "key 'ensemble.members': expected a count of members from 0 to 1000"},
       {"ensemble:\n  members: 2.5\n", "key 'ensemble.members'"},
       {"ensemble:\n  members: 4\n  files: [a.nc]\n", "key 'ensemble.members': expected 0 when ensemble.files"},
       {"ensemble:\n  members: 4\n  phase_sd: 5h\n", "key 'ensemble.phase_sd': expected a tidal phase error of at most 3h"},

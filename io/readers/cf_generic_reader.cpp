@@ -26,9 +26,20 @@ class CfGenericReader final : public ModelFileReader {
                          {"water_level", ""}, {"depth", ""}, {"mask", ""}},
                         spec) {
     find_currents();
-    const auto dims = file_.var_dims(u_);
+    auto dims = file_.var_dims(u_);
+    // An ensemble in one file: a leading realization dimension, of which one member is read
+    // (forecast.realization; docs/ensembles.md).
+    if (dims.size() >= 4 && realization_dimension(dims[0])) {
+      const std::size_t members = file_.dim_length(dims[0]);
+      if (spec.realization >= members)
+        file_.fail("variable '" + u_ + "' has " + std::to_string(members) + " realizations along '" + dims[0] +
+                   "' (expected at least " + std::to_string(spec.realization + 1) + ": ensemble.members)");
+      realization_ = spec.realization;
+      has_realization_ = true;
+      dims.erase(dims.begin());
+    }
     if (dims.size() != 3 && dims.size() != 4)
-      file_.fail("variable '" + u_ + "' must have dimensions (time, y, x) or (time, depth, y, x)");
+      file_.fail("variable '" + u_ + "' must have dimensions ([realization,] time, y, x) or ([realization,] time, depth, y, x)");
     const std::size_t nt = file_.dim_length(dims[0]), ny = file_.dim_length(dims[dims.size() - 2]),
                       nx = file_.dim_length(dims.back());
     layers_ = dims.size() == 4 ? file_.dim_length(dims[1]) : 1;
@@ -51,7 +62,14 @@ class CfGenericReader final : public ModelFileReader {
       grid_axes_ = grid_axes(angle_rad);
     }
     level_ = pick("water_level", standard_name_in(kLevelNames));
-    if (!level_.empty()) require_shape(file_, level_, {nt, ny, nx}, "(time, y, x) = " + shape_text({nt, ny, nx}));
+    if (!level_.empty()) {
+      level_has_realization_ = has_realization_ && file_.var_dims(level_).size() == 4;
+      const std::vector<std::size_t> shape = level_has_realization_
+                                                 ? std::vector<std::size_t>{file_.dim_length(file_.var_dims(u_)[0]), nt, ny, nx}
+                                                 : std::vector<std::size_t>{nt, ny, nx};
+      require_shape(file_, level_, shape, std::string(level_has_realization_ ? "(realization, time, y, x) = " : "(time, y, x) = ") +
+                                              shape_text(shape));
+    }
     const std::string depth = pick("depth", standard_name_in(kDepthNames));
     if (!depth.empty()) {
       require_shape(file_, depth, {ny, nx}, "(y, x) = " + shape_text({ny, nx}));
@@ -73,16 +91,20 @@ class CfGenericReader final : public ModelFileReader {
 
   std::vector<float> water_level_series(std::size_t cell) const override {
     if (level_.empty()) file_.fail("window.start is low_tide, but the file has no sea_surface_height variable");
-    return cell_series(level_, cell);
+    if (!level_has_realization_) return cell_series(level_, cell);
+    return read_cf_floats(file_, level_, {realization_, 0, cell / grid_.cols, cell % grid_.cols}, {1, times_.size(), 1, 1});
   }
 
   void read(std::size_t first, std::size_t count, ModelState& out) const override {
     const std::size_t ny = grid_.rows, nx = grid_.cols, n = ny * nx, K = layers_;
-    const bool layered = file_.var_dims(u_).size() == 4;
-    const auto start = layered ? std::vector<std::size_t>{first, 0, 0, 0} : std::vector<std::size_t>{first, 0, 0};
-    const auto cnt = layered ? std::vector<std::size_t>{count, K, ny, nx} : std::vector<std::size_t>{count, ny, nx};
+    const bool layered = file_.var_dims(u_).size() == (has_realization_ ? 5u : 4u);
+    auto start = layered ? std::vector<std::size_t>{first, 0, 0, 0} : std::vector<std::size_t>{first, 0, 0};
+    auto cnt = layered ? std::vector<std::size_t>{count, K, ny, nx} : std::vector<std::size_t>{count, ny, nx};
+    std::vector<std::size_t> level_start{first, 0, 0}, level_cnt{count, ny, nx};
+    if (has_realization_) start.insert(start.begin(), realization_), cnt.insert(cnt.begin(), 1);
+    if (level_has_realization_) level_start.insert(level_start.begin(), realization_), level_cnt.insert(level_cnt.begin(), 1);
     const auto U = read_cf_floats(file_, u_, start, cnt), V = read_cf_floats(file_, v_, start, cnt);
-    const auto L = level_.empty() ? std::vector<float>() : read_cf_floats(file_, level_, {first, 0, 0}, {count, ny, nx});
+    const auto L = level_.empty() ? std::vector<float>() : read_cf_floats(file_, level_, level_start, level_cnt);
     const std::size_t base = out.append_times(count, n);
     parallel_times(count, [&](std::size_t k) {
       for (std::size_t p = 0; p < n; ++p) {
@@ -132,6 +154,12 @@ class CfGenericReader final : public ModelFileReader {
     for (const auto& v : file_.var_names())
       if (match(v)) return v;
     return "";
+  }
+
+  // CF's realization axis (standard_name realization), or a dimension of a usual name for one.
+  bool realization_dimension(const std::string& dim) const {
+    if (file_.has_var(dim) && file_.text_att(dim, "standard_name").value_or("") == "realization") return true;
+    return dim == "realization" || dim == "ensemble" || dim == "member" || dim == "number";
   }
 
   void find_currents() {
@@ -264,6 +292,8 @@ class CfGenericReader final : public ModelFileReader {
   std::vector<GridAxes> grid_axes_;
   std::vector<double> weights_;
   std::size_t layers_ = 1;
+  std::size_t realization_ = 0;
+  bool has_realization_ = false, level_has_realization_ = false;
 };
 
 }  // namespace

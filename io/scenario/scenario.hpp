@@ -37,6 +37,8 @@ struct ForecastSpec {
   std::map<std::string, std::string> variables;
   std::string current_layer;
   std::string crs;  // the CRS of the model's x/y when they are metres; "" = lon/lat degrees
+  // Of a CF file with a realization dimension, the member read (0: the control, the central run).
+  std::size_t realization = 0;
   struct Synthetic {
     bool enabled = false;
     UtcSeconds start = 0;
@@ -125,12 +127,14 @@ struct MissionSpec {
 // An ensemble of forecasts (docs/ensembles.md): members generated around the scenario's
 // forecast with drawn tidal phase, amplitude and wind-drift errors, or one member per file.
 struct EnsembleSpec {
-  int generated = 0;
+  int members = 0;            // drawn around the forecast, or (with realizations) read from its realizations
+  bool realizations = false;  // forecast.path is a CF file with a realization dimension: member k is realization k - 1
   std::uint64_t seed = 1;
   double phase_sd_s = 900, amplitude_sd = 0.15, drift_sd_mps = 0.05;
   std::vector<std::string> files;       // one member each, in forecast.layout
   std::optional<UtcSeconds> deadline;   // also the probability of arriving by it
-  std::size_t count() const { return files.empty() ? static_cast<std::size_t>(generated) : files.size(); }
+  std::size_t count() const { return files.empty() ? static_cast<std::size_t>(members) : files.size(); }
+  bool generated() const { return files.empty() && !realizations; }
   bool enabled() const { return count() > 0; }
 };
 

@@ -104,9 +104,11 @@ std::string member_source(const Scenario& s, int member) {
 }
 
 ModelForecast read_forecast_span(const Scenario& s, const std::string& pattern, UtcSeconds from, UtcSeconds to,
-                                 double margin_s, const std::string& needed_by) {
+                                 double margin_s, const std::string& needed_by, std::size_t realization) {
+  ForecastSpec spec = s.forecast;
+  spec.realization = realization;
   std::vector<std::unique_ptr<ForecastReader>> files;
-  for (const auto& path : expand_forecast_path(pattern)) files.push_back(open_forecast_file(path, s.forecast));
+  for (const auto& path : expand_forecast_path(pattern)) files.push_back(open_forecast_file(path, spec));
   const ForecastSeries series(std::move(files));
   if (from >= series.times().front() && to <= series.times().back()) {
     from = std::max(from - margin_s, series.times().front());

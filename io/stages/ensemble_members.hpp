@@ -29,13 +29,14 @@ ForecastPerturbation draw_member(const EnsembleSpec& e, int member);
 ModelForecast perturbed_forecast(const ModelForecast& central, const ForecastPerturbation& p, UtcSeconds from,
                                  UtcSeconds to);
 
-// The forecast files or glob of one member: its own file, or the scenario's forecast.
+// The forecast files or glob of one member: its own file, or the scenario's forecast
+// (generated members, realizations).
 std::string member_source(const Scenario& s, int member);
-// The model forecast over [from, to] read from `pattern` (forecast.layout, its variables),
-// and `margin_s` beyond both ends as far as the files go. InputError when they do not cover
-// [from, to], naming `needed_by`.
+// The model forecast over [from, to] read from `pattern` (forecast.layout, its variables; of a
+// CF file with a realization dimension, that realization), and `margin_s` beyond both ends as
+// far as the files go. InputError when they do not cover [from, to], naming `needed_by`.
 ModelForecast read_forecast_span(const Scenario& s, const std::string& pattern, UtcSeconds from, UtcSeconds to,
-                                 double margin_s, const std::string& needed_by);
+                                 double margin_s, const std::string& needed_by, std::size_t realization = 0);
 
 // "01", "02", ...: as many digits as the member count needs, at least two.
 std::string member_label(int member, std::size_t count);

@@ -369,6 +369,9 @@ struct CfOptions {
   // with a grid_mapping variable "crs" holding its WKT (empty: a grid_mapping without one).
   bool projected = false;
   std::string crs_wkt = {};
+  // An ensemble in one file: a leading `realization` dimension, member k's current (and the
+  // level's) being realization_scales[k] times the fixture's (empty: no such dimension).
+  std::vector<double> realization_scales = {};
 };
 
 inline void write_cf(const std::string& path, const ModelFixture& f, const CfOptions& o = {}) {
@@ -377,23 +380,26 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
   const Projection p(s.crs);
   const std::size_t Y = s.rows, X = s.cols, T = f.times_s.size(), n = X * Y;
   const std::size_t K = o.depths_m.empty() ? 1 : o.depths_m.size();
-  std::vector<double> U(T * K * n, std::nan("")), V(T * K * n, std::nan("")), level(T * n, std::nan(""));
+  const std::vector<double> scales = o.realization_scales.empty() ? std::vector<double>{1.0} : o.realization_scales;
+  const std::size_t R = scales.size();
+  std::vector<double> U(R * T * K * n, std::nan("")), V(R * T * K * n, std::nan("")), level(R * T * n, std::nan(""));
   std::vector<double> angle(n), depth(n);
   for (std::size_t q = 0; q < n; ++q) {
     angle[q] = g.alfa_rad[q] * 180 / M_PI;
     depth[q] = f.land(int(q / X), int(q % X)) ? std::nan("") : f.depth(int(q / X), int(q % X));
   }
+  for (std::size_t m = 0; m < R; ++m)
   for (std::size_t t = 0; t < T; ++t) {
     const double ts = f.times_s[t] * f.seconds_per_unit;
     for (std::size_t q = 0; q < n; ++q) {
       const int r = int(q / X), c = int(q % X);
       if (f.land(r, c) || f.dry(ts, r, c)) continue;
-      level[t * n + q] = f.level(ts);
+      level[(m * T + t) * n + q] = scales[m] * f.level(ts);
       const PlaneVector cur = f.current(ts, g.x[q], g.y[q]);
       for (std::size_t k = 0; k < K; ++k) {
-        const double factor = o.depths_m.empty() ? 1.0 : 1.0 / (1.0 + o.depths_m[k] / 10);
+        const double factor = scales[m] * (o.depths_m.empty() ? 1.0 : 1.0 / (1.0 + o.depths_m[k] / 10));
         const PlaneVector scaled{factor * cur.x, factor * cur.y};
-        const std::size_t i = (t * K + k) * n + q;
+        const std::size_t i = ((m * T + t) * K + k) * n + q;
         if (o.grid_relative) {
           U[i] = along(p, g.x[q], g.y[q], scaled, g.alfa_rad[q]);
           V[i] = along(p, g.x[q], g.y[q], scaled, g.alfa_rad[q] + M_PI / 2);
@@ -407,6 +413,11 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
   NcFile nc = NcFile::create(path);
   nc.put_att("", "Conventions", "CF-1.8");
   nc.put_att("", "comment", f.comment);
+  if (!o.realization_scales.empty()) {
+    nc.define_dim("realization", R);
+    nc.define_var("realization", NC_INT, {"realization"});
+    nc.put_att("realization", "standard_name", "realization");
+  }
   nc.define_dim("time", T);
   if (K > 1) nc.define_dim("depth", K);
   nc.define_dim("y", Y);
@@ -437,8 +448,10 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
     nc.put_att("nav_lat", "standard_name", "latitude");
     nc.put_att("nav_lat", "units", "degrees_north");
   }
-  const std::vector<std::string> dims = K > 1 ? std::vector<std::string>{"time", "depth", "y", "x"}
-                                              : std::vector<std::string>{"time", "y", "x"};
+  std::vector<std::string> dims = K > 1 ? std::vector<std::string>{"time", "depth", "y", "x"}
+                                        : std::vector<std::string>{"time", "y", "x"};
+  std::vector<std::string> level_dims{"time", "y", "x"};
+  if (!o.realization_scales.empty()) dims.insert(dims.begin(), "realization"), level_dims.insert(level_dims.begin(), "realization");
   define_current(nc, "uo", dims, f.pack_currents);
   define_current(nc, "vo", dims, f.pack_currents);
   nc.put_att("uo", "standard_name", o.grid_relative ? "sea_water_x_velocity" : "eastward_sea_water_velocity");
@@ -452,12 +465,17 @@ inline void write_cf(const std::string& path, const ModelFixture& f, const CfOpt
     nc.put_att("grid_angle", "long_name", "angle from true east to the grid x axis");
     nc.put_att("grid_angle", "units", "degrees");
   }
-  nc.define_var("zos", NC_FLOAT, {"time", "y", "x"});
+  nc.define_var("zos", NC_FLOAT, level_dims);
   nc.put_att("zos", "standard_name", "sea_surface_height");
   nc.define_var("deptho", NC_FLOAT, {"y", "x"});
   nc.put_att("deptho", "standard_name", "sea_floor_depth_below_geoid");
   nc.end_definitions();
   nc.write("time", f.times_s.data());
+  if (!o.realization_scales.empty()) {
+    std::vector<int> members(R);
+    for (std::size_t m = 0; m < R; ++m) members[m] = static_cast<int>(m);
+    nc.write("realization", members.data());
+  }
   if (K > 1) nc.write("depth", o.depths_m.data());
   if (o.projected) {
     std::vector<double> xs(X), ys(Y);
