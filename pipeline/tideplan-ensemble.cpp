@@ -167,7 +167,14 @@ void run(const StageContext& ctx) {
   }
   if (failed == status.end()) {
     MPI_Barrier(MPI_COMM_WORLD);  // every member in place before rank 0 reports
-    if (mpi.rank() == 0) Log::info("wrote " + std::to_string(count) + " members under " + (s.work_dir / names::kMembers).string());
+    if (mpi.rank() > 0) {
+      // Rank 0 alone goes on to record the stage's inputs (the same file for every rank, on
+      // a file system the nodes share, where two ranks' temporaries could share a PID).
+      MPI_Finalize();
+      std::fflush(nullptr);
+      std::_Exit(kExitOk);
+    }
+    Log::info("wrote " + std::to_string(count) + " members under " + (s.work_dir / names::kMembers).string());
     return;
   }
   const int first = static_cast<int>(failed - status.begin());

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "tests/support/fixtures.hpp"
+#include "tests/support/hostile_paths.hpp"
 #include "tests/support/tiny_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -46,4 +47,16 @@ TEST_CASE("without an ensemble the stage has nothing to do", "[ensemble]") {
   const StageRun r = run_stage_exe("tideplan-ensemble", "--scenario " + s.yaml.string());
   REQUIRE(r.status == 0);
   CHECK_FALSE(fs::exists(s.work / "members"));
+}
+
+TEST_CASE("MPI_RANKS that is not a count of ranks is refused by the runner in one line", "[ensemble]") {
+  const TinyScenario s = make_tiny_scenario("ensemble-ranks");
+  for (const char* ranks : {"0", "two", "-1", "99999"}) {
+    const ProgramRun r = run_in(s.folder, {"BIN=" TIDEPLAN_BIN_DIR, std::string("MPI_RANKS=") + ranks, kRunScenarioScript,
+                                           s.yaml.string()});
+    INFO(ranks << " => " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains(std::string("MPI_RANKS=") + ranks + ": expected a number of MPI ranks"));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
 }
