@@ -185,11 +185,16 @@ TEST_CASE("members shifted in tidal phase: the statistics of the exact solution'
 TEST_CASE("the robust departure minimises the mean of the exact members' V", "[ensemble]") {
   const Members& m = members();
   const ValueFunction& central = m.values[2].front();
+  // Deployment from the western strip, 6 km and more from the target: a plan of an hour or two.
+  DeriveRequest r = request();
+  r.candidate.assign(central.grid.size(), 0);
+  for (int j = 0; j < central.grid.ny; ++j)
+    for (int i = 0; i < central.grid.nx; ++i) r.candidate[central.grid.index(i, j)] = central.grid.x(i) <= 2000;
   std::vector<DeriveNote> notes;
-  DerivedProducts out = derive_products(request(), m.values[2], m.flows[2], kTarget, notes);
+  DerivedProducts out = derive_products(r, m.values[2], m.flows[2], kTarget, notes);
   std::vector<EnsembleMember> all;
   for (std::size_t k = 0; k < m.values.size(); ++k) all.push_back({&m.values[k], &m.flows[k]});
-  derive_ensemble_products(request(), central, kTarget, all, MemberStatistic::mean, std::nullopt, out);
+  derive_ensemble_products(r, central, kTarget, all, MemberStatistic::mean, std::nullopt, out);
   const auto& robust_v = out.layer("robust_time_to_target")->values;
   const PlaneGrid& g = central.grid;
   int compared = 0;
@@ -212,6 +217,20 @@ TEST_CASE("the robust departure minimises the mean of the exact members' V", "[e
   INFO("compared " << compared << ", worst " << 100 * worst << " %");
   REQUIRE(compared > 20);
   REQUIRE(worst < 0.01);
+
+  // The central best deployment flown in each member: steered by the member's own V it takes
+  // the member's exact least time; on the central plan's headings, in the central member
+  // itself, the central V; in the others longer, never shorter, than the member's least time.
+  REQUIRE(out.ensemble->plan);
+  const PlanUnderMembers& plan = *out.ensemble->plan;
+  for (std::size_t k = 0; k < kPhases.size(); ++k) {
+    const double exact = exact_V(kPhases[k], plan.departure, plan.x_m, plan.y_m);
+    INFO("member " << k + 1 << ": exact " << exact << " s, own " << plan.own_feedback_s[k] << " s, headings "
+                   << plan.plan_headings_s[k] << " s");
+    REQUIRE(plan.own_feedback_s[k] == Approx(exact).epsilon(0.01));
+    if (std::isfinite(plan.plan_headings_s[k])) REQUIRE(plan.plan_headings_s[k] >= 0.99 * exact);
+  }
+  REQUIRE(plan.plan_headings_s[2] == Approx(plan.central_time_s).epsilon(0.01));
 }
 
 TEST_CASE("drawn members: fixed by seed and member, cut at 2.5 sd, of the stated spread", "[ensemble]") {
