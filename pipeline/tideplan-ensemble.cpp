@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <set>
 
 #include "core/errors.hpp"
 #include "core/solver/value_solver.hpp"
@@ -174,6 +175,11 @@ void run(const StageContext& ctx) {
       std::fflush(nullptr);
       std::_Exit(kExitOk);
     }
+    // Members of an earlier, larger ensemble (the staging folder starts as the last set) go.
+    std::set<fs::path> wanted;
+    for (int member = 1; member <= count; ++member) wanted.insert(member_folder(s, member));
+    for (const auto& entry : fs::directory_iterator(s.work_dir / names::kMembers))
+      if (!wanted.count(entry.path())) fs::remove_all(entry.path());
     Log::info("wrote " + std::to_string(count) + " members under " + (s.work_dir / names::kMembers).string());
     return;
   }

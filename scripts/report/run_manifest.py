@@ -161,6 +161,17 @@ def manifest(a):
     }
 
 
+def shown_outputs(outputs):
+    """A stage's outputs for the summary line; an ensemble's member files as one pattern."""
+    members = [o for o in outputs if o.startswith("members/")]
+    if len(members) <= 2:
+        return " ".join(outputs)
+    count = len({o.split("/")[1] for o in members})
+    names = sorted({o.split("/")[-1] for o in members})
+    rest = [o for o in outputs if not o.startswith("members/")]
+    return " ".join(rest + ["members/NN/{%s} (%d members)" % (",".join(names), count)])
+
+
 def summary(path):
     with open(path) as f:
         m = json.load(f)
@@ -169,9 +180,9 @@ def summary(path):
     for s in m["stages"]:
         if s["status"] == "ran":
             print("  %-15s %8.2f s %7.0f MiB   %s" % (s["stage"], s["wall_s"], s["peak_memory_mib"],
-                                                     " ".join(s["outputs"])))
+                                                     shown_outputs(s["outputs"])))
         else:
-            print("  %-15s up to date             %s" % (s["stage"], " ".join(s["outputs"])))
+            print("  %-15s up to date             %s" % (s["stage"], shown_outputs(s["outputs"])))
     total = sum(o["bytes"] for o in m["outputs"])
     print("  %d files, %.1f MiB; manifest run.json" % (len(m["outputs"]), total / 1048576.0))
 
