@@ -30,6 +30,16 @@ struct MemberFiles {
   std::vector<FlowField> flows;
 };
 MemberFiles read_members(const Scenario& s, const ValueArtefact& central) {
+  // Every member's currents, obstacles, clearance and value functions are held at once
+  // (docs/ensembles.md): refused before reading when they do not fit.
+  const FlowHeader flow = read_flow_header(s.artefact(names::kFlow));
+  const double cells = double(flow.grid.size());
+  const double per_member = cells * double(flow.times) * (3 * sizeof(float) + 1) +
+                            cells * double(central.by_speed.front().departures.size()) * sizeof(float) *
+                                double(central.by_speed.size());
+  s.check_memory(per_member * double(s.ensemble.count()),
+                 "holding the " + std::to_string(s.ensemble.count()) + " members' flow.nc and value.nc at once",
+                 "use fewer ensemble.members or a coarser area.resolution_m");
   MemberFiles m;
   for (int member = 1; member <= static_cast<int>(s.ensemble.count()); ++member) {
     const auto folder = member_folder(s, member);

@@ -115,6 +115,15 @@ TEST_CASE("an ensemble on two MPI ranks: the products of one rank, and a failing
   INFO(check);
   CHECK(std::system(check.c_str()) == 0);
 
+  // Members that do not fit in memory together: derive refuses before reading them.
+  const fs::path tight = dir / "tight.yaml";
+  test::write_text(tight, test::read_text(dir / "one.yaml") + "solver:\n  max_memory_gib: 0.001\n");
+  const test::StageRun refused =
+      test::run_stage_exe("tideplan-derive", "--scenario " + tight.string() + " --work-dir " + fs::canonical(one).string());
+  INFO(refused.output);
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output, Catch::Contains("holding the 4 members' flow.nc and value.nc at once needs"));
+
   // Member 2 (on rank 1 of 2) is not a forecast file; member 1 is the published forecast.
   fs::copy_file(one / "synthetic/sado-map.nc", dir / "good.nc");
   test::write_text(dir / "bad.nc", "not a NetCDF file\n");
