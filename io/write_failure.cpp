@@ -52,7 +52,10 @@ void check_work_folder_writable(const fs::path& folder) {
     const std::string why = write_failure_reason(folder);
     throw InputError(folder.string() + ": cannot create the work folder: " + (why.empty() ? ec.message() : why));
   }
-  const fs::path probe = folder / (".tmp-" + std::to_string(getpid()) + "-write-probe");
+  // Host and PID: the ranks of an MPI stage on several nodes probe one shared folder.
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  const fs::path probe = folder / (".tmp-" + std::string(host) + "-" + std::to_string(getpid()) + "-write-probe");
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
   const int err = errno;
   if (fd < 0) {

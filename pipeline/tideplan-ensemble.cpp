@@ -109,11 +109,11 @@ void run(const StageContext& ctx) {
               format_iso8601(window.start) + " to " + format_iso8601(window.horizon_end));
 
   std::vector<int> status(count, kMemberOk);
-  std::vector<char> messages(count * kMessageChars, 0);
+  std::vector<unsigned char> messages(count * kMessageChars, 0);
   const auto fail = [&](int member, MemberStatus why, const std::string& text) {
     status[member - 1] = why;
     const std::string line = "member " + member_label(member, count) + ": " + text;
-    std::strncpy(&messages[(member - 1) * kMessageChars], line.c_str(), kMessageChars - 1);
+    std::memcpy(&messages[(member - 1) * kMessageChars], line.data(), std::min(line.size(), kMessageChars - 1));
   };
   std::optional<ModelForecast> central;  // read once per rank, with room for the phase errors
   for (int member = 1 + mpi.rank(); member <= count; member += mpi.size()) {
@@ -152,29 +152,41 @@ void run(const StageContext& ctx) {
       fail(member, kMemberFailed, std::string("failed: ") + e.what());
     }
   }
-  // Every rank learns every member's outcome: the owner's entries are the only nonzero ones.
+  // Every rank learns every member's outcome: the owner's entries are the only nonzero ones
+  // (bytes as unsigned, which MPI's MAX is defined on, so that no UTF-8 byte turns negative).
   MPI_Allreduce(MPI_IN_PLACE, status.data(), count, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Allreduce(MPI_IN_PLACE, messages.data(), static_cast<int>(messages.size()), MPI_CHAR, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, messages.data(), static_cast<int>(messages.size()), MPI_UNSIGNED_CHAR, MPI_MAX,
+                MPI_COMM_WORLD);
   const auto failed = std::find_if(status.begin(), status.end(), [](int v) { return v != kMemberOk; });
-  for (int member = 1 + mpi.rank(); member <= count; member += mpi.size()) {
-    const fs::path partial = s.work_dir / names::kMembers / (member_label(member, count) + ".partial");
-    if (failed != status.end()) {
-      fs::remove_all(partial);
-      continue;
+  // This rank's members put in place, or cleared away. A file-system error here is said by
+  // the rank that met it and then counted by all, so that no rank waits for one that has gone.
+  int placing_failed = 0;
+  try {
+    for (int member = 1 + mpi.rank(); member <= count; member += mpi.size()) {
+      const fs::path partial = s.work_dir / names::kMembers / (member_label(member, count) + ".partial");
+      if (failed != status.end()) {
+        fs::remove_all(partial);
+        continue;
+      }
+      const fs::path folder = member_folder(s, member);
+      fs::remove_all(folder);
+      fs::rename(partial, folder);
     }
-    const fs::path folder = member_folder(s, member);
-    fs::remove_all(folder);
-    fs::rename(partial, folder);
+  } catch (const std::exception& e) {
+    Log::error(std::string("cannot put the members in place: ") + e.what());
+    placing_failed = 1;
   }
-  if (failed == status.end()) {
-    MPI_Barrier(MPI_COMM_WORLD);  // every member in place before rank 0 reports
-    if (mpi.rank() > 0) {
-      // Rank 0 alone goes on to record the stage's inputs (the same file for every rank, on
-      // a file system the nodes share, where two ranks' temporaries could share a PID).
-      MPI_Finalize();
-      std::fflush(nullptr);
-      std::_Exit(kExitOk);
-    }
+  MPI_Allreduce(MPI_IN_PLACE, &placing_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  // One line from rank 0; the others end with the same status, quietly. Rank 0 alone goes on
+  // to record the stage's inputs (the same file for every rank, on a file system the nodes
+  // share, where two ranks' temporaries could share a PID).
+  const auto end_quietly = [&](int status_code) {
+    MPI_Finalize();
+    std::fflush(nullptr);
+    std::_Exit(status_code);
+  };
+  if (failed == status.end() && !placing_failed) {
+    if (mpi.rank() > 0) end_quietly(kExitOk);
     // Members of an earlier, larger ensemble (the staging folder starts as the last set) go.
     std::set<fs::path> wanted;
     for (int member = 1; member <= count; ++member) wanted.insert(member_folder(s, member));
@@ -183,20 +195,18 @@ void run(const StageContext& ctx) {
     Log::info("wrote " + std::to_string(count) + " members under " + (s.work_dir / names::kMembers).string());
     return;
   }
+  if (failed == status.end()) {
+    if (mpi.rank() > 0) end_quietly(kExitFailure);
+    throw std::runtime_error("the members could not all be put in place under " +
+                             (s.work_dir / names::kMembers).string() + " (the ranks' errors above)");
+  }
   const int first = static_cast<int>(failed - status.begin());
   int failures = 0, bad_input = 0;
   for (int v : status) failures += v != kMemberOk, bad_input += v == kMemberBadInput;
-  const std::string text = std::string(&messages[first * kMessageChars]) +
+  if (mpi.rank() > 0) end_quietly(bad_input == failures ? kExitBadInput : kExitFailure);
+  const std::string text = std::string(reinterpret_cast<const char*>(&messages[first * kMessageChars])) +
                            (failures > 1 ? " (and " + std::to_string(failures - 1) + " more members)" : "") +
                            "; no member published";
-  // One line from rank 0; the others end with the same status, quietly.
-  if (mpi.rank() > 0) {
-    MPI_Barrier(MPI_COMM_WORLD);
-    MPI_Finalize();
-    std::fflush(nullptr);
-    std::_Exit(bad_input == failures ? kExitBadInput : kExitFailure);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
   if (bad_input == failures) throw InputError(text);
   throw std::runtime_error(text);
 }

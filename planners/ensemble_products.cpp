@@ -266,7 +266,8 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
       for (std::size_t m = 0; m < members.size(); ++m) {
         const double d = (t2 + follow[m]) - (r.leader_departure + lead[m]);
         odds.mismatch_s.push_back(d);
-        odds.members += value_function_for_speed(*members[m].by_speed, fo.speed_mps) != nullptr;
+        odds.members += value_function_for_speed(*members[m].by_speed, fo.speed_mps) != nullptr &&
+                        value_function_for_speed(*members[m].by_speed, r.leader_speed_mps) != nullptr;
         within += std::fabs(d) <= r.band_s;
       }
       odds.probability = odds.members > 0 ? static_cast<double>(within) / odds.members : kNaN;

@@ -228,7 +228,8 @@ TEST_CASE("the robust departure minimises the mean of the exact members' V", "[e
     INFO("member " << k + 1 << ": exact " << exact << " s, own " << plan.own_feedback_s[k] << " s, headings "
                    << plan.plan_headings_s[k] << " s");
     REQUIRE(plan.own_feedback_s[k] == Approx(exact).epsilon(0.01));
-    if (std::isfinite(plan.plan_headings_s[k])) REQUIRE(plan.plan_headings_s[k] >= 0.99 * exact);
+    REQUIRE(std::isfinite(plan.plan_headings_s[k]));  // open water: every member arrives
+    REQUIRE(plan.plan_headings_s[k] >= 0.99 * exact);
   }
   REQUIRE(plan.plan_headings_s[2] == Approx(plan.central_time_s).epsilon(0.01));
 }
@@ -251,9 +252,10 @@ TEST_CASE("drawn members: fixed by seed and member, cut at 2.5 sd, of the stated
     REQUIRE(std::fabs(p.amplitude) <= kPerturbationCutSd * 0.15);
     sum += p.phase_s / 900, sum2 += (p.phase_s / 900) * (p.phase_s / 900);
   }
-  // A normal cut at 2.5 sd has sd 0.9627 (1 - 2 * 2.5 * phi(2.5) / (1 - 2 * Phi(-2.5)), square-rooted).
+  // A normal cut at 2.5 sd has sd 0.9546 (1 - 2 * 2.5 * phi(2.5) / (1 - 2 * Phi(-2.5)), square-rooted);
+  // an uncut one 1, which 2 % tells apart (the sample sd of 4000 draws errs by about 1.1 %).
   REQUIRE(std::fabs(sum / n) < 0.05);
-  REQUIRE(std::sqrt(sum2 / n - (sum / n) * (sum / n)) == Approx(0.9627).epsilon(0.04));
+  REQUIRE(std::sqrt(sum2 / n - (sum / n) * (sum / n)) == Approx(0.9546).epsilon(0.02));
 }
 
 TEST_CASE("a perturbed model forecast: the tide late by the phase, scaled, with the drift", "[ensemble]") {

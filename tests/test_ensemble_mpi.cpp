@@ -126,17 +126,19 @@ TEST_CASE("an ensemble on two MPI ranks: the products of one rank, and a failing
 
   // Member 2 (on rank 1 of 2) is not a forecast file; member 1 is the published forecast.
   fs::copy_file(one / "synthetic/sado-map.nc", dir / "good.nc");
-  test::write_text(dir / "bad.nc", "not a NetCDF file\n");
+  // A name with a non-ASCII byte: the message crosses ranks as bytes and must arrive whole.
+  const fs::path bad = dir / "bad-Set\u00fabal.nc";
+  test::write_text(bad, "not a NetCDF file\n");
   const std::string before = test::read_text(one / "run.json");
   const std::string published = fs::read_symlink(one).string();
   const test::ProgramRun c = run_scenario(
       dir,
       ensemble_scenario(dir, "one", one,
-                        "ensemble:\n  files: [" + (dir / "good.nc").string() + ", " + (dir / "bad.nc").string() + "]\n"),
+                        "ensemble:\n  files: [" + (dir / "good.nc").string() + ", " + bad.string() + "]\n"),
       2);
   INFO(c.output);
   REQUIRE(c.status == 2);
-  REQUIRE(c.output.find("ERROR ensemble: member 02: " + (dir / "bad.nc").string()) != std::string::npos);
+  REQUIRE(c.output.find("ERROR ensemble: member 02: " + bad.string()) != std::string::npos);
   REQUIRE(c.output.find("no member published") != std::string::npos);
   REQUIRE(c.output.find("failed in stage ensemble") != std::string::npos);
   REQUIRE(fs::read_symlink(one).string() == published);

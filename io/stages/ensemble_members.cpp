@@ -62,13 +62,16 @@ ModelForecast perturbed_forecast(const ModelForecast& c, const ForecastPerturbat
     if ((c.times[k] >= from || (k + 1 < nt && c.times[k + 1] > from)) && (c.times[k] <= to || (k > 0 && c.times[k - 1] < to)))
       m.times.push_back(c.times[k]);
   const bool has_level = c.state.water_level_m.size() == nt * cells;
-  // The level's mean over the forecast, per cell: the amplitude error scales the tide, not
-  // the model's reference level.
+  // The level's mean over the forecast, per cell and over the times it is wet (a dry cell's
+  // level is the readers' placeholder 0): the amplitude error scales the tide, not the model's
+  // reference level.
   std::vector<double> mean_level(cells, 0.0);
   if (has_level) {
+    std::vector<std::size_t> wet_times(cells, 0);
     for (std::size_t k = 0; k < nt; ++k)
-      for (std::size_t q = 0; q < cells; ++q) mean_level[q] += c.state.water_level_m[k * cells + q];
-    for (double& v : mean_level) v /= static_cast<double>(nt);
+      for (std::size_t q = 0; q < cells; ++q)
+        if (c.state.wet[k * cells + q]) mean_level[q] += c.state.water_level_m[k * cells + q], ++wet_times[q];
+    for (std::size_t q = 0; q < cells; ++q) mean_level[q] = wet_times[q] ? mean_level[q] / double(wet_times[q]) : 0.0;
   }
   m.state.append_times(m.times.size(), cells);
   if (!has_level) m.state.water_level_m.clear();
@@ -86,8 +89,12 @@ ModelForecast perturbed_forecast(const ModelForecast& c, const ForecastPerturbat
       const bool wet = c.state.wet[nearer * cells + q] != 0;
       m.state.wet[out + q] = wet;
       if (has_level) {
-        const double level = w0 * c.state.water_level_m[a + q] + w1 * c.state.water_level_m[b + q];
-        m.state.water_level_m[out + q] = static_cast<float>(mean_level[q] + scale * (level - mean_level[q]));
+        // Between a wet and a dry time, the wet one's level (the dry one holds no level).
+        const bool wet0 = c.state.wet[a + q] != 0, wet1 = c.state.wet[b + q] != 0;
+        const double l0 = c.state.water_level_m[a + q], l1 = c.state.water_level_m[b + q];
+        const double level = wet0 == wet1 ? w0 * l0 + w1 * l1 : wet0 ? l0 : l1;
+        m.state.water_level_m[out + q] = wet0 || wet1 ? static_cast<float>(mean_level[q] + scale * (level - mean_level[q]))
+                                                      : static_cast<float>(w0 * l0 + w1 * l1);
       }
       if (!wet) continue;  // no current where dry, as the readers give it
       m.state.east_mps[out + q] = static_cast<float>(
