@@ -174,8 +174,8 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
     if (std::isnan(v)) v = static_cast<float>(central.unreachable_s);
   const DepartureChoice choice(layers, request.allowed, central.horizon_end);
   const double limit = 0.5 * central.unreachable_s;
-  std::vector<double> robust_t(n, kNaN), robust_v(n, kNaN), robust_p(n, kNaN), robust_spread(n, kNaN),
-      robust_deadline(n, kNaN), excess(n, kNaN), central_p(n, kNaN);
+  std::vector<double> robust_t(n, kNaN), robust_v(n, kNaN), robust_p(n, kNaN), robust_mean(n, kNaN),
+      robust_spread(n, kNaN), robust_deadline(n, kNaN), excess(n, kNaN), central_p(n, kNaN);
   const MapLayer* central_t = find_layer(out.layers, "deploy_time");
 #pragma omp parallel for schedule(static)
   for (std::size_t p = 0; p < n; ++p) {
@@ -184,6 +184,7 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
       robust_t[p] = b.time;
       robust_v[p] = static_cast<float>(b.value_s);  // stored as the deterministic V(t*, x) is
       robust_p[p] = at_time(stats.arrive_probability, layers, n, p, b.time);
+      robust_mean[p] = at_time(stats.mean_s, layers, n, p, b.time);
       robust_spread[p] = at_time(stats.spread_s, layers, n, p, b.time);
       if (deadline) robust_deadline[p] = at_time(stats.deadline_probability, layers, n, p, b.time);
     }
@@ -205,6 +206,9 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
   out.layers.push_back(layer("robust_arrive_probability", "fraction of members that arrive, leaving at the robust departure",
                              "1", LayerValues::quantity, "probability of arriving (robust departure)",
                              LayerRamp::sequential, std::move(robust_p)));
+  out.layers.push_back(layer("ensemble_mean", "mean of V over the members at the robust departure", "s",
+                             LayerValues::quantity, "mean time to target over members", LayerRamp::sequential,
+                             std::move(robust_mean)));
   out.layers.push_back(layer("ensemble_spread", "standard deviation of V over the members at the robust departure", "s",
                              LayerValues::quantity, "spread of time to target over members", LayerRamp::sequential,
                              std::move(robust_spread)));

@@ -63,7 +63,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 const std::string kMembers =
     "ensemble:\n  members: 4\n  seed: 11\n  phase_sd: 20min\n  deadline: \"2018-09-14T03:30Z\"\n";
 const std::vector<std::string> kRobustRasters{"robust_deploy_time.tif", "robust_time_to_target.tif",
-                                              "robust_arrive_probability.tif", "ensemble_spread.tif",
+                                              "robust_arrive_probability.tif", "ensemble_mean.tif", "ensemble_spread.tif",
                                               "deadline_probability.tif", "central_plan_excess.tif",
                                               "central_plan_arrive_probability.tif"};
 
