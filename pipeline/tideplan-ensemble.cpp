@@ -21,6 +21,7 @@
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/artefacts/value_artefact.hpp"
 #include "io/log.hpp"
+#include "io/netcdf_file.hpp"
 #include "io/readers/forecast_files.hpp"
 #include "io/scenario/scenario_window.hpp"
 #include "io/stages/ensemble_members.hpp"
@@ -100,9 +101,17 @@ void run(const StageContext& ctx) {
     const FlowField flow = read_flow(central_flow);
     return resolve_window(s, flow.times, read_flow_window_start(central_flow), central_flow.string());
   }();
-  s.check_memory(solver_memory_bytes(header.grid, header.times, window.count * s.speeds().size(), 1),
-                 central_flow.string() + ": a member's grid " + std::to_string(header.grid.nx) + " x " +
-                     std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
+  // A rank holds a member's model forecast (and, for generated members, the central one it is
+  // drawn from), sized here by the central run's forecast.nc, besides the member's solve.
+  double model_bytes = 0;
+  if (fs::exists(s.artefact(names::kForecast))) {
+    const NcFile forecast = NcFile::open(s.artefact(names::kForecast));
+    model_bytes = double(forecast.dim_length("time")) * double(forecast.dim_length("row")) *
+                  double(forecast.dim_length("col")) * ModelState::kBytesPerValue * (s.ensemble.generated() ? 2 : 1);
+  }
+  s.check_memory(model_bytes + solver_memory_bytes(header.grid, header.times, window.count * s.speeds().size(), 1),
+                 central_flow.string() + ": a member's model forecast and grid " + std::to_string(header.grid.nx) +
+                     " x " + std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");
   if (mpi.rank() == 0)
     Log::info(std::to_string(count) + " members on " + std::to_string(mpi.size()) + " MPI rank(s), window " +
