@@ -2,9 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <memory>
-#include <stdexcept>
 
 #include "planners/best_deployment.hpp"
 #include "planners/deployment_maps.hpp"
@@ -21,25 +18,8 @@ std::string fmt(const char* f, double a, double b = 0) {
   return buf;
 }
 
-// One sampler per speed, made when first asked for.
-class Samplers {
- public:
-  explicit Samplers(const std::vector<ValueFunction>& by_speed) : by_speed_(by_speed) {}
-  const ValueSampler& at(double speed) {
-    const ValueFunction* v = value_function_for_speed(by_speed_, speed);
-    if (!v) throw std::logic_error("derive_products: no value function for " + fmt("%.3f m/s", speed));
-    auto& made = made_[v];
-    if (!made) made = std::make_unique<ValueSampler>(*v);
-    return *made;
-  }
-
- private:
-  const std::vector<ValueFunction>& by_speed_;
-  std::map<const ValueFunction*, std::unique_ptr<ValueSampler>> made_;
-};
-
 struct Context {
-  Samplers& samplers;
+  ValueSamplers& samplers;
   const CurrentSampler& current;
   const DepartureChoice& choice;
   const TargetDisc& target;
@@ -126,7 +106,7 @@ void plan_rendezvous(Context& c, int index, const RendezvousRequest& plan, Deriv
 DerivedProducts derive_products(const DeriveRequest& request, const std::vector<ValueFunction>& by_speed,
                                 const FlowField& flow, const TargetDisc& target, std::vector<DeriveNote>& notes) {
   const CurrentSampler current(flow);
-  Samplers samplers(by_speed);
+  ValueSamplers samplers(by_speed);
   const ValueSampler& main_value = samplers.at(request.speed_mps);
   const ValueFunction& v = main_value.value_function();
   const DepartureChoice choice(v.departures, request.allowed, v.horizon_end);

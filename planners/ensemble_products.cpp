@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/time_bracket.hpp"
 #include "planners/current_sampler.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/trajectory.hpp"
@@ -23,14 +24,9 @@ constexpr double kHeadingStepS = 5;
 double at_time(const std::vector<float>& f, const std::vector<UtcSeconds>& layers, std::size_t n, std::size_t p,
                UtcSeconds t) {
   if (!(t >= layers.front() && t <= layers.back())) return kNaN;
-  const std::size_t k1 = std::min<std::size_t>(
-      layers.size() - 1, std::max<std::size_t>(1, std::upper_bound(layers.begin(), layers.end(), t) - layers.begin()));
-  if (layers.size() == 1) return f[p];
-  const std::size_t k0 = k1 - 1;
-  const double w1 = (t - layers[k0]) / (layers[k1] - layers[k0]);
-  if (w1 <= 0) return f[k0 * n + p];
-  if (w1 >= 1) return f[k1 * n + p];
-  return (1 - w1) * f[k0 * n + p] + w1 * f[k1 * n + p];
+  const TimeBracket b = bracket_time(layers, t);
+  if (b.w1 == 0) return f[b.k0 * n + p];  // on a layer: its value, even beside a NaN one
+  return (1 - b.w1) * f[b.k0 * n + p] + b.w1 * f[b.k1 * n + p];
 }
 
 MapLayer layer(const char* name, const char* long_name, const char* units, LayerValues kind, const char* title,
@@ -44,13 +40,14 @@ const NamedTrajectory* find_path(const DerivedProducts& out, const std::string& 
   return nullptr;
 }
 
-// Time to target from the members' value functions of one speed; NaN where one has none.
-std::vector<double> member_times(const std::vector<EnsembleMember>& members, double speed, UtcSeconds t, double x,
-                                 double y) {
+// Time to target from each member's value function of one speed; NaN where it has none or
+// cannot arrive.
+std::vector<double> member_times(const std::vector<EnsembleMember>& members, std::vector<ValueSamplers>& samplers,
+                                 double speed, UtcSeconds t, double x, double y) {
   std::vector<double> out;
-  for (const EnsembleMember& m : members) {
-    const ValueFunction* v = value_function_for_speed(*m.by_speed, speed);
-    const auto V = v ? ValueSampler(*v).value(t, x, y) : std::nullopt;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    const auto V = value_function_for_speed(*members[m].by_speed, speed) ? samplers[m].at(speed).value(t, x, y)
+                                                                         : std::nullopt;
     out.push_back(V ? *V : kNaN);
   }
   return out;
@@ -225,6 +222,9 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
                              "fraction of members that arrive, leaving at the central t*", "1", LayerValues::quantity,
                              "probability of arriving (central t*)", LayerRamp::sequential, std::move(central_p)));
 
+  // The members' samplers, made once per speed they are asked for.
+  std::vector<ValueSamplers> samplers;
+  for (const EnsembleMember& m : members) samplers.emplace_back(*m.by_speed);
   EnsembleSummary summary;
   summary.members = static_cast<int>(members.size());
   summary.statistic = statistic;
@@ -244,9 +244,8 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
     plan.plan_headings_s.assign(members.size(), kNaN);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t m = 0; m < members.size(); ++m) {
-      const ValueSampler value(*main[m]);
       const CurrentSampler current(*members[m].flow);
-      const Trajectory own = optimal_trajectory(value, current, target, plan.departure, plan.x_m, plan.y_m,
+      const Trajectory own = optimal_trajectory(samplers[m].at(request.speed_mps), current, target, plan.departure, plan.x_m, plan.y_m,
                                                 {0, false});
       if (own.status == TrajectoryStatus::reached) plan.own_feedback_s[m] = own.travel_time_s();
       plan.plan_headings_s[m] =
@@ -264,8 +263,9 @@ EnsembleValueStatistics derive_ensemble_products(const DeriveRequest& request, c
       odds.follower = fo.name;
       odds.band_s = r.band_s;
       const UtcSeconds t2 = path->path.departure;
-      const auto lead = member_times(members, r.leader_speed_mps, r.leader_departure, r.leader_start.x_m, r.leader_start.y_m);
-      const auto follow = member_times(members, fo.speed_mps, t2, fo.start->x_m, fo.start->y_m);
+      const auto lead =
+          member_times(members, samplers, r.leader_speed_mps, r.leader_departure, r.leader_start.x_m, r.leader_start.y_m);
+      const auto follow = member_times(members, samplers, fo.speed_mps, t2, fo.start->x_m, fo.start->y_m);
       int within = 0;
       for (std::size_t m = 0; m < members.size(); ++m) {
         const double d = (t2 + follow[m]) - (r.leader_departure + lead[m]);

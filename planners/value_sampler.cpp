@@ -1,6 +1,8 @@
 #include "planners/value_sampler.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -49,15 +51,6 @@ ValueSampler::ValueSampler(const ValueFunction& v) : v_(v) {
         gy_[p] = axis_slope(val(i, j - 1), c, val(i, j + 1), g.dy_m);
       }
   }
-}
-
-ValueSampler::Bracket ValueSampler::bracket(UtcSeconds t) const {
-  const auto& d = v_.departures;
-  if (d.size() == 1 || t <= d.front()) return {0, 0, 0.0};
-  if (t >= d.back()) return {d.size() - 1, d.size() - 1, 0.0};
-  const std::size_t k1 = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), t) - d.begin());
-  const std::size_t k0 = k1 - 1;
-  return {k0, k1, (t - d[k0]) / (d[k1] - d[k0])};
 }
 
 std::optional<double> ValueSampler::node_value(UtcSeconds t, std::size_t p) const {
@@ -157,6 +150,18 @@ bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double&
   ex = -sx / norm;
   ey = -sy / norm;
   return true;
+}
+
+const ValueSampler& ValueSamplers::at(double speed) {
+  const ValueFunction* v = value_function_for_speed(by_speed_, speed);
+  if (!v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "no value function for %.3f m/s", speed);
+    throw std::logic_error(buf);
+  }
+  auto& made = made_[v];
+  if (!made) made = std::make_unique<ValueSampler>(*v);
+  return *made;
 }
 
 }  // namespace tideplan

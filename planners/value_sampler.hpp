@@ -4,9 +4,12 @@
 // Values after the last departure layer are those of the last layer (the solve stage keeps
 // no layers beyond the window; docs/planners.md).
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "core/time_bracket.hpp"
 #include "core/value_function.hpp"
 
 namespace tideplan {
@@ -29,11 +32,8 @@ class ValueSampler {
   // The optimal heading's direction -grad V / |grad V| at (t, x); false where unknown.
   bool descent(UtcSeconds t, double x, double y, double& ex, double& ey) const;
 
-  struct Bracket {
-    std::size_t k0, k1;
-    double w1;
-  };
-  Bracket bracket(UtcSeconds t) const;
+  using Bracket = TimeBracket;
+  Bracket bracket(UtcSeconds t) const { return bracket_time(v_.departures, t); }
 
  private:
   std::optional<double> sample(UtcSeconds t, double x, double y, bool lend) const;
@@ -43,6 +43,18 @@ class ValueSampler {
   // that across a ridge (paths splitting around an island) a node commits to one side and
   // next to land no difference reaches into it (docs/planners.md).
   std::vector<float> gx_, gy_;
+};
+
+// One sampler per vehicle speed of a set of value functions, made when first asked for.
+class ValueSamplers {
+ public:
+  explicit ValueSamplers(const std::vector<ValueFunction>& by_speed) : by_speed_(by_speed) {}
+  // std::logic_error when there is no value function of that speed (the request promised one).
+  const ValueSampler& at(double speed);
+
+ private:
+  const std::vector<ValueFunction>& by_speed_;
+  std::map<const ValueFunction*, std::unique_ptr<ValueSampler>> made_;
 };
 
 }  // namespace tideplan

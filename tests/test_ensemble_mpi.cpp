@@ -20,15 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScenarios = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/";
-
 // sado-small with `ensemble` (YAML of the section) and its work folder at `work`; the
 // scenario's data paths made absolute, since the file is written elsewhere.
 fs::path ensemble_scenario(const fs::path& dir, const std::string& name, const fs::path& work,
                            const std::string& ensemble, bool report = false) {
-  std::string text = test::read_text(kScenarios + "sado-small.yaml");
-  for (std::size_t at = 0; (at = text.find(" sado/", at)) != std::string::npos; at += kScenarios.size())
-    text.replace(at, 6, " " + kScenarios + "sado/");
+  const std::string text = test::shipped_scenario_text("sado-small");
   const fs::path yaml = dir / (name + ".yaml");
   test::write_text(yaml, "name: " + name + "\nwork_dir: " + work.string() + "\n" + text +
                              "\nexport:\n  figures: " + (report ? "true" : "false") + "\n  report: " +

@@ -25,10 +25,8 @@ namespace {
 // scenarios/sado-mission.yaml in `dir`, its data files named by absolute paths, its products
 // under dir/out/sado-mission.
 fs::path scenario_in(const fs::path& dir) {
-  std::string yaml = read_text(std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado-mission.yaml");
-  for (std::size_t p = 0; (p = yaml.find(" sado/", p)) != std::string::npos;)
-    yaml.replace(p, 6, " " + std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/sado/");
-  write_text(dir / "sado-mission.yaml", "work_dir: " + (dir / "out" / "sado-mission").string() + "\n" + yaml);
+  write_text(dir / "sado-mission.yaml",
+             "work_dir: " + (dir / "out" / "sado-mission").string() + "\n" + shipped_scenario_text("sado-mission"));
   return dir / "sado-mission.yaml";
 }
 

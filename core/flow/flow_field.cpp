@@ -7,15 +7,6 @@
 
 namespace tideplan {
 
-FlowField::Bracket FlowField::bracket(UtcSeconds t) const {
-  if (times.size() == 1 || t <= times.front()) return {0, 0, 0.0};
-  if (t >= times.back()) return {times.size() - 1, times.size() - 1, 0.0};
-  const auto it = std::upper_bound(times.begin(), times.end(), t);
-  const std::size_t k1 = static_cast<std::size_t>(it - times.begin());
-  const std::size_t k0 = k1 - 1;
-  return {k0, k1, (t - times[k0]) / (times[k1] - times[k0])};
-}
-
 void FlowField::currents_at(UtcSeconds t, std::vector<float>& u, std::vector<float>& v) const {
   const Bracket b = bracket(t);
   const std::size_t n = grid.size();

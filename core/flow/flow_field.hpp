@@ -11,6 +11,7 @@
 
 #include "core/clock.hpp"
 #include "core/grid/plane_grid.hpp"
+#include "core/time_bracket.hpp"
 
 namespace tideplan {
 
@@ -31,11 +32,8 @@ struct FlowField {
 
   // Bracketing layers and weight of the later one for time t (clamped to the forecast span,
   // which is what "hold the last current" means after the end).
-  struct Bracket {
-    std::size_t k0, k1;
-    double w1;
-  };
-  Bracket bracket(UtcSeconds t) const;
+  using Bracket = TimeBracket;
+  Bracket bracket(UtcSeconds t) const { return bracket_time(times, t); }
 
   // Current at every node at time t, linear in time between forecast layers.
   void currents_at(UtcSeconds t, std::vector<float>& u, std::vector<float>& v) const;

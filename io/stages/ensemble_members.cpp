@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/time_bracket.hpp"
 #include "io/artefacts/artefact_names.hpp"
 #include "io/readers/forecast_files.hpp"
 #include "io/readers/forecast_reader.hpp"
@@ -78,11 +79,8 @@ ModelForecast perturbed_forecast(const ModelForecast& c, const ForecastPerturbat
   const double scale = 1 + p.amplitude;
   for (std::size_t k = 0; k < m.times.size(); ++k) {
     // The central forecast at t - phase, linear in time; held at its ends.
-    const UtcSeconds t = std::clamp(m.times[k] - p.phase_s, c.times.front(), c.times.back());
-    const std::size_t k1 = std::min<std::size_t>(
-        nt - 1, std::max<std::size_t>(1, std::upper_bound(c.times.begin(), c.times.end(), t) - c.times.begin()));
-    const std::size_t k0 = nt > 1 ? k1 - 1 : 0;
-    const double w1 = nt > 1 ? (t - c.times[k0]) / (c.times[k1] - c.times[k0]) : 0, w0 = 1 - w1;
+    const auto [k0, k1, w1] = bracket_time(c.times, m.times[k] - p.phase_s);
+    const double w0 = 1 - w1;
     const std::size_t nearer = w1 >= 0.5 ? k1 : k0;  // wet or dry is not interpolated
     const std::size_t a = k0 * cells, b = k1 * cells, out = k * cells;
     for (std::size_t q = 0; q < cells; ++q) {

@@ -26,11 +26,8 @@ int run(const std::string& command) {
 
 int main() {
   const fs::path dir = test::temp_dir("bench-ensemble");
-  const std::string scenarios = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/";
   // sado-ensemble with kMembers members, its data paths absolute.
-  std::string text = test::read_text(scenarios + "sado-ensemble.yaml");
-  for (std::size_t at = 0; (at = text.find(" sado/", at)) != std::string::npos; at += scenarios.size())
-    text.replace(at, 6, " " + scenarios + "sado/");
+  std::string text = test::shipped_scenario_text("sado-ensemble");
   text.replace(text.find("members: 16"), 11, "members: " + std::to_string(kMembers));
   const fs::path yaml = dir / "bench-ensemble.yaml", work = dir / "out";
   test::write_text(yaml, "name: bench-ensemble\nwork_dir: " + work.string() + "\n" + text +

@@ -19,6 +19,16 @@ struct StageRun {
   int status = -1;
   std::string output;  // stderr and stdout
 };
+// scenarios/NAME.yaml as text with its data files (` sado/...`) named by absolute paths, for a
+// copy of a shipped scenario written elsewhere.
+inline std::string shipped_scenario_text(const std::string& name) {
+  const std::string scenarios = std::string(TIDEPLAN_SOURCE_DIR) + "/scenarios/";
+  std::string text = read_text(scenarios + name + ".yaml");
+  for (std::size_t at = 0; (at = text.find(" sado/", at)) != std::string::npos; at += scenarios.size())
+    text.replace(at, 6, " " + scenarios + "sado/");
+  return text;
+}
+
 // Runs bin/<stage> with arguments; captures output.
 StageRun run_stage_exe(const std::string& stage, const std::string& args);
 
