@@ -43,10 +43,12 @@ $(BUILD)/CMakeCache.txt: | bootstrap
 build: bootstrap $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
-# The test suite's own packages (QGIS, xarray, Chromium) are installed by `make test` only.
+# The test suite's own packages (QGIS, xarray, Chromium, clang) are installed by `make test`
+# only. Beside the suite, a clang build with ASan and UBSan of the libraries, the fuzz targets
+# and the tests labelled "sanitize" runs a fixed fuzz smoke and those tests (docs/fuzzing.md).
 test: build
 	@scripts/bootstrap --test
-	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@JOBS=$(JOBS) scripts/run-tests $(BUILD) $(FUZZ_BUILD)
 
 # Every tests/bench/bench_*.cpp; each prints a table and one JSON line per measurement.
 bench: build
@@ -55,8 +57,8 @@ bench: build
 # libFuzzer targets (fuzz/), each run FUZZ_SECONDS (docs/fuzzing.md): a clang build of its
 # own with ASan and UBSan.
 fuzz: bootstrap
-	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DTIDEPLAN_FUZZ=ON >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets -- --no-print-directory
+	@scripts/bootstrap --fuzz
+	@JOBS=$(JOBS) scripts/sanitizer-smoke $(FUZZ_BUILD) build
 	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer (gcc), in a build of its
