@@ -20,7 +20,7 @@ void velocity_gain_map(const ValueSampler& value, const CurrentSampler& current,
   gain.assign(n, std::numeric_limits<float>::quiet_NaN());
   path_length_m.assign(n, std::numeric_limits<float>::quiet_NaN());
   TrajectoryOptions opt;
-  opt.step_length_m = step_length_m > 0 ? step_length_m : std::min(g.dx_m, g.dy_m);
+  opt.step_length_m = step_length_m > 0 ? step_length_m : 2 * std::min(g.dx_m, g.dy_m);
   opt.record_points = false;
   std::size_t lost_count = 0;
   const int nthreads = threads > 0 ? threads : omp_get_max_threads();

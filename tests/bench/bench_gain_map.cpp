@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <numbers>
 
@@ -44,6 +45,7 @@ int main() {
   const ValueSampler value(V);
   const CurrentSampler current(flow);
   DeploymentOptions opt;
+  if (const char* e = std::getenv("GAIN_STEP")) opt.gain_step_length_m = std::atof(e);
   // CPU time too: on a shared machine the wall time says more about the neighbours.
   const std::clock_t c0 = std::clock();
   const DeploymentMaps m = deployment_maps(value, current, target, opt);
