@@ -12,10 +12,13 @@ arrival, gain, t_r) fills what is an obstacle at every departure and hatches, li
 one at some departures only (intertidal flats), so that values mapped there stay visible.
 The GeoPackage's land layer (the obstacles at the window start) is drawn as an outline only.
 Usage: make_figures.py WORK_DIR"""
+import ctypes
 import datetime
 import json
+import multiprocessing
 import os
 import re
+import signal
 import sys
 import textwrap
 
@@ -379,8 +382,11 @@ class Figures:
                     label="best deployment %s" % best["departure"])
         self.finish(fig, ax, file, when="all", mapped=np.isfinite(r.data))
 
-    def rendezvous(self):
-        for r in self.summary["rendezvous"]:
+    def rendezvous(self, only=None):
+        """The band and t_r figures of each rendezvous follower, or of follower `only` alone."""
+        for k, r in enumerate(self.summary["rendezvous"]):
+            if only is not None and k != only:
+                continue
             stem = safe(r["plan"]) + "_" + safe(r["follower"])
             band_tif = os.path.join(self.work, stem + "_band.tif")
             if not os.path.exists(band_tif):
@@ -459,27 +465,62 @@ def nice_step(vmax_h):
     return 48
 
 
+# Each figure is a job; worker processes draw them side by side (matplotlib is most of the
+# export stage's time), forked once Figures has read the products. The longest come first.
+def figure_jobs(f):
+    rendezvous = [lambda f, k=k: f.rendezvous(k) for k in range(len(f.summary["rendezvous"]))]
+    return rendezvous + [
+        lambda f: f.value_contours(),
+        lambda f: f.trajectories(),
+        lambda f: f.scalar_map("deploy_time.tif", "deploy_time.png", "Best departure time t*(x) (UTC)", "viridis",
+                               "t* (UTC, day hh:mm)", hours_since=True),
+        lambda f: f.scalar_map("time_to_target.tif", "time_to_target.png",
+                               "Time to target V(t*(x), x) when leaving at t*", "viridis", "time to target (h)",
+                               scale=1 / 3600.0),
+        lambda f: f.scalar_map("arrival_time.tif", "arrival_time.png", "Arrival time t* + V (UTC)", "viridis",
+                               "arrival (UTC, day hh:mm)", hours_since=True),
+        lambda f: f.scalar_map("velocity_gain.tif", "velocity_gain.png",
+                               "Velocity gain s / (r V) - 1 of the optimal path from t*", "RdBu_r",
+                               "velocity gain (1; > 0 the current helps)", symmetric=True),
+        lambda f: mission_figures.mission_map(f, Raster, layer_features, lines),
+        lambda f: mission_figures.mission_timeline(f, plt),
+        lambda f: mission_figures.mission_comparison(f, plt),
+        lambda f: ensemble_figures.ensemble_arrivals(f, plt),
+        lambda f: ensemble_figures.ensemble_fragility(f, Raster),
+    ]
+
+
+_figures = None  # the products, read once before the workers fork
+_jobs = []
+
+
+def _end_with_parent():
+    """A worker ends when the export stage's python does (SIGTERM'd with the stage), so that
+    no figure is still being drawn after it: prctl(PR_SET_PDEATHSIG, SIGTERM)."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)
+    if os.getppid() == 1:
+        os._exit(1)
+
+
+def _draw(k):
+    _figures.written, _figures.hidden = [], []
+    _jobs[k](_figures)
+    return _figures.written, _figures.hidden
+
+
 def main():
+    global _figures, _jobs
     if len(sys.argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    f = Figures(sys.argv[1])
-    f.value_contours()
-    f.scalar_map("deploy_time.tif", "deploy_time.png", "Best departure time t*(x) (UTC)", "viridis",
-                 "t* (UTC, day hh:mm)", hours_since=True)
-    f.scalar_map("time_to_target.tif", "time_to_target.png", "Time to target V(t*(x), x) when leaving at t*", "viridis",
-                 "time to target (h)", scale=1 / 3600.0)
-    f.scalar_map("arrival_time.tif", "arrival_time.png", "Arrival time t* + V (UTC)", "viridis",
-                 "arrival (UTC, day hh:mm)", hours_since=True)
-    f.scalar_map("velocity_gain.tif", "velocity_gain.png", "Velocity gain s / (r V) - 1 of the optimal path from t*",
-                 "RdBu_r", "velocity gain (1; > 0 the current helps)", symmetric=True)
-    f.rendezvous()
-    f.trajectories()
-    mission_figures.mission_map(f, Raster, layer_features, lines)
-    mission_figures.mission_timeline(f, plt)
-    mission_figures.mission_comparison(f, plt)
-    ensemble_figures.ensemble_arrivals(f, plt)
-    ensemble_figures.ensemble_fragility(f, Raster)
+    f = _figures = Figures(sys.argv[1])
+    _jobs = figure_jobs(f)
+    workers = max(1, min(len(os.sched_getaffinity(0)), 4))
+    with multiprocessing.get_context("fork").Pool(workers, initializer=_end_with_parent) as pool:
+        drawn = pool.map(_draw, range(len(_jobs)), chunksize=1)
+    f.written = [w for written, _ in drawn for w in written]
+    f.hidden = [h for _, hidden in drawn for h in hidden]
     print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
     if f.hidden:
         print("make_figures: mapped cells under an obstacle fill: %s" % ", ".join(
