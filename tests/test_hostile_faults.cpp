@@ -192,17 +192,25 @@ TEST_CASE("after SIGTERM during export, make_figures.py is ended too") {
     if (figures.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   REQUIRE(figures.size() == 1);
+  // and the workers that draw the figures (make_figures.py forks them once it has read the products)
+  for (int k = 0; k < 200 && figures.size() == 1; ++k) {
+    for (pid_t w : children_of(figures[0])) figures.push_back(w);
+    if (figures.size() == 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  CHECK(figures.size() > 1);
   kill(run.pid(), SIGTERM);  // the stage only, as run-scenario's on_signal does
   const int status = run.wait_exit();
   INFO(run.output());
   CHECK(status == 128 + SIGTERM);
-  bool ended = false;
-  for (int k = 0; k < 100 && !ended; ++k) {
-    ended = !running(figures[0]);
-    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (pid_t p : figures) {
+    bool ended = false;
+    for (int k = 0; k < 100 && !ended; ++k) {
+      ended = !running(p);
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    CHECK(ended);
+    if (!ended) kill(p, SIGKILL);
   }
-  CHECK(ended);
-  if (!ended) kill(figures[0], SIGKILL);
   CHECK(temporaries_under(s.work).empty());
 }
 

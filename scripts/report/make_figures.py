@@ -328,9 +328,15 @@ class Figures:
         """Under a temporary name first: a run killed here leaves the last good figure."""
         path = os.path.join(self.out, file)
         tmp = os.path.join(self.out, ".tmp-%d-%s" % (os.getpid(), file))
-        fig.savefig(tmp, format="png")
-        plt.close(fig)
-        os.replace(tmp, path)
+        try:
+            fig.savefig(tmp, format="png")
+            os.replace(tmp, path)
+        except BaseException:  # SystemExit too: a SIGTERM'd worker (_end_with_parent)
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise
+        finally:
+            plt.close(fig)
         self.written.append(file)
 
     def value_contours(self):
@@ -494,10 +500,14 @@ _figures = None  # the products, read once before the workers fork
 _jobs = []
 
 
+def _exit_on_sigterm(signum, frame):
+    sys.exit(128 + signum)  # unwinds through save(), which removes its temporary file
+
+
 def _end_with_parent():
     """A worker ends when the export stage's python does (SIGTERM'd with the stage), so that
     no figure is still being drawn after it: prctl(PR_SET_PDEATHSIG, SIGTERM)."""
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, _exit_on_sigterm)
     ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)
     if os.getppid() == 1:
         os._exit(1)
