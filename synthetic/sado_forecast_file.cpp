@@ -6,6 +6,10 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <memory>
+#include <vector>
+
+#include <omp.h>
 
 #include "core/errors.hpp"
 #include "io/log.hpp"
@@ -51,7 +55,6 @@ void write_synthetic_sado_forecast(const Scenario& s) {
   Log::info(buf);
 
   ContinuitySettings settings;
-  SyntheticForecast forecast(grid, model.cells, sado_tide(), settings);
   const std::size_t times = static_cast<std::size_t>(std::floor(syn.duration_s / syn.step_s + 1e-9)) + 1;
   const std::map<std::string, std::string> attributes{
       {"title", "Synthetic Delft3D-FLOW map file of the Sado estuary (tideplan)"},
@@ -68,18 +71,30 @@ void write_synthetic_sado_forecast(const Scenario& s) {
   };
   Delft3DMapWriter writer(synthetic_forecast_path(s), model.map_grid, times, kProductStart, attributes);
   Progress progress("synthetic forecast");
-  SyntheticForecastStep step;
-  for (std::size_t k = 0; k < times; ++k) {
-    forecast.step(syn.start + double(k) * syn.step_s, step);
-    writer.write_step(k, step.time, step.level_m, step.flow);
-    progress.update(double(k + 1) / double(times));
+  // Each time step is a function of the tide's level alone (the wet set and the factorisation
+  // of that level), so the threads take turns over the times, each with a model of its own
+  // (a factorisation is not shared); the file is written in time order after each batch.
+  const int threads = std::max(1, omp_get_max_threads());
+  std::vector<std::unique_ptr<SyntheticForecast>> forecasts(threads);
+#pragma omp parallel num_threads(threads)
+  forecasts[omp_get_thread_num()] = std::make_unique<SyntheticForecast>(grid, model.cells, sado_tide(), settings);
+  std::vector<SyntheticForecastStep> batch(4 * std::size_t(threads));
+  for (std::size_t first = 0; first < times; first += batch.size()) {
+    const int count = static_cast<int>(std::min(batch.size(), times - first));
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+    for (int b = 0; b < count; ++b)
+      forecasts[omp_get_thread_num()]->step(syn.start + double(first + b) * syn.step_s, batch[b]);
+    for (int b = 0; b < count; ++b) writer.write_step(first + b, batch[b].time, batch[b].level_m, batch[b].flow);
+    progress.update(double(first + count) / double(times));
   }
   progress.finish();
+  int factorisations = 0;
+  for (const auto& f : forecasts) factorisations += f->factorisations();
   writer.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::snprintf(buf, sizeof buf, "wrote %s: %zu times every %s from %s, %d factorisations, %.1f s",
                 synthetic_forecast_path(s).c_str(), times, format_duration(syn.step_s).c_str(),
-                format_iso8601(syn.start).c_str(), forecast.factorisations(), seconds);
+                format_iso8601(syn.start).c_str(), factorisations, seconds);
   Log::info(buf);
 }
 
