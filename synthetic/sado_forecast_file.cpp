@@ -76,20 +76,21 @@ void write_synthetic_sado_forecast(const Scenario& s) {
   // (a factorisation is not shared); the file is written in time order after each batch.
   const int threads = std::max(1, omp_get_max_threads());
   std::vector<std::unique_ptr<SyntheticForecast>> forecasts(threads);
-#pragma omp parallel num_threads(threads)
-  forecasts[omp_get_thread_num()] = std::make_unique<SyntheticForecast>(grid, model.cells, sado_tide(), settings);
   std::vector<SyntheticForecastStep> batch(4 * std::size_t(threads));
   for (std::size_t first = 0; first < times; first += batch.size()) {
     const int count = static_cast<int>(std::min(batch.size(), times - first));
 #pragma omp parallel for schedule(static, 1) num_threads(threads)
-    for (int b = 0; b < count; ++b)
-      forecasts[omp_get_thread_num()]->step(syn.start + double(first + b) * syn.step_s, batch[b]);
+    for (int b = 0; b < count; ++b) {
+      auto& forecast = forecasts[omp_get_thread_num()];
+      if (!forecast) forecast = std::make_unique<SyntheticForecast>(grid, model.cells, sado_tide(), settings);
+      forecast->step(syn.start + double(first + b) * syn.step_s, batch[b]);
+    }
     for (int b = 0; b < count; ++b) writer.write_step(first + b, batch[b].time, batch[b].level_m, batch[b].flow);
     progress.update(double(first + count) / double(times));
   }
   progress.finish();
   int factorisations = 0;
-  for (const auto& f : forecasts) factorisations += f->factorisations();
+  for (const auto& f : forecasts) factorisations += f ? f->factorisations() : 0;
   writer.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::snprintf(buf, sizeof buf, "wrote %s: %zu times every %s from %s, %d factorisations, %.1f s",
