@@ -18,9 +18,9 @@ namespace tideplan {
 struct DeploymentOptions {
   std::vector<DepartureInterval> allowed;  // empty: the whole window
   bool velocity_gain = true;
-  // Step of the gain map's path integration over ground; 0 = two grid cells: half the time of
-  // one-cell steps, the gain within 0.008 of 50 m steps at the 99th percentile on Sado
-  // (docs/planners.md), below what V's own error moves it.
+  // Step of the gain map's path integration over ground (midpoint rule); 0 = two grid cells:
+  // 0.4 of the time of one-cell RK4 steps, the gain within 0.009 of 50 m RK4 steps at the 99th
+  // percentile on Sado (docs/planners.md), below what V's own error moves it.
   double gain_step_length_m = 0;
   int threads = 0;  // 0 = OpenMP default
 };

@@ -124,11 +124,15 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     double k1x, k1y, k2x, k2y, k3x, k3y, k4x, k4y, ex, ey, ux, uy;
     State next{};
     bool ok = in.velocity(t, x, y, k1x, k1y, ex, ey) &&
-              in.velocity(t + 0.5 * dt, x + 0.5 * dt * k1x, y + 0.5 * dt * k1y, k2x, k2y, ux, uy) &&
-              in.velocity(t + 0.5 * dt, x + 0.5 * dt * k2x, y + 0.5 * dt * k2y, k3x, k3y, ux, uy) &&
-              in.velocity(t + dt, x + dt * k3x, y + dt * k3y, k4x, k4y, ux, uy);
+              in.velocity(t + 0.5 * dt, x + 0.5 * dt * k1x, y + 0.5 * dt * k1y, k2x, k2y, ux, uy);
+    if (ok && options.midpoint) {
+      next = {x + dt * k2x, y + dt * k2y};
+    } else if (ok) {
+      ok = in.velocity(t + 0.5 * dt, x + 0.5 * dt * k2x, y + 0.5 * dt * k2y, k3x, k3y, ux, uy) &&
+           in.velocity(t + dt, x + dt * k3x, y + dt * k3y, k4x, k4y, ux, uy);
+      if (ok) next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
+    }
     if (ok) {
-      next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
       ok = in.clear(t, x, y, next.x, next.y) && in.clear(t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;

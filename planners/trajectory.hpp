@@ -19,6 +19,8 @@ struct TrajectoryOptions {
   // Distance a step may move the vehicle over ground; 0 = half a grid cell.
   double step_length_m = 0;
   bool record_points = true;
+  // The midpoint rule (two evaluations of the feedback law a step) instead of RK4 (four).
+  bool midpoint = false;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
