@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <regex>
 
 namespace tideplan {
@@ -70,19 +71,33 @@ std::string format_iso8601(UtcSeconds t, bool with_seconds) {
 }
 
 std::optional<double> parse_duration_s(const std::string& text) {
-  static const std::regex part(R"(\s*(\d+(?:\.\d+)?)\s*(d|h|min|s)\s*)");
-  if (text.empty()) return std::nullopt;
+  // Parts such as "12h", "1.5 d", "10min 30s", scanned by hand in one pass: std::regex
+  // backtracks over every start of a long digit run (a 7.5 kB duration in a scenario took 1 s
+  // to refuse, 18 s under ASan) and recurses once per character.
+  const std::size_t n = text.size();
+  auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
+  auto space = [&](std::size_t k) { return k < n && std::isspace(static_cast<unsigned char>(text[k])); };
   double total = 0;
-  auto begin = std::sregex_iterator(text.begin(), text.end(), part);
-  std::size_t consumed = 0;
-  for (auto it = begin; it != std::sregex_iterator(); ++it) {
-    if (static_cast<std::size_t>(it->position()) != consumed) return std::nullopt;
-    consumed += it->length();
-    const double value = std::stod((*it)[1]);
-    const std::string unit = (*it)[2];
-    total += value * (unit == "d" ? 86400 : unit == "h" ? 3600 : unit == "min" ? 60 : 1);
+  std::size_t k = 0;
+  while (space(k)) ++k;
+  if (k == n) return std::nullopt;
+  while (k < n) {
+    const std::size_t start = k;
+    if (!digit(k)) return std::nullopt;
+    while (digit(k)) ++k;
+    if (k < n && text[k] == '.' && digit(k + 1))
+      for (++k; digit(k);) ++k;
+    const double value = std::strtod(text.substr(start, k - start).c_str(), nullptr);  // inf beyond a double
+    while (space(k)) ++k;
+    double unit = 0;
+    if (text.compare(k, 3, "min") == 0) unit = 60, k += 3;
+    else if (k < n && text[k] == 'd') unit = 86400, ++k;
+    else if (k < n && text[k] == 'h') unit = 3600, ++k;
+    else if (k < n && text[k] == 's') unit = 1, ++k;
+    else return std::nullopt;
+    total += value * unit;
+    while (space(k)) ++k;
   }
-  if (consumed != text.size() || consumed == 0) return std::nullopt;
   return total;
 }
 

@@ -19,7 +19,8 @@ std::optional<UtcSeconds> parse_iso8601(const std::string& text);
 // fractions rounded to 1 s).
 std::string format_iso8601(UtcSeconds t, bool with_seconds = false);
 
-// "12h", "10min", "90s", "1.5h", "2d", "1h30min". Returns nullopt when malformed or negative.
+// "12h", "10min", "90s", "1.5h", "2d", "1h30min". Returns nullopt when malformed or negative,
+// +inf for a number beyond a double.
 std::optional<double> parse_duration_s(const std::string& text);
 
 // "2h 10min" style for logs and reports.

@@ -24,4 +24,10 @@ TEST_CASE("durations such as 12h, 10min, 90s") {
   REQUIRE_FALSE(parse_duration_s("12"));
   REQUIRE_FALSE(parse_duration_s("-5min"));
   REQUIRE_FALSE(parse_duration_s("10 minutes"));
+  CHECK(parse_duration_s(" 1.5 h 10 min 30s ").value() == 6030.0);
+  CHECK(parse_duration_s("0.5d").value() == 43200.0);
+  for (const char* bad : {"", "  ", "h", "1.h", ".5h", "1m", "1hh", "1h 2", "1h,2min", "1e3s", "12 h x"})
+    CHECK_FALSE(parse_duration_s(bad));
+  // A long digit run that is not a duration is refused in one pass (std::regex took seconds).
+  CHECK_FALSE(parse_duration_s(std::string(20000, '1') + " " + std::string(20000, '0') + "h"));
 }
