@@ -32,6 +32,9 @@ static void civil_from_days(long z, long& y, unsigned& m, unsigned& d) {
 }
 
 std::optional<UtcSeconds> parse_iso8601(const std::string& text) {
+  // libstdc++'s std::regex recurses once per character matched: a 200 kB value overflowed the
+  // stack. No time in any format here is longer than this.
+  if (text.size() > kMaxTimeText) return std::nullopt;
   static const std::regex re(
       R"(^\s*(\d{4})-(\d{2})-(\d{2})(?:[T ](\d{2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?)?\s*(Z|[+-]\d{2}:?\d{2}|UTC)?\s*$)");
   std::smatch m;

@@ -1,6 +1,7 @@
 #pragma once
 // UTC instants as seconds since 1970-01-01T00:00:00Z (double), the one time scale used inside
 // tideplan; parsing and formatting of ISO 8601 times and of durations such as "12h".
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,9 @@ std::string format_iso8601(UtcSeconds t, bool with_seconds = false);
 // "12h", "10min", "90s", "1.5h", "2d", "1h30min". Returns nullopt when malformed or negative,
 // +inf for a number beyond a double.
 std::optional<double> parse_duration_s(const std::string& text);
+
+// The longest text parse_iso8601 reads as a time; longer is malformed.
+inline constexpr std::size_t kMaxTimeText = 64;
 
 // "2h 10min" style for logs and reports.
 std::string format_duration(double seconds);

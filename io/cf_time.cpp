@@ -18,7 +18,8 @@ CfTimeUnits parse_cf_time_units(const std::string& units, const std::string& cal
   static const std::regex re(R"(^\s*(seconds?|secs?|s|minutes?|mins?|hours?|hrs?|h|days?|d)\s+since\s+(.+?)\s*$)",
                              std::regex::icase);
   std::smatch m;
-  if (!std::regex_match(units, m, re))
+  // A CF units string is short; std::regex recurses once per character of a long one.
+  if (units.size() > 256 || !std::regex_match(units, m, re))
     throw InputError(context + ": time units '" + units +
                      "' not understood (expected '<seconds|minutes|hours|days> since <date>')");
   std::string unit = m[1];

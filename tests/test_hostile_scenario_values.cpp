@@ -136,3 +136,17 @@ TEST_CASE("a scenario that is not UTF-8 text is refused before the YAML parser (
   check_refused(kTarget + std::string("# a NUL \0 here\n", 15), "2: byte 0x00 (NUL)", "UTF-8 text");
   CHECK(scenario_error(kTarget + "vehicle:\n  name: auv\n# Setúbal, 38.5°N\n").empty());
 }
+
+TEST_CASE("a 200 kB time, duration or key is refused in one line, not a crash of std::regex") {
+  // libstdc++'s std::regex recursed once per character: a 200 kB window.start or key overflowed
+  // the stack (exit 139), and a long digit run in a duration took seconds to refuse.
+  const std::string digits(200000, '0');
+  check_refused(kTarget + "window:\n  start: 2018-09-13T23:27:00." + digits + "x\n", "3: key 'window.start'",
+                "expected an ISO 8601 UTC time");
+  check_refused(kTarget + "window:\n  duration: 1" + digits + " " + digits + "h\n", "3: key 'window.duration'",
+                "expected a duration such as 12h");
+  // (an explicit key: yaml-cpp takes no plain key beyond 1024 characters)
+  const std::string long_key = scenario_error(kTarget + "window:\n  ? " + std::string(200000, 'a') + "\n  : 1\n");
+  CHECK_THAT(long_key, Catch::Contains("s.yaml:3: under key 'window': expected a key name"));
+  CHECK(long_key.size() < 400);
+}

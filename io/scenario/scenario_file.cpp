@@ -1,6 +1,7 @@
 #include "io/scenario/scenario_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -167,11 +168,16 @@ YAML::Node load_yaml(const fs::path& path) {
 
 // A key as written in the file: a plain name (the key paths of messages are built of them).
 std::string key_name(const YAML::Node& key, const std::string& prefix, const fs::path& file) {
-  static const std::regex plain("[A-Za-z0-9_]+");
-  if (key.IsScalar() && std::regex_match(key.Scalar(), plain)) return key.Scalar();
+  // Not std::regex: it recurses once per character, and a 200 kB key overflowed the stack.
+  // At most 64 characters: a key goes into every message about it.
+  auto plain = [](const std::string& k) {
+    return !k.empty() && k.size() <= 64 &&
+           std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+  };
+  if (key.IsScalar() && plain(key.Scalar())) return key.Scalar();
   throw InputError(file.string() + ":" + std::to_string(key.Mark().line + 1) + ": " +
                    (prefix.empty() ? std::string("at the top") : "under key '" + prefix + "'") +
-                   ": expected a key name of letters, digits and _, got " + describe(key) + " as a key");
+                   ": expected a key name of letters, digits and _ (at most 64), got " + describe(key) + " as a key");
 }
 
 // Every key under a value taken whole (a list, a free mapping) is a plain name too.
@@ -350,6 +356,7 @@ std::optional<UtcSeconds> parse_calendar_time(const std::string& text) {
   // parse_iso8601 takes any day up to 31 (2018-02-31 would be 2018-03-03): the day must
   // exist in its month.
   static const std::regex date(R"(^\s*(\d{4})-(\d{2})-(\d{2}))");
+  if (text.size() > kMaxTimeText) return std::nullopt;  // std::regex would recurse per character
   std::smatch m;
   if (!std::regex_search(text, m, date)) return std::nullopt;
   const int year = std::stoi(m[1]), month = std::stoi(m[2]), day = std::stoi(m[3]);
