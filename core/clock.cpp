@@ -88,8 +88,10 @@ std::optional<double> parse_duration_s(const std::string& text) {
     const std::size_t start = k;
     if (!digit(k)) return std::nullopt;
     while (digit(k)) ++k;
-    if (k < n && text[k] == '.' && digit(k + 1))
-      for (++k; digit(k);) ++k;
+    if (k < n && text[k] == '.' && digit(k + 1)) {
+      ++k;
+      while (digit(k)) ++k;
+    }
     const double value = std::strtod(text.substr(start, k - start).c_str(), nullptr);  // inf beyond a double
     while (space(k)) ++k;
     double unit = 0;
