@@ -56,7 +56,7 @@ bench: build
 
 # libFuzzer targets (fuzz/), each run FUZZ_SECONDS (docs/fuzzing.md): a clang build of its
 # own with ASan and UBSan.
-fuzz: bootstrap
+fuzz:
 	@scripts/bootstrap --fuzz
 	@JOBS=$(JOBS) scripts/sanitizer-smoke $(FUZZ_BUILD) build
 	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)

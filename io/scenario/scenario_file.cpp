@@ -1,7 +1,6 @@
 #include "io/scenario/scenario_file.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -169,10 +168,12 @@ YAML::Node load_yaml(const fs::path& path) {
 // A key as written in the file: a plain name (the key paths of messages are built of them).
 std::string key_name(const YAML::Node& key, const std::string& prefix, const fs::path& file) {
   // Not std::regex: it recurses once per character, and a 200 kB key overflowed the stack.
-  // At most 64 characters: a key goes into every message about it.
+  // ASCII letters, digits and _ (stricter than plain_name: '.' and '-' would break key paths),
+  // at most 64 characters: a key goes into every message about it.
   auto plain = [](const std::string& k) {
-    return !k.empty() && k.size() <= 64 &&
-           std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+    return !k.empty() && k.size() <= 64 && std::all_of(k.begin(), k.end(), [](char c) {
+             return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+           });
   };
   if (key.IsScalar() && plain(key.Scalar())) return key.Scalar();
   throw InputError(file.string() + ":" + std::to_string(key.Mark().line + 1) + ": " +
