@@ -61,6 +61,7 @@ solver:
   terminal: unreachable   # unreachable | hold_last
   internal_step: auto     # a duration, or auto (from max_step_length_m)
   max_step_length_m: null # overrides the preset
+  approach_reach_m: 500   # flown approaches from nodes this close to the disc (docs/solver.md); 0 = none
   unreachable_value: auto # M, a duration, or auto (10 x the window and margin, >= 1 day)
   max_memory_gib: auto    # refuse grids needing more; auto = 80 % of physical memory
   threads: 0              # 0 = all cores

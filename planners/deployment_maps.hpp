@@ -9,7 +9,7 @@
 #include "core/products/deployment.hpp"
 #include "core/products/map_layer.hpp"
 #include "core/target.hpp"
-#include "planners/current_sampler.hpp"
+#include "core/flow/current_sampler.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/value_sampler.hpp"
 

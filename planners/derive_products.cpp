@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 
 #include "planners/best_deployment.hpp"
 #include "planners/deployment_maps.hpp"
@@ -24,7 +26,17 @@ struct Context {
   const DepartureChoice& choice;
   const TargetDisc& target;
   std::vector<DeriveNote>& notes;
+  std::map<double, std::unique_ptr<TargetApproach>> approaches{};
   void info(const std::string& t) { notes.push_back({false, t}); }
+  // A plan's path: the feedback law, with the final approach the solver's V assumes next to the disc.
+  Trajectory path(const ValueSampler& value, UtcSeconds t0, double x, double y) {
+    const double speed = value.value_function().speed_mps;
+    std::unique_ptr<TargetApproach>& a = approaches[speed];
+    if (!a) a = std::make_unique<TargetApproach>(current.flow(), target, speed, nullptr);
+    TrajectoryOptions opt;
+    opt.final_approach = a.get();
+    return optimal_trajectory(value, current, target, t0, x, y, opt);
+  }
   void warn(const std::string& t) { notes.push_back({true, t}); }
 };
 
@@ -53,7 +65,7 @@ void plan_rendezvous(Context& c, int index, const RendezvousRequest& plan, Deriv
 
   const NamedTrajectory& lead = out.trajectories.emplace_back(plan_path(
       plan.name + "/leader", index, TrajectoryRole::leader, plan.leader_speed_mps,
-      optimal_trajectory(leader, c.current, c.target, plan.leader_departure, x1.x_m, x1.y_m)));
+      c.path(leader, plan.leader_departure, x1.x_m, x1.y_m)));
   const bool lead_reached = lead.path.status == TrajectoryStatus::reached;
   const UtcSeconds lead_arrival = lead.path.arrival;
 
@@ -91,7 +103,7 @@ void plan_rendezvous(Context& c, int index, const RendezvousRequest& plan, Deriv
       departure = md.time;
     }
     Trajectory path;
-    if (can_leave) path = optimal_trajectory(follower, c.current, c.target, departure, x2.x_m, x2.y_m);
+    if (can_leave) path = c.path(follower, departure, x2.x_m, x2.y_m);
     else path.departure = departure;
     NamedTrajectory t = plan_path(plan.name + "/" + fo.name, index, TrajectoryRole::follower, fo.speed_mps, std::move(path));
     if (t.path.status == TrajectoryStatus::reached && lead_reached) t.mismatch_s = t.path.arrival - lead_arrival;
@@ -133,8 +145,7 @@ DerivedProducts derive_products(const DeriveRequest& request, const std::vector<
   if (out.best)
     out.trajectories.push_back(plan_path("deployment/" + request.vehicle_name, -1, TrajectoryRole::leader,
                                          request.speed_mps,
-                                         optimal_trajectory(main_value, current, target, out.best->departure,
-                                                            out.best->x_m, out.best->y_m)));
+                                         c.path(main_value, out.best->departure, out.best->x_m, out.best->y_m)));
   else
     c.warn("no candidate cell can reach the target in the allowed departures: no best deployment");
 

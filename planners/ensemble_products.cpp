@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "core/time_bracket.hpp"
-#include "planners/current_sampler.hpp"
+#include "core/flow/current_sampler.hpp"
 #include "planners/departure_choice.hpp"
 #include "planners/trajectory.hpp"
 #include "planners/value_sampler.hpp"

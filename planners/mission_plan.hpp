@@ -8,7 +8,7 @@
 
 #include "core/products/trajectories.hpp"
 #include "core/solver/mission_solver.hpp"
-#include "planners/current_sampler.hpp"
+#include "core/flow/current_sampler.hpp"
 #include "planners/value_sampler.hpp"
 
 namespace tideplan {

@@ -11,7 +11,7 @@
 
 #include "core/products/derived_products.hpp"
 #include "core/value_function.hpp"
-#include "planners/current_sampler.hpp"
+#include "core/flow/current_sampler.hpp"
 #include "planners/derive_products.hpp"
 
 namespace tideplan {

@@ -64,11 +64,54 @@ double heading_deg(double ex, double ey) {
   return d < 0 ? d + 360.0 : d;
 }
 
+// Where the final approach was tried: the state at that point and the best law from it.
+struct ApproachStart {
+  bool found = false;
+  UtcSeconds t = 0;
+  double x = 0, y = 0, cost = 0, path_length_m = 0;
+  std::size_t points = 0;
+  ApproachLaw law;
+};
+
+// The tail of `tr` from the approach's start replaced by the flown approach.
+void fly_final_approach(const TargetApproach& approach, const ApproachStart& a, Trajectory& tr, bool record_points) {
+  std::vector<ApproachPoint> flown;
+  if (!approach.path_of(a.t, a.x, a.y, a.law, a.cost + 1, flown) || flown.size() < 2) return;
+  if (record_points) tr.points.resize(a.points);
+  tr.path_length_m = a.path_length_m;
+  for (std::size_t k = 0; k < flown.size(); ++k) {
+    const ApproachPoint& q = flown[k];
+    if (k > 0) tr.path_length_m += length(q.x - flown[k - 1].x, q.y - flown[k - 1].y);
+    const ApproachPoint& next = flown[std::min(k + 1, flown.size() - 1)];
+    const ApproachPoint& prev = k + 1 < flown.size() ? q : flown[k - 1];
+    const double sog = next.t > prev.t ? length(next.x - prev.x, next.y - prev.y) / (next.t - prev.t) : 0;
+    if (record_points) tr.points.push_back({q.t, q.x, q.y, heading_deg(q.ex, q.ey), sog, tr.path_length_m});
+  }
+  tr.arrival = flown.back().t;
+  tr.status = TrajectoryStatus::reached;
+}
+
+Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                               UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
+                               ApproachStart& approach);
+
 }  // namespace
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
                               const TargetDisc& target, UtcSeconds t0, double x0, double y0,
                               const TrajectoryOptions& options) {
+  ApproachStart approach;
+  Trajectory tr = feedback_trajectory(value, current, target, t0, x0, y0, options, approach);
+  if (approach.found && (tr.status != TrajectoryStatus::reached || tr.arrival - approach.t > approach.cost))
+    fly_final_approach(*options.final_approach, approach, tr, options.record_points);
+  return tr;
+}
+
+namespace {
+
+Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                               UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
+                               ApproachStart& approach) {
   Trajectory tr;
   tr.departure = t0;
   const ValueFunction& vf = value.value_function();
@@ -98,6 +141,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   double x = x0, y = y0;
   UtcSeconds t = t0;
   bool first = true;
+  bool approach_tried = !options.final_approach;
   while (t < t_limit) {
     double u, v;
     if (!current.current(t, x, y, u, v)) return tr;
@@ -105,6 +149,13 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
 
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double dcx = target.x_m - x, dcy = target.y_m - y;
+    if (!approach_tried && length(dcx, dcy) - target.radius_m <= options.final_approach->reach_m()) {
+      approach_tried = true;
+      ApproachLaw law;
+      const double c = options.final_approach->best_cost(t, x, y, t_limit - t, t_limit - t, {}, true, &law);
+      if (law.known && c < t_limit - t)
+        approach = {true, t, x, y, c, tr.path_length_m, first ? std::size_t{0} : tr.points.size(), law};
+    }
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);
     if (T <= dt) {
       const double ax = x + u * T, ay = y + v * T;
@@ -167,4 +218,5 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   return tr;
 }
 
+}  // namespace
 }  // namespace tideplan

@@ -9,7 +9,8 @@
 
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"
-#include "planners/current_sampler.hpp"
+#include "core/flow/current_sampler.hpp"
+#include "core/solver/target_approach.hpp"
 #include "planners/value_sampler.hpp"
 
 namespace tideplan {
@@ -21,6 +22,11 @@ struct TrajectoryOptions {
   bool record_points = true;
   // The midpoint rule (two evaluations of the feedback law a step) instead of RK4 (four).
   bool midpoint = false;
+  // Where the path first comes within the approach's reach of the disc, the best flown
+  // approach from there (core/solver/target_approach.hpp, the solver's own bound on V there)
+  // is tried too, and the quicker of it and the feedback law's way in is kept: next to the
+  // disc, in a current as strong as the vehicle, V's gradient is no guide across its cliff.
+  const TargetApproach* final_approach = nullptr;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,

@@ -28,11 +28,17 @@ TEST_CASE("a target value g(t) = a + b t adds to V exactly as it should, for g r
   const FlowField flow = steady_flow();
   const TargetDisc target{6000, 5000, 150};
   const DepartureWindow w = DepartureWindow::from_duration(0, 3600, 600, 6 * 3600);
-  const ValueFunction V0 = solve_value_function(flow, target, 1.0, w, SolverSettings{});
+  // The march alone: the flown approaches next to the disc (core/solver/target_approach.hpp)
+  // search a family of paths whose pruning and hand-over rule see costs, not times, so they
+  // need not land on the same path under the affine map below; they are checked against the
+  // exact answer after the loop.
+  SolverSettings march;
+  march.approach_reach_m = 0;
+  const ValueFunction V0 = solve_value_function(flow, target, 1.0, w, march);
   // g stays positive over the whole horizon: V is a time to go, never negative.
   for (const auto& [a, b] : {std::pair{1800.0, 0.5}, std::pair{12000.0, -0.5}}) {
     const TargetValue g = [&](UtcSeconds t) { return a + b * t; };
-    const ValueFunction Vg = solve_value_function(flow, target, 1.0, w, SolverSettings{}, {}, nullptr, g);
+    const ValueFunction Vg = solve_value_function(flow, target, 1.0, w, march, {}, nullptr, g);
     // The scheme is the same with costs transformed: arriving at t + T costs (1 + b) T + a + b t,
     // minimised by the same steps, and interpolation commutes with an affine map of the values;
     // only the heading search, which compares float values of a larger size, rounds apart.
@@ -62,6 +68,27 @@ TEST_CASE("a target value g(t) = a + b t adds to V exactly as it should, for g r
     CHECK(sum_scheme / compared < 3e-5);
     CHECK(worst_scheme < 5e-4);
     CHECK(worst_exact_rel < 0.01);    // the single leg's own error, scaled by (1 + b)
+  }
+  // With the flown approaches (the default), against the exact answer, nearest the disc too.
+  for (const auto& [a, b] : {std::pair{1800.0, 0.5}, std::pair{12000.0, -0.5}}) {
+    const TargetValue g = [&](UtcSeconds t) { return a + b * t; };
+    const ValueFunction Vg = solve_value_function(flow, target, 1.0, w, SolverSettings{}, {}, nullptr, g);
+    double worst = 0, worst_near = 0;
+    std::size_t near = 0;
+    for (std::size_t k = 0; k < Vg.departures.size(); ++k)
+      for (int j = 0; j < Vg.grid.ny; j += 2)
+        for (int i = 0; i < Vg.grid.nx; i += 2) {
+          const double t = Vg.departures[k], x = Vg.grid.x(i), y = Vg.grid.y(j);
+          const double T = exact_uniform_steady(x, y, 6000, 5000, 150, 1.0, kWx, kWy);
+          if (T < 60 || t + (1 + std::fabs(b)) * T + a > 0.9 * w.horizon_end) continue;
+          const double want = (1 + b) * T + a + b * t, rel = std::fabs(Vg.at(k, i, j) - want) / ((1 + b) * T + a);
+          worst = std::max(worst, rel);
+          if (target.distance_to_centre(x, y) < target.radius_m + 500) worst_near = std::max(worst_near, rel), ++near;
+        }
+    INFO("b = " << b << ": worst error against the exact answer " << worst << ", within 500 m of the disc "
+                << worst_near << " (" << near << " node-departures)");
+    CHECK(near > 100);
+    CHECK(worst < 0.01);
   }
 }
 

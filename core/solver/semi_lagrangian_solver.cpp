@@ -15,6 +15,7 @@
 #include "core/grid/grid_masks.hpp"
 #include "core/solver/reach_extension.hpp"
 #include "core/solver/semi_lagrangian_step.hpp"
+#include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "core/flow/water_clearance.hpp"
 
@@ -208,6 +209,17 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   publish_if_departure(schedule.times.front(), later);
 
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  ApproachOptions approach_options;
+  approach_options.reach_m = settings.approach_reach_m;
+  const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options);
+  const std::vector<std::size_t>& approach_nodes = settings.approach_reach_m > 0 ? approach.nodes()
+                                                                                 : std::vector<std::size_t>{};
+  UtcSeconds last_approach = schedule.times.front();
+  std::vector<ApproachLaw> approach_laws(approach_nodes.size());
+  std::size_t approach_round = 0;  // the wide search runs at every node every 4th time, staggered
+  auto is_departure = [&](UtcSeconds t) {
+    return next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6;
+  };
   for (int k = 0; k < steps; ++k) {
     const UtcSeconds t1 = schedule.times[k], t = schedule.times[k + 1];
     const double dt = t1 - t;
@@ -253,6 +265,30 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
       std::size_t a, b;
       edge_nodes(g, e, a, b);
       edge_now[e] = shore[a] || shore[b] ? update_shore_point(s, e) : kInvalid;
+    }
+    if (!approach_nodes.empty() && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6)) {
+      last_approach = t;
+      ++approach_round;
+      const double cap = cap_at(t) - tolerance;
+      // The departure layers already marched within half an hour after t.
+      std::vector<LaterLayer> later_layers;
+      for (int d = next_departure + 1; d < window.count && window.departure(d) <= t + 1800; ++d)
+        if (window.departure(d) > t + 1e-6) later_layers.push_back({window.departure(d), out.layer(d), static_cast<float>(M)});
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+      for (std::size_t m = 0; m < approach_nodes.size(); ++m) {
+        const std::size_t p = approach_nodes[m];
+        const float bound = now[p];
+        if (!(clearance_now[p] > 0) || bound < 0 || !(std::min(double(bound), cap) < kInvalid)) continue;
+        std::vector<ApproachLaw> seeds{approach_laws[m]};
+        if (std::isfinite(heading_x[p]))
+          seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
+        ApproachLaw law;
+        const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)),
+                                            bound, cap, seeds, (approach_round + m) % 2 == 0, &law,
+                                            later_layers);
+        approach_laws[m] = c < bound ? law : ApproachLaw{};
+        if (c < bound) now[p] = static_cast<float>(c);
+      }
     }
     std::swap(now, later);
     std::swap(edge_now, edge_later);

@@ -18,6 +18,11 @@ struct SolverSettings {
   // and at most this many cells: a straight step cannot follow a shore curving within it
   // (a 500 m chord of a 1 km island passes 31 m outside it), which shows on fine grids.
   double max_step_cells = 7;
+  // Next to the target, V is also bounded by flown approaches (core/solver/target_approach.hpp)
+  // from the nodes within this of the disc's edge (0: none), every this many seconds of the
+  // march and at every departure.
+  double approach_reach_m = 500;
+  double approach_every_s = 600;
   // M; 0 = automatic: 10 x (horizon - window start), at least 1 day.
   double unreachable_s = 0;
   // Steady fast-sweeping solver: stop when a full set of 4 sweeps changes no value by more

@@ -136,6 +136,9 @@ void read_solver(const ScenarioFile& f, Scenario& s) {
     s.solver.max_step_length_m = *L;
     s.solver.max_step_cells = std::numeric_limits<double>::infinity();  // a length given is the length used
   }
+  s.solver.approach_reach_m = f.number("solver.approach_reach_m");
+  if (!(s.solver.approach_reach_m >= 0 && s.solver.approach_reach_m <= 1e5))
+    f.fail("solver.approach_reach_m", "a distance in metres from 0 (no flown approaches) to 100000");
   if (f.text("solver.unreachable_value") != "auto")
     s.solver.unreachable_s = f.duration_s("solver.unreachable_value");
   if (f.text("solver.max_memory_gib") == "auto") s.max_memory_bytes = 0.8 * physical_memory_bytes();

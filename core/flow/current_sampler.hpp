@@ -13,9 +13,15 @@ class CurrentSampler {
   explicit CurrentSampler(const FlowField& flow);
   const FlowField& flow() const { return f_; }
   // False outside the grid.
-  bool current(UtcSeconds t, double x, double y, double& u, double& v) const;
+  bool current(UtcSeconds t, double x, double y, double& u, double& v) const {
+    return current(f_.bracket(t), x, y, u, v);
+  }
   // Signed distance (m) to the nearest obstacle boundary, > 0 in water; -1 outside the grid.
-  double clearance(UtcSeconds t, double x, double y) const;
+  double clearance(UtcSeconds t, double x, double y) const { return clearance(f_.bracket(t), x, y); }
+  // The same at the time a bracket of the forecast times stands for (a caller marching in
+  // time finds its bracket without a search).
+  bool current(const FlowField::Bracket& br, double x, double y, double& u, double& v) const;
+  double clearance(const FlowField::Bracket& br, double x, double y) const;
   bool blocked(UtcSeconds t, double x, double y) const { return !(clearance(t, x, y) > 0); }
   // A straight leg is clear when no point of it is blocked.
   bool leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const;

@@ -1,0 +1,177 @@
+#include "core/solver/target_approach.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace tideplan {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDeg = std::numbers::pi / 180;
+}  // namespace
+
+TargetApproach::TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps,
+                               const TargetValue* target_value, const ApproachOptions& options)
+    : sampler_(flow), target_(target), r_(speed_mps), target_value_(target_value), opt_(options) {
+  const PlaneGrid& g = flow.grid;
+  reach_speed_ = speed_mps + flow.max_speed_mps();
+  step_s_ = opt_.step_cells * std::min(g.dx_m, g.dy_m) / reach_speed_;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double d = target.distance_to_centre(g.x(i), g.y(j));
+      if (d > target.radius_m && d <= target.radius_m + opt_.reach_m) nodes_.push_back(g.index(i, j));
+    }
+}
+
+// Time marching forward through the forecast layers: the bracket of each time without a search.
+class ForwardBracket {
+ public:
+  explicit ForwardBracket(const std::vector<UtcSeconds>& times) : T_(times) {}
+  FlowField::Bracket at(UtcSeconds t) {
+    if (T_.size() == 1 || t <= T_.front()) return {0, 0, 0.0};
+    if (t >= T_.back()) return {T_.size() - 1, T_.size() - 1, 0.0};
+    if (k1_ == 0 || T_[k1_ - 1] > t) k1_ = 1;  // first use, or a time behind the last
+    while (T_[k1_] <= t) ++k1_;
+    return {k1_ - 1, k1_, (t - T_[k1_ - 1]) / (T_[k1_] - T_[k1_ - 1])};
+  }
+
+ private:
+  const std::vector<UtcSeconds>& T_;
+  std::size_t k1_ = 0;
+};
+
+// One try: cost of the path, or +inf when it runs aground, leaves the grid, or cannot beat
+// `limit` any more (its distance to the disc at the strongest current, a bound that needs
+// g >= 0, which value_on_target ensures). `miss`: the closest it came to the disc's edge.
+// V of a later layer at (x, y): bilinear where the cell's corners are close enough for that
+// (a spread of two cell diagonals at the vehicle's speed), the worst corner where they are
+// not: across V's cliff a bilinear value would mix the near side into the far one and promise
+// a time no path achieves. +inf where a corner cannot arrive.
+double TargetApproach::handover_value(const LaterLayer& layer, double x, double y) const {
+  const PlaneGrid& g = sampler_.flow().grid;
+  const double fi = g.fi(x), fj = g.fj(y);
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return kInf;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  const double a = fi - i0, b = fj - j0;
+  const std::size_t p = g.index(i0, j0), n = g.nx;
+  const float c[4] = {layer.value[p], layer.value[p + 1], layer.value[p + n], layer.value[p + n + 1]};
+  const float hi = std::max(std::max(c[0], c[1]), std::max(c[2], c[3]));
+  const float lo = std::min(std::min(c[0], c[1]), std::min(c[2], c[3]));
+  if (!(hi < layer.unreachable)) return kInf;
+  if (hi - lo > 2 * std::hypot(g.dx_m, g.dy_m) / r_) return hi;
+  return (1 - b) * ((1 - a) * c[0] + a * c[1]) + b * ((1 - a) * c[2] + a * c[3]);
+}
+
+double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
+                           double& miss, const std::vector<LaterLayer>& later,
+                           std::vector<ApproachPoint>* path) const {
+  std::size_t next_layer = 0;
+  double handed = kInf;  // the best handover so far
+  const double h = step_s_, R = target_.radius_m, R2 = R * R;
+  ForwardBracket bracket(sampler_.flow().times);
+  // The heading turns by the same angle every step: a fixed rotation, no trigonometry per step.
+  double hx = std::cos(theta0 * kDeg), hy = std::sin(theta0 * kDeg);
+  const double turn_c = std::cos(rate * h * kDeg), turn_s = std::sin(rate * h * kDeg);
+  // The clearance is a distance to the shore: after a check, the vehicle may move half of it
+  // before the next (half, for the bilinear clearance and the tide moving the shore), and at
+  // least every minute, as a drying flat's edge moves.
+  double free_m = 0, since_check_s = 0;
+  double t = t0;
+  miss = kInf;
+  for (;;) {
+    const double dx = x - target_.x_m, dy = y - target_.y_m, d2 = dx * dx + dy * dy;
+    const double gap = std::sqrt(d2) - R;
+    miss = std::min(miss, gap);
+    if ((t - t0) + gap / reach_speed_ >= limit) return handed;
+    double u, v, um, vm;
+    if (!sampler_.current(bracket.at(t), x, y, u, v)) return handed;
+    const double xm = x + 0.5 * h * (u + r_ * hx), ym = y + 0.5 * h * (v + r_ * hy);
+    const FlowField::Bracket mid = bracket.at(t + 0.5 * h);
+    if (!sampler_.current(mid, xm, ym, um, vm)) return handed;
+    const double mx = h * (um + r_ * hx), my = h * (vm + r_ * hy);
+    const double ex = dx + mx, ey = dy + my, move = std::sqrt(mx * mx + my * my);
+    if (path) path->push_back({t, x, y, hx, hy});
+    free_m -= move, since_check_s += h;
+    if (free_m <= 0 || since_check_s > 60) {
+      const double c = sampler_.clearance(mid, xm, ym);
+      if (!(c > 0)) return handed;
+      free_m = 0.5 * c - 0.5 * move, since_check_s = 0;
+    }
+    // A later layer's time within this step: hand over to it there.
+    for (; next_layer < later.size() && later[next_layer].t <= t + h; ++next_layer) {
+      const double f = std::clamp((later[next_layer].t - t) / h, 0.0, 1.0);
+      const double cost = later[next_layer].t - t0 + handover_value(later[next_layer], x + f * mx, y + f * my);
+      if (cost < limit) handed = limit = cost, miss = 0;
+    }
+    if (ex * ex + ey * ey <= R2) {
+      // Into the disc within this step: the entry along the straight move.
+      const double A = mx * mx + my * my, B = dx * mx + dy * my, C = d2 - R2;
+      const double f = A > 0 ? std::clamp((-B - std::sqrt(std::max(0.0, B * B - A * C))) / A, 0.0, 1.0) : 1.0;
+      const double tau = t - t0 + f * h;
+      const double g = target_value_ && *target_value_ ? std::max(0.0, (*target_value_)(t0 + tau)) : 0.0;
+      if (tau + g < limit) {
+        miss = 0;
+        if (path) path->push_back({t0 + tau, x + f * mx, y + f * my, hx, hy});
+      }
+      return tau + g < limit ? tau + g : handed;
+    }
+    x += mx, y += my, t += h;
+    const double nx = turn_c * hx - turn_s * hy;
+    hy = turn_s * hx + turn_c * hy, hx = nx;
+  }
+}
+
+bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
+                             std::vector<ApproachPoint>& path) const {
+  std::vector<ApproachPoint> flown;
+  double miss;
+  if (!(fly(t, x, y, law.theta0_deg, law.rate_deg_s, limit, miss, {}, &flown) < kInf)) return false;
+  path.insert(path.end(), flown.begin(), flown.end());
+  return true;
+}
+
+// The search ranks a try that arrives by its cost and one that does not after all that do,
+// by how close it came: where a current nearly as strong as the vehicle leaves a narrow cone
+// of ground tracks into the disc (about 1 % of the family on the Sado grid), the near misses
+// lead the pattern search to it, which no grid of tries affordable at every node finds.
+double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound, double cap,
+                                 const std::vector<ApproachLaw>& seeds, bool wide, ApproachLaw* found,
+                                 const std::vector<LaterLayer>& later) const {
+  constexpr double kMissed = 1e12;
+  const double limit0 = std::min(bound, cap);
+  double best = kInf, b0 = 0, b1 = 0;
+  auto consider = [&](double th, double rate) {
+    double miss;
+    const double c = fly(t, x, y, th, rate, std::min(best, limit0), miss, later);
+    const double score = c < kInf ? c : kMissed + miss;
+    if (score < best) {
+      best = score, b0 = th, b1 = rate;
+      return true;
+    }
+    return false;
+  };
+  // Seeds first: the node's best law at the previous time is usually still near the best
+  // (the current changes little in 10 min), and then a short pattern search refines it. The
+  // wide pass, and the search led by near misses, run only when asked (every few times).
+  for (const ApproachLaw& law : seeds)
+    if (law.known) consider(law.theta0_deg, law.rate_deg_s);
+  const bool seeded = best < kMissed;
+  if (!wide && !seeded) return bound;
+  if (wide)
+    for (double rate : {0.0, opt_.rate_deg_s, -opt_.rate_deg_s})
+      for (int k = 0; k < opt_.headings; ++k) consider(360.0 * k / opt_.headings, rate);
+  if (!(best < kInf)) return bound;
+  // A pattern search on (theta0, rate), halving its steps.
+  double d0 = wide ? 360.0 / opt_.headings : 2.0, d1 = wide ? opt_.rate_deg_s : 0.02;
+  for (int level = 0; level < (wide ? 6 : 4); ++level, d0 *= 0.5, d1 *= 0.5)
+    for (bool moved = true; moved;) {
+      const double c0 = b0, c1 = b1;
+      moved = consider(c0 + d0, c1) | consider(c0 - d0, c1) | consider(c0, c1 + d1) | consider(c0, c1 - d1);
+    }
+  if (!(best < limit0)) return bound;
+  if (found) *found = {b0, b1, true};
+  return best;
+}
+
+}  // namespace tideplan

@@ -1,0 +1,83 @@
+#pragma once
+// The last few hundred metres to the target, where the current may be stronger than the
+// vehicle. There V(t, .) has a cliff: a node from which the current sweeps the vehicle into
+// the disc and its neighbour 100 m away, which the current sweeps past it, differ by the wait
+// for the tide (180 s against 1337 s on the Sado grid). The best path rides the edge of the
+// cone of ground tracks that still reach the disc, right along the cliff, and a foot point's
+// interpolated V mixes values from both sides of it: the march's V came out up to 20 % long
+// there. No interpolant mends this (docs/solver.md, "On the Sado grid").
+//
+// So, near the disc, V is also bounded by paths flown in the forecast itself: a heading
+// theta(s) = theta0 + rate s through the water, held from the node until the vehicle enters
+// the disc, integrated by midpoint steps of a quarter cell in the current as the solver
+// reads it (bilinear in space, linear in time), a step ending where the water clearance is
+// not positive ending the try. Each try is a path the vehicle can fly, so it can only lower
+// V towards the least time, never below it; V takes the better of the march and the best try.
+#include <vector>
+
+#include "core/flow/current_sampler.hpp"
+#include "core/solver/value_solver.hpp"
+#include "core/target.hpp"
+
+namespace tideplan {
+
+struct ApproachOptions {
+  double reach_m = 500;         // nodes within this of the disc's edge
+  double step_cells = 0.5;      // integration step: at most this many cells per step
+  int headings = 48;            // first pass: theta0 every 360/headings degrees ...
+  double rate_deg_s = 0.1;      // ... with rate 0 and +-this; then a pattern search
+};
+
+// A steering law of the family: heading theta0 + rate s (degrees, degrees per second).
+struct ApproachLaw {
+  double theta0_deg = 0, rate_deg_s = 0;
+  bool known = false;
+};
+
+// A departure layer of V already marched (later than the approach's start): a try may hand
+// over to it when it reaches its time, its cost then the time flown plus V there.
+struct LaterLayer {
+  UtcSeconds t;
+  const float* value;  // V at the layer's departure; >= `unreachable` where it cannot arrive
+  float unreachable;
+};
+
+// A point of a flown approach: where the vehicle is at time t and the heading it holds.
+struct ApproachPoint {
+  UtcSeconds t;
+  double x, y, ex, ey;
+};
+
+class TargetApproach {
+ public:
+  TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps, const TargetValue* target_value,
+                 const ApproachOptions& options = {});
+  // The path of `law` from (t, x, y) into the disc, a point per integration step and the
+  // entry last; false (and `path` unchanged) when it does not arrive within `limit` seconds.
+  bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
+               std::vector<ApproachPoint>& path) const;
+  double reach_m() const { return opt_.reach_m; }
+  // The nodes (indices into the grid) where approaches are flown.
+  const std::vector<std::size_t>& nodes() const { return nodes_; }
+  // The best cost (time to the disc plus the disc's value at arrival) of the family from
+  // (t, x, y), when it is below `bound`; otherwise `bound`. Arrivals after t + cap do not count.
+  // `seeds`: laws to try first (the node's best at the previous time, the march's heading);
+  // where one arrives, only the neighbourhood of the best is searched, unless `wide`.
+  // The winner, when it beats the bound, is written to `found`.
+  double best_cost(UtcSeconds t, double x, double y, double bound, double cap,
+                   const std::vector<ApproachLaw>& seeds = {}, bool wide = true, ApproachLaw* found = nullptr,
+                   const std::vector<LaterLayer>& later = {}) const;
+
+ private:
+  double fly(UtcSeconds t, double x, double y, double theta0, double rate, double limit, double& miss,
+             const std::vector<LaterLayer>& later, std::vector<ApproachPoint>* path = nullptr) const;
+  double handover_value(const LaterLayer& layer, double x, double y) const;
+  CurrentSampler sampler_;
+  TargetDisc target_;
+  double r_, reach_speed_, step_s_;
+  const TargetValue* target_value_;
+  ApproachOptions opt_;
+  std::vector<std::size_t> nodes_;
+};
+
+}  // namespace tideplan
