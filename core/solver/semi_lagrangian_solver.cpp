@@ -211,12 +211,11 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   ApproachOptions approach_options;
   approach_options.reach_m = settings.approach_reach_m;
-  const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options);
+  const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options, vmax);
   const std::vector<std::size_t>& approach_nodes = settings.approach_reach_m > 0 ? approach.nodes()
                                                                                  : std::vector<std::size_t>{};
   UtcSeconds last_approach = schedule.times.front();
   std::vector<ApproachLaw> approach_laws(approach_nodes.size());
-  std::size_t approach_round = 0;  // the wide search runs at every node every 4th time, staggered
   auto is_departure = [&](UtcSeconds t) {
     return next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6;
   };
@@ -266,10 +265,13 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
       edge_nodes(g, e, a, b);
       edge_now[e] = shore[a] || shore[b] ? update_shore_point(s, e) : kInvalid;
     }
-    if (!approach_nodes.empty() && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6)) {
+    if (!approach_nodes.empty() && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6) &&
+        approach.strong_current(t, std::min(t + cap_at(t), t + 7200.0))) {
       last_approach = t;
-      ++approach_round;
       const double cap = cap_at(t) - tolerance;
+      // The wide search at every other time of a node, staggered over the nodes (by time, so
+      // that rounds skipped in weak currents do not shift it).
+      const long slot = std::lround((window.horizon_end - t) / settings.approach_every_s);
       // The departure layers already marched within half an hour after t.
       std::vector<LaterLayer> later_layers;
       for (int d = next_departure + 1; d < window.count && window.departure(d) <= t + 1800; ++d)
@@ -284,7 +286,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
           seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
         ApproachLaw law;
         const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)),
-                                            bound, cap, seeds, (approach_round + m) % 2 == 0, &law,
+                                            bound, cap, seeds, (slot + m) % 2 == 0, &law,
                                             later_layers);
         approach_laws[m] = c < bound ? law : ApproachLaw{};
         if (c < bound) now[p] = static_cast<float>(c);

@@ -12,16 +12,39 @@ constexpr double kDeg = std::numbers::pi / 180;
 }  // namespace
 
 TargetApproach::TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps,
-                               const TargetValue* target_value, const ApproachOptions& options)
+                               const TargetValue* target_value, const ApproachOptions& options,
+                               double max_speed_mps)
     : sampler_(flow), target_(target), r_(speed_mps), target_value_(target_value), opt_(options) {
   const PlaneGrid& g = flow.grid;
-  reach_speed_ = speed_mps + flow.max_speed_mps();
+  reach_speed_ = speed_mps + (max_speed_mps >= 0 ? max_speed_mps : flow.max_speed_mps());
   step_s_ = opt_.step_cells * std::min(g.dx_m, g.dy_m) / reach_speed_;
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const double d = target.distance_to_centre(g.x(i), g.y(j));
       if (d > target.radius_m && d <= target.radius_m + opt_.reach_m) nodes_.push_back(g.index(i, j));
     }
+  std::vector<std::size_t> around;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      if (target.distance_to_centre(g.x(i), g.y(j)) <= target.radius_m + opt_.reach_m + 1000) around.push_back(g.index(i, j));
+  const std::size_t n = g.size();
+  near_speed_.assign(flow.times.size(), 0.0f);
+  for (std::size_t k = 0; k < flow.times.size(); ++k) {
+    float s2 = 0;
+    for (std::size_t p : around) {
+      const float u = flow.u_mps[k * n + p], v = flow.v_mps[k * n + p];
+      if (!flow.obstacle[k * n + p]) s2 = std::max(s2, u * u + v * v);
+    }
+    near_speed_[k] = std::sqrt(s2);
+  }
+}
+
+bool TargetApproach::strong_current(UtcSeconds t0, UtcSeconds t1) const {
+  const std::vector<UtcSeconds>& T = sampler_.flow().times;
+  const FlowField::Bracket a = sampler_.flow().bracket(t0), b = sampler_.flow().bracket(t1);
+  for (std::size_t k = a.k0; k <= b.k1 && k < T.size(); ++k)
+    if (near_speed_[k] >= opt_.min_current_ratio * r_) return true;
+  return false;
 }
 
 // Time marching forward through the forecast layers: the bracket of each time without a search.
@@ -152,12 +175,13 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
     return false;
   };
   // Seeds first: the node's best law at the previous time is usually still near the best
-  // (the current changes little in 10 min), and then a short pattern search refines it. The
-  // wide pass, and the search led by near misses, run only when asked (every few times).
+  // (the current changes little in 10 min), and then a short pattern search from it, led by
+  // near misses where the seed no longer arrives (the cone moves with the tide). The wide
+  // pass runs only when asked (every few times).
+  bool any_seed = false;
   for (const ApproachLaw& law : seeds)
-    if (law.known) consider(law.theta0_deg, law.rate_deg_s);
-  const bool seeded = best < kMissed;
-  if (!wide && !seeded) return bound;
+    if (law.known) consider(law.theta0_deg, law.rate_deg_s), any_seed = true;
+  if (!wide && !any_seed) return bound;
   if (wide)
     for (double rate : {0.0, opt_.rate_deg_s, -opt_.rate_deg_s})
       for (int k = 0; k < opt_.headings; ++k) consider(360.0 * k / opt_.headings, rate);

@@ -26,6 +26,10 @@ struct ApproachOptions {
   double step_cells = 0.5;      // integration step: at most this many cells per step
   int headings = 48;            // first pass: theta0 every 360/headings degrees ...
   double rate_deg_s = 0.1;      // ... with rate 0 and +-this; then a pattern search
+  // Only where the current near the disc reaches this fraction of the vehicle's speed: the
+  // cliff needs a current that can sweep the vehicle past the disc, and in weaker currents the
+  // march is accurate there already (exact cases 1-4).
+  double min_current_ratio = 0.8;
 };
 
 // A steering law of the family: heading theta0 + rate s (degrees, degrees per second).
@@ -50,13 +54,17 @@ struct ApproachPoint {
 
 class TargetApproach {
  public:
+  // max_speed_mps: the flow's strongest current (FlowField::max_speed_mps), when the caller has it.
   TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps, const TargetValue* target_value,
-                 const ApproachOptions& options = {});
+                 const ApproachOptions& options = {}, double max_speed_mps = -1);
   // The path of `law` from (t, x, y) into the disc, a point per integration step and the
   // entry last; false (and `path` unchanged) when it does not arrive within `limit` seconds.
   bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                std::vector<ApproachPoint>& path) const;
   double reach_m() const { return opt_.reach_m; }
+  // Whether the current within reach of the disc (and a kilometre beyond) comes up to
+  // min_current_ratio of the vehicle's speed at some forecast time in [t0, t1].
+  bool strong_current(UtcSeconds t0, UtcSeconds t1) const;
   // The nodes (indices into the grid) where approaches are flown.
   const std::vector<std::size_t>& nodes() const { return nodes_; }
   // The best cost (time to the disc plus the disc's value at arrival) of the family from
@@ -78,6 +86,7 @@ class TargetApproach {
   const TargetValue* target_value_;
   ApproachOptions opt_;
   std::vector<std::size_t> nodes_;
+  std::vector<float> near_speed_;  // per forecast time: the strongest current near the disc
 };
 
 }  // namespace tideplan
