@@ -336,8 +336,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
-    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +2.0 % and
-    // +8.6 % at worst (2026-12-20), against +15 % and +20 % by the march alone.
+    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +1.1 % and
+    // +8.5 % at worst (2026-12-20), against +15 % and +20 % by the march alone.
     CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.04 : 0.12));
   }
   std::fclose(csv);
