@@ -280,13 +280,14 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
       for (std::size_t m = 0; m < approach_nodes.size(); ++m) {
         const std::size_t p = approach_nodes[m];
         const float bound = now[p];
-        if (!(clearance_now[p] > 0) || bound < 0 || !(std::min(double(bound), cap) < kInvalid)) continue;
+        // Not where the march cannot arrive before the horizon: a flight there would last until it.
+        if (!(clearance_now[p] > 0) || bound < 0 || !(bound < cap)) continue;
         std::vector<ApproachLaw> seeds{approach_laws[m]};
         if (std::isfinite(heading_x[p]))
           seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
         ApproachLaw law;
         const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)),
-                                            bound, cap, seeds, (slot + m) % 2 == 0, &law,
+                                            bound, cap, seeds, (slot + m) % 4 == 0, &law,
                                             later_layers);
         approach_laws[m] = c < bound ? law : ApproachLaw{};
         if (c < bound) now[p] = static_cast<float>(c);

@@ -37,6 +37,13 @@ TargetApproach::TargetApproach(const FlowField& flow, const TargetDisc& target, 
     }
     near_speed_[k] = std::sqrt(s2);
   }
+  // Sampled every minute over the forecast, 1 % below the least sample (a stage's value is
+  // smooth in the arrival time: the next stage's V and the survey's duration).
+  if (target_value && *target_value && !flow.times.empty()) {
+    double least = std::numeric_limits<double>::infinity();
+    for (UtcSeconds t = flow.times.front(); t <= flow.times.back(); t += 60) least = std::min(least, (*target_value)(t));
+    value_floor_ = std::isfinite(least) ? std::max(0.0, 0.99 * least) : 0.0;
+  }
 }
 
 bool TargetApproach::strong_current(UtcSeconds t0, UtcSeconds t1) const {
@@ -64,9 +71,6 @@ class ForwardBracket {
   std::size_t k1_ = 0;
 };
 
-// One try: cost of the path, or +inf when it runs aground, leaves the grid, or cannot beat
-// `limit` any more (its distance to the disc at the strongest current, a bound that needs
-// g >= 0, which value_on_target ensures). `miss`: the closest it came to the disc's edge.
 // V of a later layer at (x, y): bilinear where the cell's corners are close enough for that
 // (a spread of two cell diagonals at the vehicle's speed), the worst corner where they are
 // not: across V's cliff a bilinear value would mix the near side into the far one and promise
@@ -86,6 +90,9 @@ double TargetApproach::handover_value(const LaterLayer& layer, double x, double 
   return (1 - b) * ((1 - a) * c[0] + a * c[1]) + b * ((1 - a) * c[2] + a * c[3]);
 }
 
+// One try: cost of the path, or +inf when it runs aground, leaves the grid, or cannot beat
+// `limit` any more (its distance to the disc at the strongest current plus the disc's least
+// value). `miss`: the closest it came to the disc's edge.
 double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
                            double& miss, const std::vector<LaterLayer>& later,
                            std::vector<ApproachPoint>* path) const {
@@ -106,7 +113,7 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
     const double dx = x - target_.x_m, dy = y - target_.y_m, d2 = dx * dx + dy * dy;
     const double gap = std::sqrt(d2) - R;
     miss = std::min(miss, gap);
-    if ((t - t0) + gap / reach_speed_ >= limit) return handed;
+    if ((t - t0) + gap / reach_speed_ + value_floor_ >= limit || t - t0 > opt_.max_flight_s) return handed;
     double u, v, um, vm;
     if (!sampler_.current(bracket.at(t), x, y, u, v)) return handed;
     const double xm = x + 0.5 * h * (u + r_ * hx), ym = y + 0.5 * h * (v + r_ * hy);

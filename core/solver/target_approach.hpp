@@ -30,6 +30,9 @@ struct ApproachOptions {
   // cliff needs a current that can sweep the vehicle past the disc, and in weaker currents the
   // march is accurate there already (exact cases 1-4).
   double min_current_ratio = 0.8;
+  // A try longer than this ends: the approach is the last part of a path, and where the march
+  // finds hours to go a flight of hours is no approach (the reference's laws stop at 1 h).
+  double max_flight_s = 3600;
 };
 
 // A steering law of the family: heading theta0 + rate s (degrees, degrees per second).
@@ -87,6 +90,9 @@ class TargetApproach {
   ApproachOptions opt_;
   std::vector<std::size_t> nodes_;
   std::vector<float> near_speed_;  // per forecast time: the strongest current near the disc
+  // The least value the disc takes at any arrival (0 without a value): the pruning bound's part
+  // for it, without which a try of a mission's stage flies on for hours.
+  double value_floor_ = 0;
 };
 
 }  // namespace tideplan
