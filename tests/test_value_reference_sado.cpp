@@ -336,7 +336,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
-    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +1.1 % and
+    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +0.6 % and
     // +8.5 % at worst (2026-12-20), against +15 % and +20 % by the march alone.
     CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.04 : 0.12));
   }
