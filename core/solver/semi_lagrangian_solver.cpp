@@ -74,6 +74,34 @@ void check_inputs(const FlowField& flow, const TargetDisc& target, double r,
   }
 }
 
+// Bounds V(t, .) of the march by flown approaches from the nodes next to the disc
+// (core/solver/target_approach.hpp); laws: each node's best law at the previous time, updated.
+// The wide search runs at every fourth time of a node, staggered over the nodes by `slot` (a
+// count of approach times from the horizon, so that times skipped in weak currents do not
+// shift it).
+void fly_approaches(const TargetApproach& approach, UtcSeconds t, double cap, long slot,
+                    const std::vector<LaterLayer>& later, const std::vector<float>& clearance,
+                    const std::vector<float>& heading_x, const std::vector<float>& heading_y,
+                    std::vector<ApproachLaw>& laws, std::vector<float>& now, int threads) {
+  const PlaneGrid& g = approach.grid();
+  const std::vector<std::size_t>& nodes = approach.nodes();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t m = 0; m < nodes.size(); ++m) {
+    const std::size_t p = nodes[m];
+    const float bound = now[p];
+    // Not where the march cannot arrive before the horizon: a flight there would last until it.
+    if (!(clearance[p] > 0) || bound < 0 || !(bound < cap)) continue;
+    std::vector<ApproachLaw> seeds{laws[m]};
+    if (std::isfinite(heading_x[p]))  // the march's own heading, as a law without a turn
+      seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
+    ApproachLaw law;
+    const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)), bound,
+                                        cap, seeds, (slot + static_cast<long>(m)) % 4 == 0, &law, later);
+    laws[m] = c < bound ? law : ApproachLaw{};
+    if (c < bound) now[p] = static_cast<float>(c);
+  }
+}
+
 }  // namespace
 
 double step_length_m(const SolverSettings& s, const PlaneGrid& g) {
@@ -212,10 +240,9 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   ApproachOptions approach_options;
   approach_options.reach_m = settings.approach_reach_m;
   const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options, vmax);
-  const std::vector<std::size_t>& approach_nodes = settings.approach_reach_m > 0 ? approach.nodes()
-                                                                                 : std::vector<std::size_t>{};
+  const bool approaches = settings.approach_reach_m > 0 && !approach.nodes().empty();
   UtcSeconds last_approach = schedule.times.front();
-  std::vector<ApproachLaw> approach_laws(approach_nodes.size());
+  std::vector<ApproachLaw> approach_laws(approach.nodes().size());
   auto is_departure = [&](UtcSeconds t) {
     return next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6;
   };
@@ -265,33 +292,16 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
       edge_nodes(g, e, a, b);
       edge_now[e] = shore[a] || shore[b] ? update_shore_point(s, e) : kInvalid;
     }
-    if (!approach_nodes.empty() && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6) &&
+    if (approaches && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6) &&
         approach.strong_current(t, std::min(t + cap_at(t), t + 7200.0))) {
       last_approach = t;
-      const double cap = cap_at(t) - tolerance;
-      // The wide search at every other time of a node, staggered over the nodes (by time, so
-      // that rounds skipped in weak currents do not shift it).
-      const long slot = std::lround((window.horizon_end - t) / settings.approach_every_s);
       // The departure layers already marched within half an hour after t.
       std::vector<LaterLayer> later_layers;
       for (int d = next_departure + 1; d < window.count && window.departure(d) <= t + 1800; ++d)
         if (window.departure(d) > t + 1e-6) later_layers.push_back({window.departure(d), out.layer(d), static_cast<float>(M)});
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-      for (std::size_t m = 0; m < approach_nodes.size(); ++m) {
-        const std::size_t p = approach_nodes[m];
-        const float bound = now[p];
-        // Not where the march cannot arrive before the horizon: a flight there would last until it.
-        if (!(clearance_now[p] > 0) || bound < 0 || !(bound < cap)) continue;
-        std::vector<ApproachLaw> seeds{approach_laws[m]};
-        if (std::isfinite(heading_x[p]))
-          seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
-        ApproachLaw law;
-        const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)),
-                                            bound, cap, seeds, (slot + m) % 4 == 0, &law,
-                                            later_layers);
-        approach_laws[m] = c < bound ? law : ApproachLaw{};
-        if (c < bound) now[p] = static_cast<float>(c);
-      }
+      const long slot = std::lround((window.horizon_end - t) / settings.approach_every_s);
+      fly_approaches(approach, t, cap_at(t) - tolerance, slot, later_layers, clearance_now, heading_x, heading_y,
+                     approach_laws, now, threads);
     }
     std::swap(now, later);
     std::swap(edge_now, edge_later);

@@ -9,10 +9,11 @@
 //
 // So, near the disc, V is also bounded by paths flown in the forecast itself: a heading
 // theta(s) = theta0 + rate s through the water, held from the node until the vehicle enters
-// the disc, integrated by midpoint steps of a quarter cell in the current as the solver
-// reads it (bilinear in space, linear in time), a step ending where the water clearance is
-// not positive ending the try. Each try is a path the vehicle can fly, so it can only lower
-// V towards the least time, never below it; V takes the better of the march and the best try.
+// the disc (or hands over to a departure layer already marched), integrated by midpoint steps
+// of half a cell in the current as the solver reads it (bilinear in space, linear in time), a
+// step ending where the water clearance is not positive ending the try. Each try is a path
+// the vehicle can fly, so it can only lower V towards the least time, never below it; V takes
+// the better of the march and the best try (docs/solver.md, "Flown approaches").
 #include <vector>
 
 #include "core/flow/current_sampler.hpp"
@@ -65,6 +66,7 @@ class TargetApproach {
   bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                std::vector<ApproachPoint>& path) const;
   double reach_m() const { return opt_.reach_m; }
+  const PlaneGrid& grid() const { return sampler_.flow().grid; }
   // Whether the current within reach of the disc (and a kilometre beyond) comes up to
   // min_current_ratio of the vehicle's speed at some forecast time in [t0, t1].
   bool strong_current(UtcSeconds t0, UtcSeconds t1) const;
