@@ -147,15 +147,18 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
     if (!current.current(t, x, y, u, v)) return tr;
     const double dt = L / (r + length(u, v));
 
-    // Reaching the disc within this step: exact for the local current, as in the solver.
     const double dcx = target.x_m - x, dcy = target.y_m - y;
+    // First within the approach's reach: the best flown approach from here, to compare with
+    // the feedback law's own way in when the path is done (optimal_trajectory).
     if (!approach_tried && length(dcx, dcy) - target.radius_m <= options.final_approach->reach_m()) {
       approach_tried = true;
       ApproachLaw law;
       const double c = options.final_approach->best_cost(t, x, y, t_limit - t, t_limit - t, {}, true, &law);
       if (law.known && c < t_limit - t)
-        approach = {true, t, x, y, c, tr.path_length_m, first ? std::size_t{0} : tr.points.size(), law};
+        // The flown path starts with this state, the last point recorded (if any).
+        approach = {true, t, x, y, c, tr.path_length_m, tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, law};
     }
+    // Reaching the disc within this step: exact for the local current, as in the solver.
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);
     if (T <= dt) {
       const double ax = x + u * T, ay = y + v * T;
