@@ -527,8 +527,20 @@ def main():
     f = _figures = Figures(sys.argv[1])
     _jobs = figure_jobs(f)
     workers = max(1, min(len(os.sched_getaffinity(0)), 4))
-    with multiprocessing.get_context("fork").Pool(workers, initializer=_end_with_parent) as pool:
+    # Closed, not terminated, when every figure is drawn: terminate() SIGTERMs workers that wait
+    # for a task on the queue's lock, which the pool holds while it ends, and a worker whose
+    # SIGTERM handler then unwinds could wait on that lock for ever (seen once under load, the
+    # export stage hung with its make_figures.py). A closed pool's workers take their sentinel
+    # and end; terminate() stays for a failure, where the stage fails anyway.
+    pool = multiprocessing.get_context("fork").Pool(workers, initializer=_end_with_parent)
+    try:
         drawn = pool.map(_draw, range(len(_jobs)), chunksize=1)
+        pool.close()
+    except BaseException:
+        pool.terminate()
+        raise
+    finally:
+        pool.join()
     f.written = [w for written, _ in drawn for w in written]
     f.hidden = [h for _, hidden in drawn for h in hidden]
     print("make_figures: wrote %s" % ", ".join(f.written), file=sys.stderr)
