@@ -9,6 +9,24 @@ namespace tideplan {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180;
+
+// Time marching forward through the forecast layers: the bracket of each time without a search.
+class ForwardBracket {
+ public:
+  explicit ForwardBracket(const std::vector<UtcSeconds>& times) : T_(times) {}
+  FlowField::Bracket at(UtcSeconds t) {
+    if (T_.size() == 1 || t <= T_.front()) return {0, 0, 0.0};
+    if (t >= T_.back()) return {T_.size() - 1, T_.size() - 1, 0.0};
+    if (k1_ == 0 || T_[k1_ - 1] > t) k1_ = 1;  // first use, or a time behind the last
+    while (T_[k1_] <= t) ++k1_;
+    return {k1_ - 1, k1_, (t - T_[k1_ - 1]) / (T_[k1_] - T_[k1_ - 1])};
+  }
+
+ private:
+  const std::vector<UtcSeconds>& T_;
+  std::size_t k1_ = 0;
+};
+
 }  // namespace
 
 TargetApproach::TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps,
@@ -53,23 +71,6 @@ bool TargetApproach::strong_current(UtcSeconds t0, UtcSeconds t1) const {
     if (near_speed_[k] >= opt_.min_current_ratio * r_) return true;
   return false;
 }
-
-// Time marching forward through the forecast layers: the bracket of each time without a search.
-class ForwardBracket {
- public:
-  explicit ForwardBracket(const std::vector<UtcSeconds>& times) : T_(times) {}
-  FlowField::Bracket at(UtcSeconds t) {
-    if (T_.size() == 1 || t <= T_.front()) return {0, 0, 0.0};
-    if (t >= T_.back()) return {T_.size() - 1, T_.size() - 1, 0.0};
-    if (k1_ == 0 || T_[k1_ - 1] > t) k1_ = 1;  // first use, or a time behind the last
-    while (T_[k1_] <= t) ++k1_;
-    return {k1_ - 1, k1_, (t - T_[k1_ - 1]) / (T_[k1_] - T_[k1_ - 1])};
-  }
-
- private:
-  const std::vector<UtcSeconds>& T_;
-  std::size_t k1_ = 0;
-};
 
 // V of a later layer at (x, y): bilinear where the cell's corners are close enough for that
 // (a spread of two cell diagonals at the vehicle's speed), the worst corner where they are
