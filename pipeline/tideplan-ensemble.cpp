@@ -186,16 +186,18 @@ void run(const StageContext& ctx) {
     placing_failed = 1;
   }
   MPI_Allreduce(MPI_IN_PLACE, &placing_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  // One line from rank 0; the others end with the same status, quietly. Rank 0 alone goes on
-  // to record the stage's inputs (the same file for every rank, on a file system the nodes
-  // share, where two ranks' temporaries could share a PID).
-  const auto end_quietly = [&](int status_code) {
+  // One line from rank 0, which also carries the stage's exit status; the others end quietly
+  // with 0. (Had they ended with the failure's status, mpirun would abort the job at the first
+  // of them, and could kill rank 0 before it had said why: seen once in 2 runs under load.)
+  // Rank 0 alone goes on to record the stage's inputs (the same file for every rank, on a file
+  // system the nodes share, where two ranks' temporaries could share a PID).
+  const auto end_quietly = [&] {
     MPI_Finalize();
     std::fflush(nullptr);
-    std::_Exit(status_code);
+    std::_Exit(kExitOk);
   };
+  if (mpi.rank() > 0) end_quietly();
   if (failed == status.end() && !placing_failed) {
-    if (mpi.rank() > 0) end_quietly(kExitOk);
     // Members of an earlier, larger ensemble (the staging folder starts as the last set) go.
     std::set<fs::path> wanted;
     for (int member = 1; member <= count; ++member) wanted.insert(member_folder(s, member));
@@ -205,14 +207,12 @@ void run(const StageContext& ctx) {
     return;
   }
   if (failed == status.end()) {
-    if (mpi.rank() > 0) end_quietly(kExitFailure);
     throw std::runtime_error("the members could not all be put in place under " +
                              (s.work_dir / names::kMembers).string() + " (the ranks' errors above)");
   }
   const int first = static_cast<int>(failed - status.begin());
   int failures = 0, bad_input = 0;
   for (int v : status) failures += v != kMemberOk, bad_input += v == kMemberBadInput;
-  if (mpi.rank() > 0) end_quietly(bad_input == failures ? kExitBadInput : kExitFailure);
   const std::string text = std::string(reinterpret_cast<const char*>(&messages[first * kMessageChars])) +
                            (failures > 1 ? " (and " + std::to_string(failures - 1) + " more members)" : "") +
                            "; no member published";
