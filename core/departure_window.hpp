@@ -25,6 +25,15 @@ struct DepartureWindow {
     for (int k = 0; k < count; ++k) out[k] = departure(k);
     return out;
   }
+  // En-route times: every step after the last departure, before the horizon. No plan leaves
+  // then, but a path that left inside the window is still under way and is steered by V
+  // there (a value function keeps those layers). None for a single departure.
+  std::vector<UtcSeconds> en_route_times() const {
+    std::vector<UtcSeconds> out;
+    if (count < 2) return out;
+    for (int m = 1; last_departure() + m * step_s < horizon_end - 1e-3; ++m) out.push_back(last_departure() + m * step_s);
+    return out;
+  }
   // The window [start, start + duration] sampled every step (both ends included when the
   // duration is a multiple of the step), reaching the target by start + duration + margin.
   static DepartureWindow from_duration(UtcSeconds start, double duration_s, double step_s,

@@ -18,11 +18,25 @@ struct ValueFunction {
   double unreachable_s = 0;  // M
   UtcSeconds horizon_end = 0;
   std::vector<float> seconds;  // [departure][y][x]
+  // V en route: at DepartureWindow::en_route_times, after the last departure. No product
+  // departs then; trajectories still under way after the window are steered by these layers
+  // (without them the last departure's V, hours stale, would steer them). May be empty.
+  std::vector<UtcSeconds> en_route_times;
+  std::vector<float> en_route_seconds;  // [time][y][x]
+  // The shore points' values (core/solver/shore_points.hpp) at every layer, departures then en
+  // route: V where the shoreline crosses grid edge shore_edges[s], for every edge with an end
+  // near the shore at some time. A path along a bank then reads V as the solver did; without
+  // them (empty) a value sampler fits the water nodes (core/solver/shore_fit.hpp).
+  std::vector<std::uint32_t> shore_edges;  // ascending
+  std::vector<float> shore_seconds;        // [layer][shore edge], M where no crossing or unreachable
 
   std::size_t layer_size() const { return grid.size(); }
   float at(std::size_t k, int i, int j) const { return seconds[k * grid.size() + grid.index(i, j)]; }
   const float* layer(std::size_t k) const { return &seconds[k * grid.size()]; }
   float* layer(std::size_t k) { return &seconds[k * grid.size()]; }
+  const float* en_route_layer(std::size_t k) const { return &en_route_seconds[k * grid.size()]; }
+  std::size_t kept_layers() const { return departures.size() + en_route_times.size(); }
+  const float* shore_layer(std::size_t k) const { return &shore_seconds[k * shore_edges.size()]; }
   bool reachable(float v) const { return v < 0.5 * unreachable_s; }
 };
 

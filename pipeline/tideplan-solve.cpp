@@ -56,7 +56,9 @@ void run(const StageContext& ctx) {
       static_cast<std::size_t>(later_stage_window(launch, std::min(launch.step_s, 60.0)).count);
   const std::size_t mission_layers =
       s.mission.enabled() ? (2 * s.mission.sites.size() + 1) * mission_departures : 0;
-  s.check_memory(solver_memory_bytes(header.grid, header.times, departures * s.speeds().size() + mission_layers, 1),
+  // Each speed's value function also keeps its en-route layers (docs/artefacts.md).
+  const std::size_t kept = departures + launch.en_route_times().size();
+  s.check_memory(solver_memory_bytes(header.grid, header.times, kept * s.speeds().size() + mission_layers, 1),
                  flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
                      std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");

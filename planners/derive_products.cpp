@@ -118,7 +118,7 @@ void plan_rendezvous(Context& c, int index, const RendezvousRequest& plan, Deriv
 DerivedProducts derive_products(const DeriveRequest& request, const std::vector<ValueFunction>& by_speed,
                                 const FlowField& flow, const TargetDisc& target, std::vector<DeriveNote>& notes) {
   const CurrentSampler current(flow);
-  ValueSamplers samplers(by_speed);
+  ValueSamplers samplers(by_speed, &current);
   const ValueSampler& main_value = samplers.at(request.speed_mps);
   const ValueFunction& v = main_value.value_function();
   const DepartureChoice choice(v.departures, request.allowed, v.horizon_end);

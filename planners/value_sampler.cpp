@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/solver/shore_fit.hpp"
+#include "core/solver/shore_points.hpp"
 
 namespace tideplan {
 namespace {
@@ -29,14 +30,30 @@ float axis_slope(float lo, float c, float hi, double h) {
 
 }  // namespace
 
-ValueSampler::ValueSampler(const ValueFunction& v) : v_(v) {
+ValueSampler::ValueSampler(const ValueFunction& v, const CurrentSampler* water) : v_(v), times_(v.departures) {
+  for (std::size_t k = 0; k < v.departures.size(); ++k) layers_.push_back(v.layer(k));
+  for (std::size_t k = 0; k < v.en_route_times.size(); ++k) {
+    times_.push_back(v.en_route_times[k]);
+    layers_.push_back(v.en_route_layer(k));
+  }
+  if (water && !v.shore_edges.empty()) {
+    if (v.shore_seconds.size() != v.kept_layers() * v.shore_edges.size() || !water->flow().grid.same_as(v.grid))
+      throw std::logic_error("value sampler: shore points or flow grid do not match the value function");
+    water_ = water;
+    for (std::size_t k = 0; k < times_.size(); ++k) {
+      shore_layers_.push_back(v.shore_layer(k));
+      water_at_layer_.push_back(water->flow().bracket(times_[k]));
+    }
+    edge_slot_.assign(edge_count(v.grid), -1);
+    for (std::size_t e = 0; e < v.shore_edges.size(); ++e) edge_slot_[v.shore_edges[e]] = static_cast<std::int32_t>(e);
+  }
   const PlaneGrid& g = v.grid;
-  const std::size_t n = g.size(), layers = v.departures.size();
+  const std::size_t n = g.size(), layers = layers_.size();
   gx_.assign(n * layers, kNaN);
   gy_.assign(n * layers, kNaN);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < layers; ++k) {
-    const float* V = v.layer(k);
+    const float* V = layers_[k];
     auto val = [&](int i, int j) {
       if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return kNaN;
       const float a = V[g.index(i, j)];
@@ -55,10 +72,10 @@ ValueSampler::ValueSampler(const ValueFunction& v) : v_(v) {
 
 std::optional<double> ValueSampler::node_value(UtcSeconds t, std::size_t p) const {
   const Bracket b = bracket(t);
-  const float a = v_.layer(b.k0)[p];
+  const float a = layers_[b.k0][p];
   if (!v_.reachable(a)) return std::nullopt;
   if (b.w1 == 0) return a;  // on a layer (or clamped): the next one does not matter
-  const float c = v_.layer(b.k1)[p];
+  const float c = layers_[b.k1][p];
   if (!v_.reachable(c)) return std::nullopt;
   return (1 - b.w1) * a + b.w1 * c;
 }
@@ -83,7 +100,7 @@ std::optional<double> ValueSampler::sample(UtcSeconds t, double x, double y, boo
     std::optional<double> v = node_value(t, q);
     if (!v && lend) {
       const Bracket br = bracket(t);
-      const float a = v_.layer(br.k0)[q], b = v_.layer(br.k1)[q];
+      const float a = layers_[br.k0][q], b = layers_[br.k1][q];
       if (v_.reachable(a)) v = a;
       else if (v_.reachable(b)) v = b;
     }
@@ -99,6 +116,7 @@ std::optional<double> ValueSampler::sample(UtcSeconds t, double x, double y, boo
   }
   if (!(wsum > 0)) return std::nullopt;
   if (wsum > 1 - 1e-9) return sum / wsum;
+  if (water_) return cut_cell(t, i0, j0, x, y, lend);
   // A cell the shoreline (or the reachable front) crosses: whether the point is in water is
   // the current sampler's to say; its value is fitted to the known nodes around.
   return shore_fit(g, i0, j0, x, y, [&](int i, int j, double& out) {
@@ -106,6 +124,38 @@ std::optional<double> ValueSampler::sample(UtcSeconds t, double x, double y, boo
     if (v) out = *v;
     return v.has_value();
   });
+}
+
+std::optional<double> ValueSampler::cut_cell(UtcSeconds t, int i0, int j0, double x, double y, bool lend) const {
+  struct LayerClearance {  // the node clearances at a layer's time, as the solver had them
+    const CurrentSampler& water;
+    FlowField::Bracket at;
+    float operator[](std::size_t p) const { return water.node_clearance(at, p); }
+  };
+  auto at_layer = [&](std::size_t k) {
+    const float *V = layers_[k], *S = shore_layers_[k];
+    return cut_cell_value(
+        v_.grid, LayerClearance{*water_, water_at_layer_[k]}, i0, j0, x, y,
+        [&](std::size_t q, double& out) {
+          out = V[q];
+          return v_.reachable(V[q]);
+        },
+        [&](std::size_t e, double& out) {
+          const std::int32_t slot = edge_slot_[e];
+          if (slot < 0) return false;
+          out = S[slot];
+          return v_.reachable(S[slot]);
+        });
+  };
+  const Bracket br = bracket(t);
+  const double a = at_layer(br.k0);
+  if (br.w1 == 0) return std::isnan(a) ? std::nullopt : std::optional<double>(a);
+  const double b = at_layer(br.k1);
+  if (!std::isnan(a) && !std::isnan(b)) return (1 - br.w1) * a + br.w1 * b;
+  // The front where the horizon cuts reachability off: the layer that reaches lends its value.
+  if (lend && !std::isnan(a)) return a;
+  if (lend && !std::isnan(b)) return b;
+  return std::nullopt;
 }
 
 bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double& ey) const {
@@ -160,7 +210,7 @@ const ValueSampler& ValueSamplers::at(double speed) {
     throw std::logic_error(buf);
   }
   auto& made = made_[v];
-  if (!made) made = std::make_unique<ValueSampler>(*v);
+  if (!made) made = std::make_unique<ValueSampler>(*v, water_);
   return *made;
 }
 

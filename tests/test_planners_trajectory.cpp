@@ -1,6 +1,8 @@
 // Optimal trajectories against exact answers: the straight line of a uniform steady current
 // (case 1), the shortest path around a disc obstacle (case 4), and paths from either side of
-// the line where optimal paths split around an island.
+// the line where optimal paths split around an island; and a path leaving at the window's
+// last departure, steered en route through the margin, against the graph reference; V and
+// paths from cells the shoreline cuts.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 #include "core/solver/value_solver.hpp"
 #include "planners/trajectory.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/reference_least_time.hpp"
 
 using namespace tideplan;
 
@@ -94,6 +97,77 @@ TEST_CASE("in a uniform steady current the optimal path is the exact straight li
     CHECK(t.points.front().time == t0);
     CHECK(t.points.back().time == t.arrival);
   }
+}
+
+TEST_CASE("a path that leaves late in the window is steered by V en route, after the last departure") {
+  // A jet along y = 7 km, 0.9 m/s towards the target until 2h45, then turning against it
+  // within half an hour; a window of 2 h and a margin of 4 h, so paths from the last
+  // departure run two hours into the margin, where no plan departs. Leaving at 2 h, the jet is
+  // not worth the detour; steered by the last departure's V all the way (as before
+  // 2026-12-20) a vehicle still seeks it after it has turned.
+  const double r = 1.0;
+  const FlowField flow = [] {
+    FlowField f = test::uniform_flow(101, 101, 100.0, test::every(600, 6 * 3600.0), [](double) {
+      return std::pair<double, double>{0.0, 0.0};
+    });
+    const std::size_t n = f.grid.size();
+    for (std::size_t k = 0; k < f.times.size(); ++k)
+      for (int j = 0; j < 101; ++j) {
+        const double jet = 0.9 * std::tanh((2.75 * 3600 - f.times[k]) / 900) * std::exp(-std::pow((100.0 * j - 7000) / 1200, 2));
+        for (int i = 0; i < 101; ++i) f.u_mps[k * n + f.grid.index(i, j)] = static_cast<float>(jet);
+      }
+    return f;
+  }();
+  const ValueFunction V = solve(flow, r, 2 * 3600.0, 4 * 3600.0);
+  REQUIRE(V.en_route_times.size() == 23);  // every 10 min of the margin, not its end
+  CHECK(V.en_route_times.front() == Approx(V.departures.back() + 600));
+  ValueFunction stale = V;
+  stale.en_route_times.clear();
+  stale.en_route_seconds.clear();
+  const ValueSampler value(V), stale_value(stale);
+  const CurrentSampler current(flow);
+  const double t0 = V.departures.back();
+  const test::ReferenceLeastTime reference(flow, kTarget, r);  // the graph search, no solver code
+  for (const auto& [x0, y0, stale_at_least] :
+       std::vector<std::tuple<double, double, double>>{{1000, 5000, 1.5}, {1500, 6000, 1.08}, {500, 4000, 1.01}}) {
+    INFO("departure (" << x0 << ", " << y0 << ") at the last departure");
+    const double least = reference.least_time(t0, x0, y0);
+    const Trajectory t = optimal_trajectory(value, current, kTarget, t0, x0, y0);
+    REQUIRE(t.status == TrajectoryStatus::reached);
+    CHECK(t.expected_time_s > 0.995 * least);
+    CHECK(t.expected_time_s < 1.01 * least);
+    CHECK(t.travel_time_s() == Approx(t.expected_time_s).epsilon(0.01));
+    // Measured 2026-12-20: V 0.14 to 0.27 % below the graph, the paths within 0.05 % of V;
+    // steered by the stale V, 63 %, 10 % and 1.8 % late.
+    const Trajectory s = optimal_trajectory(stale_value, current, kTarget, t0, x0, y0);
+    CHECK((s.status != TrajectoryStatus::reached || s.travel_time_s() > stale_at_least * t.expected_time_s));
+  }
+}
+
+TEST_CASE("paths along a shore read V as the solver did, over the cut cells' shore points") {
+  // Case 4, still water: from starts in cells the island's shoreline cuts, the way runs along
+  // the shore. There V is the solver's own interpolation over the shore points; a plane fitted
+  // to the water nodes (without them) extrapolates below what any path can do.
+  const FlowField flow = island_flow(0.0);
+  const ValueFunction V = solve(flow, 1.0, 2 * 3600.0, 4 * 3600.0);
+  REQUIRE(!V.shore_edges.empty());
+  REQUIRE(V.shore_seconds.size() == V.kept_layers() * V.shore_edges.size());
+  const CurrentSampler current(flow);
+  const ValueSampler value(V, &current), fitted(V);
+  // Measured 2026-12-20: V 0.13 to 0.45 % above the exact time, the paths 0.06 to 0.24 %;
+  // fitted, V is 1.5 % below it from (3980, 5000).
+  for (const auto& [x0, y0] : std::vector<std::pair<double, double>>{{3950, 5050}, {3980, 5000}, {4270, 4270}, {4990, 3975}}) {
+    INFO("departure (" << x0 << ", " << y0 << ")");
+    const double exact = around_disc(x0, y0, 5000, 5000, 1000);
+    const Trajectory t = optimal_trajectory(value, current, kTarget, 0, x0, y0);
+    REQUIRE(t.status == TrajectoryStatus::reached);
+    CHECK(t.expected_time_s >= exact);
+    CHECK(t.expected_time_s <= 1.01 * exact);
+    CHECK(t.travel_time_s() >= 0.999 * exact);
+    CHECK(t.travel_time_s() == Approx(t.expected_time_s).epsilon(0.01));
+    for (const TrajectoryPoint& q : t.points) CHECK(std::hypot(q.x_m - 5000, q.y_m - 5000) > 1000 - 1.5);
+  }
+  CHECK(*fitted.value(0, 3980, 5000) < 0.99 * around_disc(3980, 5000, 5000, 5000, 1000));
 }
 
 TEST_CASE("departures from which the target cannot be reached say so and give no path") {

@@ -22,6 +22,12 @@ class CurrentSampler {
   // time finds its bracket without a search).
   bool current(const FlowField::Bracket& br, double x, double y, double& u, double& v) const;
   double clearance(const FlowField::Bracket& br, double x, double y) const;
+  // At node p, in float as FlowField::clearances_at gives the solver its layers.
+  float node_clearance(const FlowField::Bracket& br, std::size_t p) const {
+    const std::size_t n = f_.grid.size();
+    const float w1 = static_cast<float>(br.w1), w0 = 1.0f - w1;
+    return w0 * clearance_[br.k0 * n + p] + w1 * clearance_[br.k1 * n + p];
+  }
   bool blocked(UtcSeconds t, double x, double y) const { return !(clearance(t, x, y) > 0); }
   // A straight leg is clear when no point of it is blocked.
   bool leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const;

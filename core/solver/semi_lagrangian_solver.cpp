@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/solver/fast_sweeping.hpp"
@@ -54,6 +55,16 @@ Schedule internal_times(const DepartureWindow& w, double dt_target) {
   }
   for (int k = w.count - 1; k > 0; --k) split(w.departure(k), w.departure(k - 1));
   return s;
+}
+
+// Whether an edge whose ends have clearances a0, b0 at one forecast layer and a1, b1 at the
+// next crosses the shoreline (one end in water, the other not) at some time between them,
+// the clearance being linear in time.
+bool crosses_shore_between(float a0, float a1, float b0, float b1) {
+  if ((a0 > 0) != (b0 > 0) || (a1 > 0) != (b1 > 0)) return true;
+  // The same at both layers: only when both ends change sides in between, at different times.
+  if ((a0 > 0) == (a1 > 0) || (b0 > 0) == (b1 > 0)) return false;
+  return a0 / (a0 - a1) != b0 / (b0 - b1);
 }
 
 void check_inputs(const FlowField& flow, const TargetDisc& target, double r,
@@ -148,6 +159,8 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   out.unreachable_s = M;
   out.horizon_end = window.horizon_end;
   out.seconds.assign(n * window.count, static_cast<float>(M));
+  out.en_route_times = window.en_route_times();
+  out.en_route_seconds.assign(n * out.en_route_times.size(), static_cast<float>(M));
 
   // Inside the disc V = 0; the working layers mark its nodes (kInTarget) instead.
   std::vector<std::uint8_t> in_target(n);
@@ -159,9 +172,18 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   // Float rounding of values of order 1e4 s is ~1e-3 s; anything this close to the time left
   // is "cannot make it".
   const double tolerance = 0.5;
-  auto publish = [&](int k, const std::vector<float>& v, double cap) {
-    float* dst = out.layer(k);
-    const double on_target = valued_target ? std::max(0.0, target_value(window.departure(k))) : 0.0;
+  // Kept layer k: departure k, or en-route time k - count; `edge_v` the shore points' values.
+  auto publish_into = [&](std::size_t k, UtcSeconds t, const std::vector<float>& v, const std::vector<float>* edge_v,
+                          double cap) {
+    float* dst = k < std::size_t(window.count) ? out.layer(k) : &out.en_route_seconds[(k - window.count) * n];
+    if (edge_v) {
+      float* shore_dst = &out.shore_seconds[k * out.shore_edges.size()];
+      for (std::size_t e = 0; e < out.shore_edges.size(); ++e) {
+        const float a = (*edge_v)[out.shore_edges[e]];
+        shore_dst[e] = a >= 0 && a < cap - tolerance ? a : static_cast<float>(M);
+      }
+    }
+    const double on_target = valued_target ? std::max(0.0, target_value(t)) : 0.0;
     // In the disc the vehicle has arrived: no time left is needed unless the disc has a value.
     const float target_v = on_target <= 0 ? 0.0f : on_target < cap - tolerance ? static_cast<float>(on_target)
                                                                                : static_cast<float>(M);
@@ -191,7 +213,9 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     // A single forecast time: the current never changes, V is the steady solution.
     SteadyReport sr;
     const std::vector<float> v = steady_at(flow.first_time(), sr);
-    for (int k = 0; k < window.count; ++k) publish(k, v, kInvalid);
+    for (std::size_t k = 0; k < out.kept_layers(); ++k)
+      publish_into(k, k < std::size_t(window.count) ? window.departure(k) : out.en_route_times[k - window.count], v,
+                   nullptr, kInvalid);
     rep.steady_sweeps = sr.sweeps;
     if (report) *report = rep;
     if (progress) progress(1.0);
@@ -227,14 +251,41 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   std::vector<float> clearance_now, clearance_later;
   flow.clearances_at(schedule.times.front(), clearance_later);
   const double cell = std::min(g.dx_m, g.dy_m);
+  // The shore points kept: every edge the shoreline crosses at some time of the march.
+  {
+    const std::size_t k0 = flow.bracket(window.start).k0, k1 = flow.bracket(window.horizon_end).k1;
+    std::vector<std::uint8_t> crossed(edges, 0);
+    std::vector<float> c0, c1;
+    flow.clearances_at(flow.times[k0], c0);
+    for (std::size_t k = k0; k <= k1; ++k) {
+      if (k > k0) flow.clearances_at(flow.times[k], c1);
+      const std::vector<float>& later_layer = k > k0 ? c1 : c0;
+      for (std::size_t e = 0; e < edges; ++e) {
+        std::size_t a, b;
+        edge_nodes(g, e, a, b);
+        crossed[e] |= crosses_shore_between(c0[a], later_layer[a], c0[b], later_layer[b]);
+      }
+      if (k > k0) std::swap(c0, c1);
+    }
+    for (std::size_t e = 0; e < edges; ++e)
+      if (crossed[e]) out.shore_edges.push_back(static_cast<std::uint32_t>(e));
+    out.shore_seconds.assign(out.kept_layers() * out.shore_edges.size(), static_cast<float>(M));
+  }
   int next_departure = window.count - 1;
-  auto publish_if_departure = [&](UtcSeconds t, const std::vector<float>& v) {
+  // The schedule holds every en-route time (the margin is stepped by divisors of the
+  // departure step from the last departure); they come first, latest first.
+  int next_en_route = static_cast<int>(out.en_route_times.size()) - 1;
+  auto publish_if_kept = [&](UtcSeconds t, const std::vector<float>& v, const std::vector<float>& edge_v) {
+    while (next_en_route >= 0 && std::fabs(out.en_route_times[next_en_route] - t) < 1e-3) {
+      publish_into(window.count + next_en_route, t, v, &edge_v, cap_at(t));
+      --next_en_route;
+    }
     while (next_departure >= 0 && std::fabs(window.departure(next_departure) - t) < 1e-6) {
-      publish(next_departure, v, cap_at(t));
+      publish_into(next_departure, t, v, &edge_v, cap_at(t));
       --next_departure;
     }
   };
-  publish_if_departure(schedule.times.front(), later);
+  publish_if_kept(schedule.times.front(), later, edge_later);
 
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   ApproachOptions approach_options;
@@ -306,9 +357,10 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     std::swap(now, later);
     std::swap(edge_now, edge_later);
     std::swap(clearance_now, clearance_later);
-    publish_if_departure(t, later);
+    publish_if_kept(t, later, edge_later);
     if (progress) progress(double(k + 1) / steps);
   }
+  if (next_en_route >= 0) throw std::logic_error("an en-route time is missing from the solver's schedule");
   if (report) *report = rep;
   return out;
 }

@@ -45,7 +45,9 @@ inline void edge_nodes(const PlaneGrid& g, std::size_t e, std::size_t& a, std::s
 
 // Where the clearance, linear along edge e, is zero: the fraction from its first node; false
 // when the edge does not cross the shoreline (both ends in water or both in an obstacle).
-inline bool edge_crossing(const PlaneGrid& g, const float* clearance, std::size_t e, double& x, double& y) {
+// `clearance`: node clearances, indexed by node (an array, or a view computing them).
+template <class Clearance>
+bool edge_crossing(const PlaneGrid& g, const Clearance& clearance, std::size_t e, double& x, double& y) {
   std::size_t a, b;
   edge_nodes(g, e, a, b);
   const double ca = clearance[a], cb = clearance[b];
@@ -100,8 +102,8 @@ inline double polygon_value(const double* vx, const double* vy, const double* vv
 // shoreline's crossings of the cell's edges with one (edge(e, v)), in order round the cell.
 // A point of the curved water region outside the polygon takes the nearest triangle's
 // weights, clamped to be non-negative. NaN when no vertex has a value.
-template <class NodeValue, class EdgeValue>
-double cut_cell_value(const PlaneGrid& g, const float* clearance, int i0, int j0, double x, double y,
+template <class Clearance, class NodeValue, class EdgeValue>
+double cut_cell_value(const PlaneGrid& g, const Clearance& clearance, int i0, int j0, double x, double y,
                       const NodeValue& node, const EdgeValue& edge) {
   double vx[8], vy[8], vv[8];
   int m = 0;

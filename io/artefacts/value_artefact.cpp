@@ -1,6 +1,8 @@
 #include "io/artefacts/value_artefact.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "io/atomic_output.hpp"
@@ -10,6 +12,16 @@ namespace fs = std::filesystem;
 
 namespace tideplan {
 namespace {
+
+// The shore points' values along a time axis, as value_function.
+void define_shore_values(NcFile& nc, const std::string& var, const std::string& time_dim, double unreachable_s) {
+  nc.define_var(var, NC_FLOAT, {"speed", time_dim, "shore_edge"}, true);
+  nc.put_att(var, "long_name", "least time to reach the target from the shore point of edge shore_edge at this time");
+  nc.put_att(var, "units", "s");
+  nc.put_att_typed(var, "_FillValue", NC_FLOAT, {unreachable_s});
+  nc.put_att(var, "comment", "unreachable_value (the _FillValue) where the edge does not cross the shoreline at this time "
+                             "or the target cannot be reached from its crossing");
+}
 
 // A stack of value functions on a shared grid, the first possibly on fewer departures than the
 // others (the launch window, the start of the later stages' departures): stored on the later
@@ -90,6 +102,29 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
                "unreachable cells (the target cannot be reached by horizon_end, obstacles, cells cut off) "
                "hold unreachable_value, which is also the _FillValue");
     attach_grid_mapping(nc, "value_function");
+    const std::size_t en_route = first.en_route_times.size();
+    if (en_route > 0) {
+      define_time_axis(nc, "en_route_time", en_route, "time en route after the last departure");
+      nc.define_var("value_en_route", NC_FLOAT, {"speed", "en_route_time", "y", "x"}, true);
+      nc.put_att("value_en_route", "long_name",
+                 "least time to reach the target from here at this time, after the last departure: for paths under way");
+      nc.put_att("value_en_route", "units", "s");
+      nc.put_att("value_en_route", "unreachable_value", first.unreachable_s);
+      nc.put_att_typed("value_en_route", "_FillValue", NC_FLOAT, {first.unreachable_s});
+      nc.put_att_typed("value_en_route", "valid_max", NC_FLOAT, {0.5 * first.unreachable_s});
+      attach_grid_mapping(nc, "value_en_route");
+    }
+    const std::size_t shore = first.shore_edges.size();
+    if (shore > 0) {
+      nc.define_dim("shore_edge", shore);
+      nc.define_var("shore_edge", NC_INT, {"shore_edge"});
+      nc.put_att("shore_edge", "long_name", "grid edge whose crossing by the shoreline is a shore point");
+      nc.put_att("shore_edge", "comment",
+                 "edges numbered horizontal first, (i, j)-(i+1, j) as j (nx - 1) + i, then vertical, (i, j)-(i, j+1) as "
+                 "(nx - 1) ny + j nx + i; the crossing is where the water clearance of flow.nc, linear along the edge, is 0");
+      define_shore_values(nc, "value_shore", "time", first.unreachable_s);
+      if (en_route > 0) define_shore_values(nc, "value_en_route_shore", "en_route_time", first.unreachable_s);
+    }
     const std::vector<UtcSeconds>& later =
         a.mission_stages.empty() ? first.departures : a.mission_stages.back().departures;
     if (!a.mission_stages.empty()) {
@@ -110,6 +145,27 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       nc.write_slab("value_function", {s, 0, 0, 0},
                     {1, nt, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
                     a.by_speed[s].seconds.data());
+    if (en_route > 0) {
+      nc.write("en_route_time", first.en_route_times.data());
+      for (std::size_t s = 0; s < a.by_speed.size(); ++s) {
+        if (a.by_speed[s].en_route_times != first.en_route_times)
+          throw std::logic_error("value.nc: the speeds' value functions differ in their en-route times");
+        nc.write_slab("value_en_route", {s, 0, 0, 0},
+                      {1, en_route, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
+                      a.by_speed[s].en_route_seconds.data());
+      }
+    }
+    if (shore > 0) {
+      std::vector<int> edges(first.shore_edges.begin(), first.shore_edges.end());
+      nc.write("shore_edge", edges.data());
+      for (std::size_t s = 0; s < a.by_speed.size(); ++s) {
+        if (a.by_speed[s].shore_edges != first.shore_edges)
+          throw std::logic_error("value.nc: the speeds' value functions differ in their shore points");
+        const float* values = a.by_speed[s].shore_seconds.data();
+        nc.write_slab("value_shore", {s, 0, 0}, {1, nt, shore}, values);
+        if (en_route > 0) nc.write_slab("value_en_route_shore", {s, 0, 0}, {1, en_route, shore}, values + nt * shore);
+      }
+    }
     if (!a.mission_stages.empty()) {
       nc.write("mission_time", later.data());
       write_stack(nc, "mission_value", a.mission_stages, later.size());
@@ -134,6 +190,27 @@ ValueArtefact read_values(const fs::path& path) {
   a.target = read_target_attributes(nc);
   const double M = required_global_number(nc, "unreachable_value_s");
   const UtcSeconds horizon = parse_iso8601(nc.text_att("", "horizon_end").value_or("")).value_or(times.back());
+  std::vector<UtcSeconds> en_route;
+  if (nc.has_var("value_en_route")) {
+    if (nc.var_dims("value_en_route") != std::vector<std::string>{"speed", "en_route_time", "y", "x"})
+      nc.fail("variable 'value_en_route' must have dimensions (speed, en_route_time, y, x)");
+    en_route = read_cf_times(nc, "en_route_time");
+    for (std::size_t k = 0; k < en_route.size(); ++k)
+      if (!(en_route[k] > (k == 0 ? times.back() : en_route[k - 1])))
+        nc.fail("coordinate 'en_route_time' must increase and start after the last departure time");
+  }
+  std::vector<std::uint32_t> shore_edges;
+  if (nc.has_var("value_shore")) {
+    if (nc.var_dims("value_shore") != std::vector<std::string>{"speed", "time", "shore_edge"} ||
+        (!en_route.empty() && nc.var_dims("value_en_route_shore") != std::vector<std::string>{"speed", "en_route_time", "shore_edge"}))
+      nc.fail("variables 'value_shore' and 'value_en_route_shore' must have dimensions (speed, time or en_route_time, shore_edge)");
+    const std::size_t edges = std::size_t(g.nx - 1) * g.ny + std::size_t(g.nx) * (g.ny - 1);
+    for (const double e : nc.read_doubles("shore_edge")) {
+      if (!(e >= 0 && e < double(edges)) || (!shore_edges.empty() && !(e > shore_edges.back())))
+        nc.fail("variable 'shore_edge' must hold ascending edge numbers of the grid");
+      shore_edges.push_back(static_cast<std::uint32_t>(e));
+    }
+  }
   for (std::size_t s = 0; s < speeds.size(); ++s) {
     ValueFunction v;
     v.grid = g;
@@ -143,6 +220,19 @@ ValueArtefact read_values(const fs::path& path) {
     v.horizon_end = horizon;
     v.seconds = nc.read_floats("value_function", {s, 0, 0, 0},
                                {1, times.size(), std::size_t(g.ny), std::size_t(g.nx)});
+    if (!en_route.empty()) {
+      v.en_route_times = en_route;
+      v.en_route_seconds = nc.read_floats("value_en_route", {s, 0, 0, 0},
+                                          {1, en_route.size(), std::size_t(g.ny), std::size_t(g.nx)});
+    }
+    if (!shore_edges.empty()) {
+      v.shore_edges = shore_edges;
+      v.shore_seconds = nc.read_floats("value_shore", {s, 0, 0}, {1, times.size(), shore_edges.size()});
+      if (!en_route.empty()) {
+        const std::vector<float> later = nc.read_floats("value_en_route_shore", {s, 0, 0}, {1, en_route.size(), shore_edges.size()});
+        v.shore_seconds.insert(v.shore_seconds.end(), later.begin(), later.end());
+      }
+    }
     a.by_speed.push_back(std::move(v));
   }
   if (nc.has_var("mission_value")) {

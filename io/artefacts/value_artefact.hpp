@@ -1,6 +1,7 @@
 #pragma once
 // value.nc: V(speed, time, y, x), one value function per distinct vehicle speed, at every
-// departure time of the window; with a mission, each stage's V(stage, mission_time, y, x) for
+// departure time of the window and, for paths still under way, at every departure step after
+// it up to the horizon (en route); with a mission, each stage's V(stage, mission_time, y, x) for
 // the main vehicle and each greedy leg's (docs/artefacts.md).
 #include <cmath>
 #include <filesystem>
