@@ -16,10 +16,10 @@
 // beyond +-3.5 %. Everywhere: V at most 3 % below the reference where its path never met a
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
-// arriving within 1 % of V. Next to the target only guard rails (V within -10 % .. +20 %): there
-// V is up to 15 % (1.0 m/s) and 20 % (0.7 m/s) above the steering laws' time where the flood
-// sweeps the vehicle past the disc, which issue 10 leaves open (docs/solver.md). The tables go to
-// stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
+// arriving within 1 % of V, and of the paths V steers from every sample at least 88 % (1.0 m/s)
+// and 76 % (0.7 m/s). Next to the target V at most 4 % (1.0 m/s) and 12 % (0.7 m/s) above the
+// references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
+// to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
 // ("|v|>=r": reference paths that met a current at least as strong as the vehicle; "waited":
 // reference paths that wait somewhere, e.g. for a flat to flood.)
@@ -40,6 +40,7 @@
 #include "io/artefacts/maps_artefact.hpp"
 #include "io/geo/projection.hpp"
 #include "io/artefacts/value_artefact.hpp"
+#include "planners/trajectory.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/reference_least_time.hpp"
 #include "tests/support/reference_shooting.hpp"
@@ -245,6 +246,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   REQUIRE(csv != nullptr);
   std::fprintf(csv, "region,i,j,x_m,y_m,speed_mps,departure_offset_s,V_s,ref_s,rel,gap_to_disc_m,settled,"
                     "max_current_ratio,waited\n");
+  std::map<const ValueFunction*, std::vector<LeastTimeQuery>> starts;  // every sample's (t0, x0, y0)
   for (const ValueFunction* V : {fast, slow}) {
     const ReferenceLeastTime ref(flow, target, V->speed_mps, opt);
     std::vector<LeastTimeQuery> q;
@@ -260,6 +262,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
         what.push_back({s, k});
       }
     auto res = ref.solve_all(q);
+    starts[V] = q;
     // Next to the target the graph's straight edges miss the narrow cone of ground tracks a
     // current as strong as the vehicle leaves open: there the steering-law family too, and the
     // better of the two (both are feasible paths).
@@ -397,7 +400,39 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   CHECK(total >= 300);
   CHECK(violations_total == 0);
 
-  // The paths V steers, at both speeds (the free-time plan's slow vehicle included).
+  // The paths V steers from every sample (planners/trajectory.hpp, with the final approach, as
+  // derive flies the plans' paths), against V: the share within 1 % and the tails.
+  const CurrentSampler current(flow);
+  for (const ValueFunction* V : {fast, slow}) {
+    const ValueSampler value(*V, &current);
+    const TargetApproach approach(flow, target, V->speed_mps, nullptr);
+    TrajectoryOptions o;
+    o.record_points = false;
+    o.final_approach = &approach;
+    std::vector<double> late;  // (path - V) / V
+    for (const LeastTimeQuery& q : starts[V]) {
+      const Trajectory t = optimal_trajectory(value, current, target, q.t0, q.x, q.y, o);
+      if (t.status == TrajectoryStatus::unreachable) continue;
+      late.push_back(t.status == TrajectoryStatus::reached ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
+                                                           : INFINITY);
+    }
+    std::sort(late.begin(), late.end());
+    REQUIRE(late.size() >= 200);
+    const double within = double(std::count_if(late.begin(), late.end(), [](double e) { return std::fabs(e) <= 0.01; })) /
+                          late.size();
+    std::printf("r = %.1f m/s: paths steered from %zu samples: %.0f %% within 1 %% of V; 5th percentile %+.2f %%, "
+                "95th %+.2f %%, worst %+.0f %%\n",
+                V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
+                100 * late[late.size() * 19 / 20], 100 * late.back());
+    INFO("speed " << V->speed_mps);
+    // 91 % and 80 % on 2026-12-20 (85 % and 68 % before value.nc kept the en-route layers and
+    // shore points; docs/solver.md); the rest next to the target and along banks and flats.
+    CHECK(within >= (V->speed_mps > 0.9 ? 0.88 : 0.76));
+    CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
+  }
+  std::fflush(stdout);
+
+  // The plans' paths V steers, at both speeds (the free-time plan's slow vehicle included).
   const MapsArtefact maps = read_maps(work / "maps.nc");
   REQUIRE(maps.trajectories.size() >= 4);
   for (const NamedTrajectory& t : maps.trajectories) {
