@@ -175,9 +175,9 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   // Kept layer k: departure k, or en-route time k - count; `edge_v` the shore points' values.
   auto publish_into = [&](std::size_t k, UtcSeconds t, const std::vector<float>& v, const std::vector<float>* edge_v,
                           double cap) {
-    float* dst = k < std::size_t(window.count) ? out.layer(k) : &out.en_route_seconds[(k - window.count) * n];
+    float* dst = k < std::size_t(window.count) ? out.layer(k) : out.en_route_seconds.data() + (k - window.count) * n;
     if (edge_v) {
-      float* shore_dst = &out.shore_seconds[k * out.shore_edges.size()];
+      float* shore_dst = out.shore_seconds.data() + k * out.shore_edges.size();
       for (std::size_t e = 0; e < out.shore_edges.size(); ++e) {
         const float a = (*edge_v)[out.shore_edges[e]];
         shore_dst[e] = a >= 0 && a < cap - tolerance ? a : static_cast<float>(M);
