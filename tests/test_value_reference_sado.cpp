@@ -6,13 +6,13 @@
 //
 // The references, both the times of feasible paths (upper bounds on the least time up to their
 // discretisation) and sharing no code with the solver: the graph search of
-// tests/support/reference_least_time.hpp on a graph twice as fine as the flow grid, in the
+// tests/support/reference_least_time.hpp on a graph three times as fine as the flow grid, in the
 // field as the solver reads flow.nc; and, within 500 m of the disc's edge, the steering-law
 // family of tests/support/reference_shooting.hpp, which finds the narrow way in where the
 // current nearly equals the vehicle's speed. The better of the two is the reference.
 //
 // CHECKed, away from the target (the six other regions, where every plan starts and runs along
-// banks and flats): at least 80 % of the samples within -0.5 % .. +1.0 % at each speed, none
+// banks and flats): at least 90 % of the samples within -0.5 % .. +1.0 % at each speed, none
 // beyond +-3.5 %. Everywhere: V at most 3 % below the reference where its path never met a
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
@@ -233,7 +233,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   ReferenceOptions opt;
   opt.K = 5;
-  opt.refine = 2;                     // paths within a quarter cell of a bank
+  // Paths within a sixth of a cell of a bank. Twice as fine, the graph's paths kept a quarter
+  // cell off and came out 0.3 to 0.5 % long along banks (V 84 % in band instead of 91 %).
+  opt.refine = 3;
   opt.water_only_currents = false;    // the field as the solver reads flow.nc
   opt.max_time_s = fast->horizon_end - window_start;
   const auto t_ref = std::chrono::steady_clock::now();
@@ -335,7 +337,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     INFO("speed " << V->speed_mps);
     CHECK(solver_unreachable == 0);
     CHECK(ref_unreachable == 0);
-    CHECK(away.in_band >= 0.80 * away.n);
+    CHECK(away.in_band >= 0.90 * away.n);  // 98 % and 94 % on 2026-12-20
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
