@@ -24,8 +24,8 @@ struct ValueFunction {
   std::vector<UtcSeconds> en_route_times;
   std::vector<float> en_route_seconds;  // [time][y][x]
   // The shore points' values (core/solver/shore_points.hpp) at every layer, departures then en
-  // route: V where the shoreline crosses grid edge shore_edges[s], for every edge with an end
-  // near the shore at some time. A path along a bank then reads V as the solver did; without
+  // route: V where the shoreline crosses grid edge shore_edges[s], for every edge it crosses at
+  // some time of the solve. A path along a bank then reads V as the solver did; without
   // them (empty) a value sampler fits the water nodes (core/solver/shore_fit.hpp).
   std::vector<std::uint32_t> shore_edges;  // ascending
   std::vector<float> shore_seconds;        // [layer][shore edge], M where no crossing or unreachable

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include "core/solver/value_solver.hpp"
 #include "planners/trajectory.hpp"

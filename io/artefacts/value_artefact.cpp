@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/solver/shore_points.hpp"
 #include "io/atomic_output.hpp"
 #include "io/cf_time.hpp"
 
@@ -204,7 +205,7 @@ ValueArtefact read_values(const fs::path& path) {
     if (nc.var_dims("value_shore") != std::vector<std::string>{"speed", "time", "shore_edge"} ||
         (!en_route.empty() && nc.var_dims("value_en_route_shore") != std::vector<std::string>{"speed", "en_route_time", "shore_edge"}))
       nc.fail("variables 'value_shore' and 'value_en_route_shore' must have dimensions (speed, time or en_route_time, shore_edge)");
-    const std::size_t edges = std::size_t(g.nx - 1) * g.ny + std::size_t(g.nx) * (g.ny - 1);
+    const std::size_t edges = edge_count(g);
     for (const double e : nc.read_doubles("shore_edge")) {
       if (!(e >= 0 && e < double(edges)) || (!shore_edges.empty() && !(e > shore_edges.back())))
         nc.fail("variable 'shore_edge' must hold ascending edge numbers of the grid");
