@@ -32,14 +32,12 @@ bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, dou
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
   // diagonal: steps of clearance / 1.5 cannot pass over its zero.
-  // For the same reason the rest of the leg is clear once it lies within phi / 1.5 of a sample:
-  // in open water one sample does.
   double s = 0;
   while (true) {
     const double f = len > 0 ? std::min(s, len) / len : 0;
     const double phi = clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
     if (!(phi > 0)) return false;
-    if (s >= len || phi / 1.5 >= len - s) return true;
+    if (s >= len) return true;
     s += std::max(min_step, phi / 1.5);
   }
 }
