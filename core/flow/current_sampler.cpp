@@ -46,8 +46,7 @@ double CurrentSampler::clearance(const FlowField::Bracket& br, double x, double 
 }
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const {
-  const FlowField::Bracket br = f_.bracket(t);  // once per leg, not per sample
-  return leg_in_water(f_.grid, [&](double x, double y) { return clearance(br, x, y); }, x0, y0, x1, y1);
+  return leg_in_water(f_.grid, [&](double x, double y) { return clearance(t, x, y); }, x0, y0, x1, y1);
 }
 
 }  // namespace tideplan

@@ -31,7 +31,10 @@ bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, dou
   const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
-  // diagonal: steps of clearance / 1.5 cannot pass over its zero.
+  // diagonal: steps of clearance / 1.5 cannot pass over its zero. The leg's end is sampled
+  // even so: the clearances a flow holds are not all exact distances (flags, levels without
+  // information, two layers blended in time), and stopping short of the end once it lay within
+  // a sample's reach let a path into an obstacle (tests/test_mission_plan.cpp, 2026-12-20).
   double s = 0;
   while (true) {
     const double f = len > 0 ? std::min(s, len) / len : 0;
