@@ -36,6 +36,9 @@ struct ValueFunction {
   float* layer(std::size_t k) { return &seconds[k * grid.size()]; }
   const float* en_route_layer(std::size_t k) const { return en_route_seconds.data() + k * grid.size(); }
   std::size_t kept_layers() const { return departures.size() + en_route_times.size(); }
+  UtcSeconds kept_time(std::size_t k) const {
+    return k < departures.size() ? departures[k] : en_route_times[k - departures.size()];
+  }
   // Kept layer k's shore points (k counts the departures, then the en-route times).
   const float* shore_layer(std::size_t k) const { return shore_seconds.data() + k * shore_edges.size(); }
   bool reachable(float v) const { return v < 0.5 * unreachable_s; }

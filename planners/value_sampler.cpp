@@ -30,11 +30,10 @@ float axis_slope(float lo, float c, float hi, double h) {
 
 }  // namespace
 
-ValueSampler::ValueSampler(const ValueFunction& v, const CurrentSampler* water) : v_(v), times_(v.departures) {
-  for (std::size_t k = 0; k < v.departures.size(); ++k) layers_.push_back(v.layer(k));
-  for (std::size_t k = 0; k < v.en_route_times.size(); ++k) {
-    times_.push_back(v.en_route_times[k]);
-    layers_.push_back(v.en_route_layer(k));
+ValueSampler::ValueSampler(const ValueFunction& v, const CurrentSampler* water) : v_(v) {
+  for (std::size_t k = 0; k < v.kept_layers(); ++k) {
+    times_.push_back(v.kept_time(k));
+    layers_.push_back(k < v.departures.size() ? v.layer(k) : v.en_route_layer(k - v.departures.size()));
   }
   if (water && !v.shore_edges.empty()) {
     if (v.shore_seconds.size() != v.kept_layers() * v.shore_edges.size() || !water->flow().grid.same_as(v.grid))

@@ -213,9 +213,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     // A single forecast time: the current never changes, V is the steady solution.
     SteadyReport sr;
     const std::vector<float> v = steady_at(flow.first_time(), sr);
-    for (std::size_t k = 0; k < out.kept_layers(); ++k)
-      publish_into(k, k < std::size_t(window.count) ? window.departure(k) : out.en_route_times[k - window.count], v,
-                   nullptr, kInvalid);
+    for (std::size_t k = 0; k < out.kept_layers(); ++k) publish_into(k, out.kept_time(k), v, nullptr, kInvalid);
     rep.steady_sweeps = sr.sweeps;
     if (report) *report = rep;
     if (progress) progress(1.0);
@@ -258,14 +256,13 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     std::vector<float> c0, c1;
     flow.clearances_at(flow.times[k0], c0);
     for (std::size_t k = k0; k <= k1; ++k) {
-      if (k > k0) flow.clearances_at(flow.times[k], c1);
-      const std::vector<float>& later_layer = k > k0 ? c1 : c0;
+      flow.clearances_at(flow.times[k], c1);  // k0: the first layer against itself
       for (std::size_t e = 0; e < edges; ++e) {
         std::size_t a, b;
         edge_nodes(g, e, a, b);
-        crossed[e] |= crosses_shore_between(c0[a], later_layer[a], c0[b], later_layer[b]);
+        crossed[e] |= crosses_shore_between(c0[a], c1[a], c0[b], c1[b]);
       }
-      if (k > k0) std::swap(c0, c1);
+      std::swap(c0, c1);
     }
     for (std::size_t e = 0; e < edges; ++e)
       if (crossed[e]) out.shore_edges.push_back(static_cast<std::uint32_t>(e));
