@@ -4,6 +4,7 @@
 // obstacles, hold the unreachable value M.
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/clock.hpp"
@@ -16,6 +17,9 @@ struct ValueFunction {
   std::vector<UtcSeconds> departures;
   double speed_mps = 1;
   double unreachable_s = 0;  // M
+  // What V measures: "s", a time to go, or a running cost such as "J" (core/running_cost.hpp),
+  // which `seconds` and M then hold instead.
+  std::string cost_unit = "s";
   UtcSeconds horizon_end = 0;
   std::vector<float> seconds;  // [departure][y][x]
   // V en route: at DepartureWindow::en_route_times, after the last departure. No product

@@ -138,25 +138,37 @@ double solver_memory_bytes(const PlaneGrid& g, std::size_t flow_times, std::size
   return double(g.size()) * (13.0 * flow_times + 4.0 * departures * speeds + 40.0);
 }
 
-ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target,
-                                   double speed_mps, const DepartureWindow& window,
-                                   const SolverSettings& settings, const ProgressFn& progress,
-                                   SolveReport* report, const TargetValue& target_value) {
-  check_inputs(flow, target, speed_mps, window);
+namespace {
+
+ValueFunction march(const FlowField& flow, const TargetDisc& target, const RunningCost& cost,
+                    const DepartureWindow& window, const SolverSettings& settings, const ProgressFn& progress,
+                    SolveReport* report, const TargetValue& target_value) {
+  cost.check();
+  check_inputs(flow, target, cost.top_speed(), window);
   const bool valued_target = static_cast<bool>(target_value);
   if (valued_target && (flow.times.size() < 2 || settings.terminal != TerminalCondition::unreachable))
     throw InputError("a target value that depends on the arrival time needs a forecast with several times and "
                      "the 'unreachable' terminal condition (a steady solve has no arrival time)");
+  // The vehicle choosing its speed: a Step per candidate speed (update_node_choosing_speed).
+  const bool choosing_speed = !cost.is_minimum_time();
+  if (choosing_speed && (flow.times.size() < 2 || settings.terminal != TerminalCondition::unreachable || valued_target))
+    throw InputError("a running cost other than time needs a forecast with several times and the 'unreachable' "
+                     "terminal condition, and a target without a value (no steady or multi-stage energy solve yet)");
+  if (cost.count() > std::size_t(kMaxSpeeds))
+    throw InputError("at most " + std::to_string(kMaxSpeeds) + " candidate speeds");
   const PlaneGrid& g = flow.grid;
   const std::size_t n = g.size();
-  const double r = speed_mps;
-  const double M = unreachable_value_for(window, settings);
+  const double r = cost.top_speed();
+  // The cost of a second at the top speed prices the time left: the cap, and M (1 for time).
+  const double c_top = cost.top_rate();
+  const double M = unreachable_value_for(window, settings) * c_top;
 
   ValueFunction out;
   out.grid = g;
   out.departures = window.departures();
   out.speed_mps = r;
   out.unreachable_s = M;
+  out.cost_unit = cost.unit;
   out.horizon_end = window.horizon_end;
   out.seconds.assign(n * window.count, static_cast<float>(M));
   out.en_route_times = window.en_route_times();
@@ -168,7 +180,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     for (int i = 0; i < g.nx; ++i) in_target[g.index(i, j)] = target.contains(g.x(i), g.y(j));
 
   const bool capped = settings.terminal == TerminalCondition::unreachable && flow.times.size() > 1;
-  auto cap_at = [&](UtcSeconds t) { return capped ? window.horizon_end - t : double(kInvalid); };
+  auto cap_at = [&](UtcSeconds t) { return capped ? c_top * (window.horizon_end - t) : double(kInvalid); };
   // Float rounding of values of order 1e4 s is ~1e-3 s; anything this close to the time left
   // is "cannot make it".
   const double tolerance = 0.5;
@@ -288,7 +300,13 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   ApproachOptions approach_options;
   approach_options.reach_m = settings.approach_reach_m;
   const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options, vmax);
-  const bool approaches = settings.approach_reach_m > 0 && !approach.nodes().empty();
+  // Flown approaches time their tries at the top speed: for minimum time only.
+  const bool approaches = !choosing_speed && settings.approach_reach_m > 0 && !approach.nodes().empty();
+  std::vector<Step> by_speed;
+  by_speed.reserve(cost.count());
+  // Each point's speed at the later step (kSpeedUnknown: none yet).
+  std::vector<std::uint8_t> node_speed(choosing_speed ? n : 0, kSpeedUnknown),
+      edge_speed(choosing_speed ? edges : 0, kSpeedUnknown);
   UtcSeconds last_approach = schedule.times.front();
   std::vector<ApproachLaw> approach_laws(approach.nodes().size());
   auto is_departure = [&](UtcSeconds t) {
@@ -319,7 +337,7 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         if (target.distance_to_centre(g.x(i), g.y(j)) <= arrival_reach) may_reach[g.index(i, j)] = 1;
-    if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), 1.0f / (r + vmax), 2);
+    if (capped) extend_beyond_reach(g, later, reachable, static_cast<float>(later_cap), static_cast<float>(c_top / (r + vmax)), 2);
 
     Step s{g, later.data(), u0.data(), v0.data(), uh.data(), vh.data(), clearance_now.data(),
            clearance_later.data(), near_obstacle.data(), may_reach.data(), dt, r, vmax, target,
@@ -327,18 +345,33 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
     s.target_value = valued_target ? &target_value : nullptr;
     s.t = t;
     s.edge_later = edge_later.data();
+    s.top_rate = c_top;
+    s.later_cap = later_cap;
+    by_speed.clear();
+    for (std::size_t c = 0; choosing_speed && c < cost.count(); ++c) {
+      by_speed.push_back(s);
+      by_speed.back().r = cost.speeds_mps[c];
+      by_speed.back().cost_rate = cost.rates[c];
+    }
+    const int speeds = static_cast<int>(cost.count());
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const std::size_t p = g.index(i, j);
-        now[p] = in_target[p] ? kInTarget : update_node(s, i, j, heading_x[p], heading_y[p]);
+        if (in_target[p]) now[p] = kInTarget;
+        else if (!choosing_speed) now[p] = update_node(s, i, j, heading_x[p], heading_y[p]);
+        else  // every candidate speed every few steps, staggered over the grid
+          now[p] = update_node_choosing_speed(by_speed.data(), speeds, i, j, heading_x[p], heading_y[p],
+                                              node_speed[p], (k + i + j) % 8 == 0);
       }
     // Shore points: only edges with an end within a cell of the shore can cross it.
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
     for (std::size_t e = 0; e < edges; ++e) {
       std::size_t a, b;
       edge_nodes(g, e, a, b);
-      edge_now[e] = shore[a] || shore[b] ? update_shore_point(s, e) : kInvalid;
+      if (!(shore[a] || shore[b])) edge_now[e] = kInvalid;
+      else if (!choosing_speed) edge_now[e] = update_shore_point(s, e);
+      else edge_now[e] = update_shore_point_choosing_speed(by_speed.data(), speeds, e, edge_speed[e], (k + e) % 8 == 0);
     }
     if (approaches && (is_departure(t) || last_approach - t >= settings.approach_every_s - 1e-6) &&
         approach.strong_current(t, std::min(t + cap_at(t), t + 7200.0))) {
@@ -360,6 +393,20 @@ ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& targ
   if (next_en_route >= 0) throw std::logic_error("an en-route time is missing from the solver's schedule");
   if (report) *report = rep;
   return out;
+}
+
+}  // namespace
+
+ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target, double speed_mps,
+                                   const DepartureWindow& window, const SolverSettings& settings,
+                                   const ProgressFn& progress, SolveReport* report, const TargetValue& target_value) {
+  return march(flow, target, RunningCost::minimum_time(speed_mps), window, settings, progress, report, target_value);
+}
+
+ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target, const RunningCost& cost,
+                                   const DepartureWindow& window, const SolverSettings& settings,
+                                   const ProgressFn& progress, SolveReport* report) {
+  return march(flow, target, cost, window, settings, progress, report, {});
 }
 
 }  // namespace tideplan

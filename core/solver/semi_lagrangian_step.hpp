@@ -1,6 +1,7 @@
 #pragma once
 // The semi-Lagrangian dynamic-programming step of one node, the method's local update:
-//   V(t, x) = min over headings e of [ dt + V(t + dt, foot(x, e)) ],
+//   V(t, x) = min over headings e of [ c dt + V(t + dt, foot(x, e)) ],
+// c the running cost per second of the step's speed (1: V is a time; core/running_cost.hpp),
 // with the foot point from a midpoint (RK2) step of dx/ds = v(s, x) + r e, V(t + dt, .)
 // interpolated (bilinear, bicubic in open water, over a cut cell's water polygon with the shore
 // points' own values next to land, core/solver/shore_points.hpp), and the exact time of
@@ -9,8 +10,9 @@
 //
 // Two back ends use it: the backward march of the time-dependent problem
 // (semi_lagrangian_solver.cpp) and the Gauss-Seidel sweeps of the steady one
-// (steady_semi_lagrangian.cpp). A target's value g(arrival) enters here (value_on_target);
-// another state or running cost would change this step too, while another march
+// (steady_semi_lagrangian.cpp). A target's value g(arrival) enters here (value_on_target), and
+// the running cost (a Step per candidate speed, update_node_choosing_speed); another state
+// would change this step too, while another march
 // (distributed, another time stepping) reuses it unchanged (docs/architecture.md).
 // A header so that the update inlines into each back end's loop: it runs some 10^8 times a solve.
 #include <algorithm>
@@ -65,6 +67,12 @@ struct Step {
   // V(t + dt) at the shoreline's crossings of the grid edges (core/solver/shore_points.hpp),
   // +inf where an edge does not cross; nullptr: cells the shore cuts are fitted (shore_fit).
   const float* edge_later = nullptr;
+  // The cost per second of this step's speed r, and of the top speed, which prices the time
+  // left: `cap` is top_rate times it (1 and 1: V a time). A step slower than the top whose foot
+  // point cannot make the horizon (V(t + dt) at later_cap) is no step, or the cap would sink
+  // by the difference of the rates at every step and the unreachable look reachable.
+  double cost_rate = 1, top_rate = 1;
+  double later_cap = std::numeric_limits<double>::infinity();
 };
 
 // The value on the disc when arriving at time `arrival`. V is a time to go and never negative
@@ -221,7 +229,8 @@ inline float sample_later(const Step& s, double x, double y) {
     double u, v;
     if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
     const double T = arrival_time_local(s, x, y, u, v);
-    return static_cast<float>(s.target_value && std::isfinite(T) ? T + value_on_target(s, s.t + s.dt + T) : T);
+    return static_cast<float>(s.target_value && std::isfinite(T) ? s.cost_rate * T + value_on_target(s, s.t + s.dt + T)
+                                                                  : s.cost_rate * T);
   }
   if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
   if (!in_water()) return kInvalid;
@@ -299,7 +308,7 @@ inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
     const double f = entry_fraction(s.target, x, y, mx, my);
     if (f <= 1) {
       if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
-      return static_cast<float>((f - 1) * s.dt + value_on_target(s, s.t + f * s.dt));
+      return static_cast<float>(s.cost_rate * ((f - 1) * s.dt) + value_on_target(s, s.t + f * s.dt));
     }
   }
   if (nd.check_legs &&
@@ -357,14 +366,15 @@ inline float value_after_bend(const Step& s, const Node& nd, Heading h1, Heading
     double f = entry_fraction(s.target, nd.x, nd.y, m1x, m1y);
     if (f <= 1) {
       if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, nd.x, nd.y, nd.x + f * m1x, nd.y + f * m1y)) return kInvalid;
-      return static_cast<float>((0.5 * f - 1) * s.dt + value_on_target(s, s.t + 0.5 * f * s.dt));
+      return static_cast<float>(s.cost_rate * ((0.5 * f - 1) * s.dt) + value_on_target(s, s.t + 0.5 * f * s.dt));
     }
     f = entry_fraction(s.target, x1, y1, m2x, m2y);
     if (f <= 1) {
       if (nd.check_legs && !(leg_in_water(s.g, s.clearance_now, nd.x, nd.y, x1, y1) &&
                              leg_in_water(s.g, s.clearance_now, x1, y1, x1 + f * m2x, y1 + f * m2y)))
         return kInvalid;
-      return static_cast<float>((0.5 + 0.5 * f - 1) * s.dt + value_on_target(s, s.t + (0.5 + 0.5 * f) * s.dt));
+      return static_cast<float>(s.cost_rate * ((0.5 + 0.5 * f - 1) * s.dt) +
+                                value_on_target(s, s.t + (0.5 + 0.5 * f) * s.dt));
     }
   }
   if (nd.check_legs &&
@@ -577,7 +587,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
       const double f = toward > 0 ? s.r * T / toward : 0;
       if (!near_land || leg_in_water(s.g, s.clearance_now, nd.x, nd.y, ax + f * (s.target.x_m - ax),
                                      ay + f * (s.target.y_m - ay)))
-        best = std::min(best, T + value_on_target(s, s.t + T));
+        best = std::min(best, s.cost_rate * T + value_on_target(s, s.t + T));
     }
   }
 
@@ -625,7 +635,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
     }
     // In open water (near land the check above has valued the heading itself).
     if (!found.value_at_heading) value = value_after_heading(s, nd, found.heading);
-    best = std::min(best, s.dt + value);
+    if (!(s.cost_rate < s.top_rate && !(value < s.later_cap - s.tolerance))) best = std::min(best, s.cost_rate * s.dt + value);
     heading_x = best < s.cap - s.tolerance ? static_cast<float>(found.heading.ex)
                                            : std::numeric_limits<float>::quiet_NaN();
     heading_y = static_cast<float>(found.heading.ey);
@@ -648,6 +658,91 @@ inline float update_node(const Step& s, int i, int j, float& heading_x, float& h
   return update_point(s, i, j, nd, s.near_obstacle[p], heading_x, heading_y);
 }
 
+// The vehicle choosing its speed as well as its heading: steps[0 .. count) one per candidate
+// speed (ascending, each with its cost rate), the cheapest wins. The choice moves little from one
+// step to the next, so from the point's choice at the later step (`speed`, updated;
+// kSpeedUnknown when none) only neighbours are tried while they are cheaper; all of them where
+// `scan` or none is known. `update(step, heading_x, heading_y)` is the point's update at one speed.
+constexpr std::uint8_t kSpeedUnknown = 255;
+constexpr int kMaxSpeeds = 32;
+template <class Update>
+inline float cheapest_speed(const Step* steps, int count, std::uint8_t& speed, bool scan, float& heading_x,
+                            float& heading_y, Update update) {
+  std::array<float, kMaxSpeeds> value{}, hx{}, hy{};
+  std::array<bool, kMaxSpeeds> done{};
+  auto at = [&](int k) {
+    if (!done[k]) {
+      hx[k] = heading_x, hy[k] = heading_y;
+      value[k] = update(steps[k], hx[k], hy[k]);
+      done[k] = true;
+    }
+    return value[k];
+  };
+  int best = count - 1;
+  if (scan || speed >= count) {
+    for (int k = count - 1; k >= 0; --k)
+      if (at(k) < at(best)) best = k;
+  } else {
+    best = speed;
+    while (best + 1 < count && at(best + 1) < at(best)) ++best;
+    if (best == speed)
+      while (best > 0 && at(best - 1) < at(best)) --best;
+  }
+  heading_x = hx[best], heading_y = hy[best];
+  speed = at(best) < steps[best].cap - steps[best].tolerance ? static_cast<std::uint8_t>(best) : kSpeedUnknown;
+  return value[best];
+}
+
+inline float update_node_choosing_speed(const Step* steps, int count, int i, int j, float& heading_x, float& heading_y,
+                                        std::uint8_t& speed, bool scan) {
+  const Step& s = steps[count - 1];
+  const std::size_t p = s.g.index(i, j);
+  if (!(s.clearance_now[p] > 0)) return kInvalid;
+  if (!s.may_reach[p]) {  // as update_node: the cap, the top speed's cost of the time left
+    heading_x = std::numeric_limits<float>::quiet_NaN();
+    speed = kSpeedUnknown;
+    return static_cast<float>(s.cap);
+  }
+  const Node nd{p, s.g.x(i), s.g.y(j), s.u0[p], s.v0[p], s.uh[p], s.vh[p], false, false};
+  auto update = [&](const Step& sk, float& hx, float& hy) { return update_point(sk, i, j, nd, s.near_obstacle[p], hx, hy); };
+  if (!scan && speed < count && std::isfinite(heading_x)) {
+    // The neighbours probed first, each with one step along the node's heading at the later
+    // step (the cost is flat in the heading at its optimum, and alike for neighbouring speeds):
+    // the full update (heading search, cubic value) only for the cheapest probe. A third of the
+    // cost of updating every neighbour.
+    Node probe_node = nd;
+    probe_node.near_target = true;  // a probe's step may enter the disc: timed as such
+    const Heading h{heading_x, heading_y};
+    auto probe = [&](int k) {
+      const Step& sk = steps[k];
+      const float v = value_after_heading(sk, probe_node, h);
+      return sk.cost_rate < sk.top_rate && !(v < sk.later_cap - sk.tolerance) ? kInvalid
+                                                                             : static_cast<float>(sk.cost_rate * sk.dt + v);
+    };
+    int best = speed;
+    float at_best = probe(best);
+    for (int dir : {1, -1}) {
+      const int from = best;
+      for (int k = best + dir; k >= 0 && k < count; k += dir) {
+        const float v = probe(k);
+        if (!(v < at_best)) break;
+        best = k, at_best = v;
+      }
+      if (best != from) break;
+    }
+    if (at_best < kInvalid) {
+      std::uint8_t chosen = static_cast<std::uint8_t>(best);
+      float hx = heading_x, hy = heading_y;
+      const float v = update(steps[best], hx, hy);
+      if (v < s.cap - s.tolerance) {
+        heading_x = hx, heading_y = hy, speed = chosen;
+        return v;
+      }
+    }
+  }
+  return cheapest_speed(steps, count, speed, true, heading_x, heading_y, update);
+}
+
 // The update of the shore point on edge e at time t (core/solver/shore_points.hpp); +inf when
 // the edge does not cross the shoreline now. The point is taken a thousandth of a cell into the
 // water, where the clearance is positive and its legs can start.
@@ -664,6 +759,13 @@ inline float update_shore_point(const Step& s, std::size_t e) {
   if (!sample_pair(s, s.u0, s.v0, x, y, nd.u, nd.v) || !sample_current(s, x, y, nd.wx, nd.wy)) return kInvalid;
   float hx = std::numeric_limits<float>::quiet_NaN(), hy = 0;
   return update_point(s, -1, -1, nd, true, hx, hy);
+}
+
+inline float update_shore_point_choosing_speed(const Step* steps, int count, std::size_t e, std::uint8_t& speed,
+                                              bool scan) {
+  float hx = std::numeric_limits<float>::quiet_NaN(), hy = 0;  // a shore point keeps no heading
+  return cheapest_speed(steps, count, speed, scan, hx, hy,
+                        [&](const Step& sk, float&, float&) { return update_shore_point(sk, e); });
 }
 
 }  // namespace tideplan::semi_lagrangian

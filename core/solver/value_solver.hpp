@@ -12,6 +12,7 @@
 
 #include "core/departure_window.hpp"
 #include "core/flow/flow_field.hpp"
+#include "core/running_cost.hpp"
 #include "core/solver/solver_settings.hpp"
 #include "core/target.hpp"
 #include "core/value_function.hpp"
@@ -76,6 +77,16 @@ double internal_step_s(const FlowField& flow, double speed_mps, const DepartureW
 
 // Unreachable value M for a window when the settings leave it automatic.
 double unreachable_value_for(const DepartureWindow& window, const SolverSettings& settings);
+
+// The same with the vehicle choosing its speed through the water as well as its heading, each
+// second at speed s costing cost.rates[s] (core/running_cost.hpp): V is the least cost (in
+// cost.unit) to reach the target by the horizon, M and the cap priced at the top speed's rate.
+// RunningCost::minimum_time(r) is the solve above, bit for bit. Another cost needs a forecast with
+// several times, the `unreachable` terminal condition and a target without a value (InputError);
+// flown approaches (core/solver/target_approach.hpp) are for minimum time only.
+ValueFunction solve_value_function(const FlowField& flow, const TargetDisc& target, const RunningCost& cost,
+                                   const DepartureWindow& window, const SolverSettings& settings,
+                                   const ProgressFn& progress = {}, SolveReport* report = nullptr);
 
 // Bytes the time-dependent solve needs for a flow of `flow_times` layers and the value
 // function of `departures` layers (docs/solver.md gives the per-point figure).

@@ -70,4 +70,41 @@ double exact_disc_obstacle(double x, double y, double cx, double cy, double R, d
   return std::max(around_disc(x, y, cx, cy, ox, oy, rho) - R, 0.0) / r;
 }
 
+double exact_energy_uniform(double x, double y, double cx, double cy, double R, double wx, double wy,
+                            const std::vector<double>& speeds, const std::vector<double>& rates) {
+  const double dx = cx - x, dy = cy - y;
+  if (dx * dx + dy * dy <= R * R) return 0;
+  auto ratio = [&](double a) {  // (n.D - R) / h(n), -inf where h(n) <= 0
+    const double nx = std::cos(a), ny = std::sin(a);
+    double h = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < speeds.size(); ++k) h = std::max(h, (nx * wx + ny * wy + speeds[k]) / rates[k]);
+    return h > 0 ? (nx * dx + ny * dy - R) / h : -std::numeric_limits<double>::infinity();
+  };
+  // A scan, then golden sections round the best: the ratio is smooth between the angles where
+  // the speed of h's maximum changes.
+  const int scan = 7200;
+  int best = 0;
+  for (int m = 1; m < scan; ++m)
+    if (ratio(2 * std::numbers::pi * m / scan) > ratio(2 * std::numbers::pi * best / scan)) best = m;
+  double lo = 2 * std::numbers::pi * (best - 1) / scan, hi = 2 * std::numbers::pi * (best + 1) / scan;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1);
+  for (int it = 0; it < 60; ++it) {
+    const double a = hi - phi * (hi - lo), b = lo + phi * (hi - lo);
+    if (ratio(a) > ratio(b)) hi = b;
+    else lo = a;
+  }
+  return std::max(0.0, ratio(0.5 * (lo + hi)));
+}
+
+double exact_energy_one_speed(double x, double y, double cx, double cy, double R, double wx, double wy,
+                              const std::vector<double>& speeds, const std::vector<double>& rates) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    const double T = std::hypot(wx, wy) < speeds[k] ? exact_uniform_steady(x, y, cx, cy, R, speeds[k], wx, wy)
+                                                    : std::numeric_limits<double>::infinity();
+    best = std::min(best, rates[k] * T);
+  }
+  return best;
+}
+
 }  // namespace tideplan::test

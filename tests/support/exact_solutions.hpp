@@ -1,6 +1,8 @@
 #pragma once
 // Exact value functions of ../reference/exact-solutions.md (cases 1 to 4), computed here
 // independently of the solvers: closed forms or root finding on the reachable-set formula.
+#include <vector>
+
 namespace tideplan::test {
 
 // Case 1: uniform steady current (wx, wy), |w| < r; target disc (cx, cy, R).
@@ -23,5 +25,19 @@ double exact_rotation(double x, double y, double R, double r);
 // target centre, less R, over r.
 double exact_disc_obstacle(double x, double y, double cx, double cy, double R, double r, double ox,
                            double oy, double rho);
+
+// Case E (docs/solver.md, "Energy"): uniform steady current (wx, wy); the vehicle chooses its
+// speed among speeds[k], a second at speed k costing rates[k], and may switch between them. One
+// unit of cost buys the displacements of the disc of centre w / c_k and radius s_k / c_k for any
+// k, and by switching their convex hull K; the least cost to the target disc is then K's gauge
+// to it, max over unit n with h(n) > 0 of (n.D - R) / h(n), D = centre - x, h(n) =
+// max_k (n.w + s_k) / c_k K's support function (convex duality); by a 1-D search over n. One
+// speed at rate 1 gives case 1's time. K must hold the origin inside: some s_k > |w|.
+double exact_energy_uniform(double x, double y, double cx, double cy, double R, double wx, double wy,
+                            const std::vector<double>& speeds, const std::vector<double>& rates);
+// The same without switching: the best single speed held straight to the disc,
+// min_k c_k T_k with T_k case 1's time at speed k, over the speeds faster than the current.
+double exact_energy_one_speed(double x, double y, double cx, double cy, double R, double wx, double wy,
+                              const std::vector<double>& speeds, const std::vector<double>& rates);
 
 }  // namespace tideplan::test
