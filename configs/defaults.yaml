@@ -38,6 +38,17 @@ vehicle:
   name: vehicle-1
   speed_mps: 1.0
   min_depth_m: 0.0        # water shallower than this (depth + water level) is an obstacle
+  cost:                   # what the plans minimise besides time (docs/energy.md)
+    energy: false         # true: also the energy-optimal plans, the vehicle choosing its speed
+    time_weight_j_per_s: 0  # what a second costs besides the battery's energy: 0 = least energy
+    min_speed_mps: 0.3    # candidate speeds through the water from this to speed_mps ...
+    speeds: 8             # ... this many, evenly spaced
+    battery_wh: null      # the energy budget: maps show where a plan needs no more
+  power:                  # electrical power at speed s: hotel_w + propulsion_w (s / reference_speed_mps)^exponent
+    hotel_w: 15           # defaults: a light REMUS-100-class AUV, about 45 W at 1.4 m/s (docs/energy.md)
+    propulsion_w: 30
+    reference_speed_mps: 1.4
+    exponent: 3
 
 target:
   lon: null               # give lon/lat, or x_m/y_m in the scenario CRS

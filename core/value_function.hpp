@@ -4,11 +4,11 @@
 // obstacles, hold the unreachable value M.
 #include <cmath>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "core/clock.hpp"
 #include "core/grid/plane_grid.hpp"
+#include "core/running_cost.hpp"
 
 namespace tideplan {
 
@@ -17,9 +17,11 @@ struct ValueFunction {
   std::vector<UtcSeconds> departures;
   double speed_mps = 1;
   double unreachable_s = 0;  // M
-  // What V measures: "s", a time to go, or a running cost such as "J" (core/running_cost.hpp),
-  // which `seconds` and M then hold instead.
-  std::string cost_unit = "s";
+  // What V measures: with no candidate speeds (the default) the least time at speed_mps, s;
+  // otherwise the least running cost with the vehicle choosing its speed among cost's
+  // (core/running_cost.hpp), in cost.unit, which `seconds` and M then hold.
+  RunningCost cost;
+  bool chooses_speed() const { return !cost.speeds_mps.empty(); }
   UtcSeconds horizon_end = 0;
   std::vector<float> seconds;  // [departure][y][x]
   // V en route: at DepartureWindow::en_route_times, after the last departure. No product

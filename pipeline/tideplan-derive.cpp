@@ -16,6 +16,7 @@
 #include "io/stages/ensemble_members.hpp"
 #include "planners/derive_products.hpp"
 #include "planners/ensemble_products.hpp"
+#include "planners/energy_products.hpp"
 #include "planners/mission_products.hpp"
 
 using namespace tideplan;
@@ -70,6 +71,8 @@ void run(const StageContext& ctx) {
   DerivedProducts out = derive_products(request, values.by_speed, flow, values.target, notes);
   if (request.mission)
     derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
+  if (request.energy)
+    derive_energy_products(request, *values.energy, CurrentSampler(flow), out, notes);
   std::optional<EnsembleValueStatistics> ensemble;
   if (s.ensemble.enabled()) {
     const MemberFiles m = read_members(s, values);

@@ -1,4 +1,5 @@
-// Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed.
+// Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed; with energy
+// plans (vehicle.cost.energy) the main vehicle's least energy too.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -58,7 +59,8 @@ void run(const StageContext& ctx) {
       s.mission.enabled() ? (2 * s.mission.sites.size() + 1) * mission_departures : 0;
   // Each speed's value function also keeps its en-route layers (docs/artefacts.md).
   const std::size_t kept = departures + launch.en_route_times().size();
-  s.check_memory(solver_memory_bytes(header.grid, header.times, kept * s.speeds().size() + mission_layers, 1),
+  const std::size_t value_functions = s.speeds().size() + (s.vehicle.energy ? 1 : 0);
+  s.check_memory(solver_memory_bytes(header.grid, header.times, kept * value_functions + mission_layers, 1),
                  flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
                      std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");
@@ -92,6 +94,24 @@ void run(const StageContext& ctx) {
     std::snprintf(buf, sizeof buf, "speed %.2f m/s: %d internal steps of %.0f s, %.1f %% of space-time reachable",
                   speed, rep.internal_steps, rep.internal_step_s,
                   100.0 * reachable / out.by_speed.back().seconds.size());
+    Log::info(buf);
+  }
+  if (s.vehicle.energy) {
+    const RunningCost cost = s.vehicle.energy_cost();
+    Progress progress("solve energy");
+    SolveReport rep;
+    out.energy = solve_value_function(flow, target, cost, window, s.solver, [&](double f) { progress.update(f); }, &rep);
+    progress.finish();
+    std::size_t reachable = 0;
+    for (float v : out.energy->seconds) reachable += out.energy->reachable(v);
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "energy: %zu speeds %.2f-%.2f m/s at %.1f-%.1f W, time weight %.1f J/s: %d internal steps of %.0f s, "
+                  "%.1f %% of space-time reachable",
+                  cost.count(), cost.speeds_mps.front(), cost.top_speed(),
+                  cost.rates.front() - s.vehicle.energy->time_weight_j_per_s,
+                  cost.top_rate() - s.vehicle.energy->time_weight_j_per_s, s.vehicle.energy->time_weight_j_per_s,
+                  rep.internal_steps, rep.internal_step_s, 100.0 * reachable / out.energy->seconds.size());
     Log::info(buf);
   }
   if (mission) solve_mission_stages(s, flow, window, *mission, out);

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/solver/value_solver.hpp"
+#include "planners/energy_trajectory.hpp"
 #include "tests/support/error_stats.hpp"
 #include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"
@@ -66,7 +67,8 @@ TEST_CASE("energy: least cost in a uniform current against the exact cost, for s
                         << 100 * m.below_one_speed << " % below the best single speed");
     std::printf("energy, time weight %5.0f J/s: %s (J); switching speeds saves up to %.2f %%\n", weight,
                 m.e.str().c_str(), 100 * m.below_one_speed);
-    CHECK(V.cost_unit == "J");
+    CHECK(V.cost.unit == "J");
+    CHECK(V.chooses_speed());
     CHECK(m.e.count > 1000);
     CHECK(m.e.mean_rel < 0.004);
     CHECK(m.e.max_abs_s < 0.03 * 45 * 4000 / 0.9);  // J: 3 % of the cost of the longest path
@@ -120,4 +122,35 @@ TEST_CASE("energy: running costs that are no costs are refused", "[energy][error
   hold.terminal = TerminalCondition::hold_last;
   CHECK_THROWS_WITH(solve_value_function(c.flow, c.target, RunningCost::energy(PowerModel{}, 0.5, 1.0, 4, 0), c.window, hold),
                     Catch::Contains("unreachable"));
+}
+
+TEST_CASE("energy: paths steered by E use the energy E predicts", "[energy][trajectory]") {
+  const Case c(0.25, -0.1);
+  const RunningCost cost = RunningCost::energy(PowerModel{}, 0.5, 1.2, 8, 0.0);
+  const ValueFunction E = solve_value_function(c.flow, c.target, cost, c.window, SolverSettings{});
+  const CurrentSampler current(c.flow);
+  const ValueSampler sampler(E, &current);
+  int n = 0;
+  double worst = 0, worst_exact = 0;
+  for (double t0 : {0.0, 3600.0})
+    for (auto [x, y] : {std::pair{2500.0, 5000.0}, {6000.0, 1500.0}, {9000.0, 8000.0}, {3000.0, 8500.0}, {7300.0, 5400.0}}) {
+      const EnergyPath p = least_energy_path(sampler, current, c.target, t0, x, y);
+      const double exact = exact_energy_uniform(x, y, 6000, 5000, 100, c.wx, c.wy, cost.speeds_mps, cost.rates);
+      INFO("from (" << x << ", " << y << ") at " << t0 << " s: used " << p.energy_used_j << " J, E " << p.expected_energy_j
+                    << " J, exact " << exact << " J");
+      REQUIRE(p.path.status == TrajectoryStatus::reached);
+      CHECK(std::fabs(p.energy_used_j - p.expected_energy_j) <= 0.01 * p.expected_energy_j);
+      CHECK(p.energy_used_j >= 0.995 * exact);  // no path beats the exact least energy
+      worst = std::max(worst, std::fabs(p.energy_used_j - p.expected_energy_j) / p.expected_energy_j);
+      worst_exact = std::max(worst_exact, (p.energy_used_j - exact) / exact);
+      // The schedule a vehicle follows: a speed through the water at every point, the energy
+      // used rising to the total.
+      REQUIRE(p.path.points.size() >= 2);
+      CHECK(p.path.points.back().energy_used_j == Approx(p.energy_used_j));
+      for (const TrajectoryPoint& q : p.path.points) CHECK(q.speed_through_water_mps >= 0.5 - 1e-9);
+      ++n;
+    }
+  CHECK(n == 10);
+  std::printf("energy paths: used within %.2f %% of E, at most %.2f %% above the exact least energy\n", 100 * worst,
+              100 * worst_exact);
 }

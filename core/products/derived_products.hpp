@@ -12,6 +12,7 @@
 #include "core/mission.hpp"
 #include "core/grid/plane_grid.hpp"
 #include "core/products/deployment.hpp"
+#include "core/products/energy_plan.hpp"
 #include "core/products/ensemble_products.hpp"
 #include "core/products/isochrone_maps.hpp"
 #include "core/products/map_layer.hpp"
@@ -58,6 +59,10 @@ struct DeriveRequest {
   double isochrone_step_s = 600;
   std::vector<RendezvousRequest> rendezvous;
   std::optional<MissionRequest> mission;
+  // Energy plans (vehicle.cost.energy; value.nc has the least energy): the battery budget, Wh.
+  bool energy = false;
+  std::optional<double> battery_wh;
+  double energy_time_weight_j_per_s = 0;
   int threads = 0;
 };
 
@@ -81,6 +86,7 @@ struct DerivedProducts {
   std::vector<NamedTrajectory> trajectories;
   std::optional<MissionProducts> mission;  // with a `mission:` section
   std::optional<EnsembleSummary> ensemble;  // with an `ensemble:` section (its maps are layers)
+  std::optional<EnergyPlan> energy;  // with energy plans (their maps are layers, the path a trajectory)
 
   const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };

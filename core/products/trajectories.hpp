@@ -2,6 +2,7 @@
 // Trajectories as products: the points of a vehicle's path with its outcome, as the
 // trajectory planner (planners/trajectory.hpp) makes them and the artefacts and exports write
 // them.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct TrajectoryPoint {
   double heading_deg = 0;            // vehicle heading through the water, clockwise from grid north (+y)
   double speed_over_ground_mps = 0;  // |v + u*|
   double path_length_m = 0;          // distance over ground travelled so far
+  // Of a vehicle choosing its speed (energy plans, docs/energy.md): its speed through the water
+  // from this point and the energy used so far, J; NaN for a vehicle at constant speed.
+  double speed_through_water_mps = std::numeric_limits<double>::quiet_NaN();
+  double energy_used_j = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Trajectory {

@@ -168,7 +168,7 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
   out.departures = window.departures();
   out.speed_mps = r;
   out.unreachable_s = M;
-  out.cost_unit = cost.unit;
+  if (choosing_speed) out.cost = cost;
   out.horizon_end = window.horizon_end;
   out.seconds.assign(n * window.count, static_cast<float>(M));
   out.en_route_times = window.en_route_times();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/artefacts/energy_plan_summary.hpp"
 #include "io/artefacts/ensemble_summary.hpp"
 #include "io/artefacts/mission_schedules.hpp"
 #include "io/atomic_output.hpp"
@@ -122,6 +123,10 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
   const PlaneGrid& g = a.grid;
   const std::size_t n = g.size();
   const std::size_t ni = a.isochrones.departures.size(), nr = a.rendezvous.size(), nt = a.trajectories.size();
+  // Trajectories of a vehicle choosing its speed carry the schedule (energy plans, docs/energy.md).
+  bool scheduled = false;
+  for (const NamedTrajectory& t : a.trajectories)
+    for (const TrajectoryPoint& q : t.path.points) scheduled = scheduled || std::isfinite(q.speed_through_water_mps);
   AtomicOutput out(path);
   {
     NcFile nc = NcFile::create(out.temporary());
@@ -208,6 +213,11 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       define(nc, "trajectory_heading", NC_FLOAT, tp, "vehicle heading through the water, clockwise from grid north", "degree", false);
       define(nc, "trajectory_speed_over_ground", NC_FLOAT, tp, "speed over ground", "m s-1", false);
       define(nc, "trajectory_path_length", NC_FLOAT, tp, "distance over ground travelled", "m", false);
+      if (scheduled) {  // a vehicle choosing its speed: its schedule (energy plans)
+        define(nc, "trajectory_speed_through_water", NC_FLOAT, tp,
+               "speed through the water from the point (missing: the trajectory's constant speed)", "m s-1", false);
+        define(nc, "trajectory_energy_used", NC_FLOAT, tp, "energy used so far (missing: not planned for energy)", "J", false);
+      }
       nc.put_att("trajectory_x", "standard_name", "projection_x_coordinate");
       nc.put_att("trajectory_y", "standard_name", "projection_y_coordinate");
       for (const char* v : {"trajectory_heading", "trajectory_speed_over_ground", "trajectory_path_length"}) {
@@ -220,6 +230,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     }
     if (a.mission) define_mission_schedules(nc, *a.mission);
     if (a.ensemble) define_ensemble_summary(nc, *a.ensemble);
+    if (a.energy) define_energy_plan(nc, *a.energy);
     nc.end_definitions();
     write_plane_axes(nc, g);
 
@@ -281,7 +292,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       std::vector<double> speed(nt), dep(nt), arr(nt);
       std::vector<float> expected(nt), length(nt), mismatch(nt);
       std::vector<double> time(nt * np, kNaN), xs(nt * np, kNaN), ys(nt * np, kNaN);
-      std::vector<float> heading(nt * np, NAN), sog(nt * np, NAN), s(nt * np, NAN);
+      std::vector<float> heading(nt * np, NAN), sog(nt * np, NAN), s(nt * np, NAN), stw(nt * np, NAN), used(nt * np, NAN);
       for (std::size_t k = 0; k < nt; ++k) {
         const NamedTrajectory& t = a.trajectories[k];
         const Trajectory& pth = t.path;
@@ -304,6 +315,8 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
           heading[k * np + q] = static_cast<float>(pt.heading_deg);
           sog[k * np + q] = static_cast<float>(pt.speed_over_ground_mps);
           s[k * np + q] = static_cast<float>(pt.path_length_m);
+          stw[k * np + q] = static_cast<float>(pt.speed_through_water_mps);
+          used[k * np + q] = static_cast<float>(pt.energy_used_j);
         }
       }
       nc.write("trajectory_plan", plan.data());
@@ -322,6 +335,10 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       nc.write("trajectory_heading", heading.data());
       nc.write("trajectory_speed_over_ground", sog.data());
       nc.write("trajectory_path_length", s.data());
+      if (scheduled) {
+        nc.write("trajectory_speed_through_water", stw.data());
+        nc.write("trajectory_energy_used", used.data());
+      }
     }
     if (a.mission) write_mission_schedules(nc, *a.mission);
     if (a.ensemble) write_ensemble_summary(nc, *a.ensemble);
@@ -407,6 +424,9 @@ MapsArtefact read_maps(const fs::path& path) {
     const auto time = nc.read_doubles("trajectory_time"), xs = nc.read_doubles("trajectory_x");
     const auto ys = nc.read_doubles("trajectory_y"), heading = nc.read_doubles("trajectory_heading");
     const auto sog = nc.read_doubles("trajectory_speed_over_ground"), s = nc.read_doubles("trajectory_path_length");
+    const bool scheduled = nc.has_var("trajectory_speed_through_water");
+    const auto stw = scheduled ? nc.read_doubles("trajectory_speed_through_water") : std::vector<double>{};
+    const auto used = scheduled ? nc.read_doubles("trajectory_energy_used") : std::vector<double>{};
     for (std::size_t k = 0; k < names.size(); ++k) {
       NamedTrajectory t;
       t.name = names[k];
@@ -422,12 +442,14 @@ MapsArtefact read_maps(const fs::path& path) {
       for (std::size_t q = 0; q < static_cast<std::size_t>(count[k]) && q < np; ++q) {
         const std::size_t i = k * np + q;
         t.path.points.push_back({time[i], xs[i], ys[i], heading[i], sog[i], s[i]});
+        if (!stw.empty()) t.path.points.back().speed_through_water_mps = stw[i], t.path.points.back().energy_used_j = used[i];
       }
       a.trajectories.push_back(std::move(t));
     }
   }
   a.mission = read_mission_schedules(nc);
   a.ensemble = read_ensemble_summary(nc);
+  a.energy = read_energy_plan(nc);
   return a;
 }
 

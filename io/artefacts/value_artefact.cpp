@@ -65,6 +65,54 @@ std::vector<ValueFunction> read_stack(const NcFile& nc, const std::string& var, 
   return out;
 }
 
+// The least-energy value function: its layers on the departures and en-route times of the
+// speeds' (checked), its candidate speeds and cost rates as attributes.
+void define_energy(NcFile& nc, const ValueFunction& e, bool en_route) {
+  for (const char* var : {"energy_value", "energy_en_route"}) {
+    if (var == std::string("energy_en_route") && !en_route) continue;
+    nc.define_var(var, NC_FLOAT, {var == std::string("energy_value") ? "time" : "en_route_time", "y", "x"}, true);
+    nc.put_att(var, "long_name", var == std::string("energy_value")
+                                     ? "least energy to reach the target when leaving at this time, the vehicle choosing its speed"
+                                     : "least energy to reach the target from here at this time, after the last departure");
+    nc.put_att(var, "units", e.cost.unit);
+    nc.put_att(var, "unreachable_value", e.unreachable_s);
+    nc.put_att_typed(var, "_FillValue", NC_FLOAT, {e.unreachable_s});
+    nc.put_att_typed(var, "valid_max", NC_FLOAT, {0.5 * e.unreachable_s});
+    nc.put_att(var, "candidate_speeds_mps", e.cost.speeds_mps);
+    nc.put_att(var, "cost_rates", e.cost.rates);
+    nc.put_att(var, "cost_rates_units", e.cost.unit + " s-1");
+    attach_grid_mapping(nc, var);
+  }
+}
+
+ValueFunction read_energy(const NcFile& nc, const ValueFunction& like) {
+  ValueFunction e = like;
+  e.cost.speeds_mps = nc.numbers_att("energy_value", "candidate_speeds_mps");
+  e.cost.rates = nc.numbers_att("energy_value", "cost_rates");
+  e.cost.unit = nc.text_att("energy_value", "units").value_or("");
+  const auto M = nc.number_att("energy_value", "unreachable_value");
+  if (nc.var_dims("energy_value") != std::vector<std::string>{"time", "y", "x"} || !M || e.cost.unit.empty())
+    nc.fail("variable 'energy_value' must have dimensions (time, y, x) and attributes units and unreachable_value");
+  try {
+    e.cost.check("variable 'energy_value'");
+  } catch (const InputError& err) {
+    nc.fail(std::string(err.what()) + " (attributes candidate_speeds_mps, cost_rates)");
+  }
+  e.unreachable_s = *M;
+  e.speed_mps = e.cost.top_speed();
+  const PlaneGrid& g = like.grid;
+  e.seconds = nc.read_floats("energy_value", {0, 0, 0}, {like.departures.size(), std::size_t(g.ny), std::size_t(g.nx)});
+  if (!like.en_route_times.empty()) {
+    if (nc.var_dims("energy_en_route") != std::vector<std::string>{"en_route_time", "y", "x"})
+      nc.fail("variable 'energy_en_route' must have dimensions (en_route_time, y, x)");
+    e.en_route_seconds =
+        nc.read_floats("energy_en_route", {0, 0, 0}, {like.en_route_times.size(), std::size_t(g.ny), std::size_t(g.nx)});
+  }
+  e.shore_edges.clear();  // none kept: a sampler fits the cut cells (core/solver/shore_fit.hpp)
+  e.shore_seconds.clear();
+  return e;
+}
+
 }  // namespace
 
 void write_values(const fs::path& path, const ValueArtefact& a, const Provenance& prov) {
@@ -135,6 +183,11 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       if (!a.greedy_legs.empty())
         define_stack(nc, "greedy_value", "greedy_leg", a.greedy_legs, "least time to this leg's site, nothing after");
     }
+    if (a.energy) {
+      if (a.energy->departures != first.departures || a.energy->en_route_times != first.en_route_times)
+        throw std::logic_error("value.nc: the energy value function's times differ from the speeds'");
+      define_energy(nc, *a.energy, en_route > 0);
+    }
     nc.end_definitions();
     nc.write("time", first.departures.data());
     std::vector<double> speeds;
@@ -171,6 +224,13 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       nc.write("mission_time", later.data());
       write_stack(nc, "mission_value", a.mission_stages, later.size());
       if (!a.greedy_legs.empty()) write_stack(nc, "greedy_value", a.greedy_legs, later.size());
+    }
+    if (a.energy) {
+      nc.write_slab("energy_value", {0, 0, 0}, {nt, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
+                    a.energy->seconds.data());
+      if (en_route > 0)
+        nc.write_slab("energy_en_route", {0, 0, 0}, {en_route, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
+                      a.energy->en_route_seconds.data());
     }
     nc.close();
   }
@@ -246,6 +306,7 @@ ValueArtefact read_values(const fs::path& path) {
     a.mission_stages = read_stack(nc, "mission_value", "stage", like, later);
     a.greedy_legs = read_stack(nc, "greedy_value", "greedy_leg", like, later);
   }
+  if (nc.has_var("energy_value")) a.energy = read_energy(nc, a.by_speed.front());
   return a;
 }
 

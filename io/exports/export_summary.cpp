@@ -101,6 +101,30 @@ std::string mission_json(const Projection& proj, const MissionProducts& m) {
   return j.str();
 }
 
+// The energy plan (docs/energy.md) and its speed schedule, from the trajectory "energy/...".
+std::string energy_json(const Projection& proj, const EnergyPlan& e, const std::vector<NamedTrajectory>& trajectories) {
+  std::ostringstream j;
+  j << "{\"position\": " << position(proj, e.x_m, e.y_m) << ", \"departure\": " << time_or_null(e.departure)
+    << ", \"predicted_wh\": " << num(e.predicted_j / 3600) << ", \"flown_wh\": " << num(e.used_j / 3600)
+    << ", \"duration_s\": " << num(e.travel_s) << ", \"min_speed_mps\": " << num(e.min_speed_mps)
+    << ", \"max_speed_mps\": " << num(e.max_speed_mps) << ", \"time_weight_j_per_s\": " << num(e.time_weight_j_per_s)
+    << ", \"battery_wh\": " << (e.battery_wh ? num(*e.battery_wh) : "null") << ", \"candidate_cells\": " << e.candidates
+    << ", \"time_plan\": {\"departure\": " << time_or_null(e.time_plan_departure)
+    << ", \"duration_s\": " << num(e.time_plan_s) << ", \"energy_wh\": " << num(e.time_plan_j / 3600) << "}"
+    << ", \"saving\": " << num(e.saving()) << ", \"schedule\": [";
+  for (const NamedTrajectory& t : trajectories) {
+    if (t.name.rfind("energy/", 0) != 0) continue;
+    bool first = true;
+    for (const TrajectoryPoint& q : t.path.points) {
+      j << (first ? "" : ", ") << "[" << num(q.time - t.path.departure) << ", " << num(q.speed_through_water_mps) << ", "
+        << num(q.energy_used_j / 3600) << "]";
+      first = false;
+    }
+  }
+  j << "]}";
+  return j.str();
+}
+
 }  // namespace
 
 void write_export_summary(const std::filesystem::path& path, const Scenario& s, const ExportProvenance& prov,
@@ -159,6 +183,8 @@ void write_export_summary(const std::filesystem::path& path, const Scenario& s, 
   }
   j << "],\n  \"mission\": " << (maps.mission ? mission_json(proj, *maps.mission) : "null");
   j << ",\n  \"ensemble\": " << (maps.ensemble ? ensemble_json(proj, *maps.ensemble) : "null");
+  // schedule: [seconds since departure, speed through the water (m/s), energy used (Wh)] per point.
+  j << ",\n  \"energy\": " << (maps.energy ? energy_json(proj, *maps.energy, trajectories) : "null");
   j << ",\n  \"rasters\": [";
   for (std::size_t k = 0; k < rasters.size(); ++k) j << (k ? ", " : "") << quoted(rasters[k]);
   j << "]\n}\n";

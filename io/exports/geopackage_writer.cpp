@@ -38,7 +38,9 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
                {"length_m", OFTReal}, {"mismatch_s", OFTReal}});
   OgrLayer points(ds, "trajectory_points", wkbPoint, srs,
                {{"trajectory", OFTString}, {"seq", OFTInteger}, {"time", OFTDateTime}, {"time_iso", OFTString},
-                {"heading_deg", OFTReal}, {"speed_over_ground_mps", OFTReal}, {"path_length_m", OFTReal}});
+                {"heading_deg", OFTReal}, {"speed_over_ground_mps", OFTReal}, {"path_length_m", OFTReal},
+                // The speed schedule of a vehicle choosing its speed (energy plans); null otherwise.
+                {"speed_through_water_mps", OFTReal}, {"energy_used_wh", OFTReal}});
   for (const NamedTrajectory& t : v.trajectories) {
     const Trajectory& p = t.path;
     const std::string vehicle = t.name.substr(t.name.find('/') + 1);
@@ -76,6 +78,8 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
       g->SetField("heading_deg", q.heading_deg);
       g->SetField("speed_over_ground_mps", q.speed_over_ground_mps);
       g->SetField("path_length_m", q.path_length_m);
+      set_number(g, "speed_through_water_mps", q.speed_through_water_mps);
+      set_number(g, "energy_used_wh", q.energy_used_j / 3600);
       OGRPoint pt(q.x_m, q.y_m);
       g->SetGeometry(&pt);
       points.add(g);

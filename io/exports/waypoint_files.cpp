@@ -33,8 +33,10 @@ void write_waypoints_csv(const std::filesystem::path& path, const NamedTrajector
     for (const TrajectoryPoint& q : t.path.points) {
       double lon, lat;
       proj.to_geo(q.x_m, q.y_m, lon, lat);
-      std::snprintf(line, sizeof line, "%.7f,%.7f,%s,%.3f,%.1f,%.3f\n", lat, lon, format_iso8601(q.time).c_str(),
-                    t.speed_mps, heading_tenths(q.heading_deg), q.speed_over_ground_mps);
+      // A vehicle choosing its speed (energy plans) follows the schedule's speed from each point.
+      const double speed = std::isfinite(q.speed_through_water_mps) ? q.speed_through_water_mps : t.speed_mps;
+      std::snprintf(line, sizeof line, "%.7f,%.7f,%s,%.3f,%.1f,%.3f\n", lat, lon, format_iso8601(q.time).c_str(), speed,
+                    heading_tenths(q.heading_deg), q.speed_over_ground_mps);
       out << line;
     }
     if (!out) throw std::runtime_error(path.string() + ": cannot write waypoints");

@@ -72,6 +72,14 @@ DeriveRequest derive_request(const Scenario& s, const ValueArtefact& values) {
                                                      "deployment.isochrone_departures[" + std::to_string(k) + "]"));
   r.isochrone_step_s = s.deployment.isochrone_step_s;
   r.threads = s.solver.threads;
+  if (s.vehicle.energy) {
+    if (!values.energy)
+      throw InputError(s.artefact(artefacts::kValue).string() + ": vehicle.cost.energy is set but value.nc has no "
+                       "least-energy value function (variable energy_value; rerun tideplan-solve)");
+    r.energy = true;
+    r.battery_wh = s.vehicle.energy->battery_wh;
+    r.energy_time_weight_j_per_s = s.vehicle.energy->time_weight_j_per_s;
+  }
 
   for (std::size_t k = 0; k < s.rendezvous.size(); ++k) {
     const RendezvousPlan& plan = s.rendezvous[k];

@@ -11,6 +11,7 @@
 #include "io/geo/projection.hpp"
 #include "io/readers/model_layouts.hpp"
 #include "io/scenario/ensemble_spec.hpp"
+#include "io/scenario/energy_spec.hpp"
 #include "io/scenario/mission_spec.hpp"
 #include "io/scenario/scenario_keys.hpp"
 
@@ -259,6 +260,7 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   s.vehicle.speed_mps = f.positive_at_most("vehicle.speed_mps", kMaxSpeedMps, "m/s");
   s.vehicle.min_depth_m = f.non_negative("vehicle.min_depth_m");
   if (s.vehicle.min_depth_m > kMaxDepthM) f.fail("vehicle.min_depth_m", "a depth of at most 11000 m");
+  read_energy(f, s);
   s.target.centre = read_place(f, "target", true);
   s.target.radius_m = f.positive_at_most("target.radius_m", kMaxRadiusM, "m");
   read_window(f, s);

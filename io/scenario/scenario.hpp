@@ -11,6 +11,7 @@
 
 #include "core/clock.hpp"
 #include "core/products/ensemble_products.hpp"
+#include "core/running_cost.hpp"
 #include "core/solver/solver_settings.hpp"
 #include "io/scenario/scenario_file.hpp"
 
@@ -60,10 +61,26 @@ struct ObstacleSpec {
   std::vector<std::filesystem::path> exclusion_zones;
 };
 
+// Energy-optimal plans (vehicle.cost with energy: true, and vehicle.power; docs/energy.md):
+// the vehicle chooses its speed from min_speed_mps to vehicle.speed_mps.
+struct EnergySpec {
+  PowerModel power;
+  double time_weight_j_per_s = 0;  // 0: least energy
+  double min_speed_mps = 0.3;
+  int speeds = 8;
+  std::optional<double> battery_wh;  // the budget the maps show
+};
+
 struct VehicleSpec {
   std::string name;
   double speed_mps = 1;
   double min_depth_m = 0;
+  std::optional<EnergySpec> energy;
+  // The energy plans' running cost (energy must be set).
+  RunningCost energy_cost() const {
+    return RunningCost::energy(energy->power, energy->min_speed_mps, speed_mps, energy->speeds,
+                               energy->time_weight_j_per_s);
+  }
 };
 
 struct TargetSpec {

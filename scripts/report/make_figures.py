@@ -34,6 +34,7 @@ from osgeo import gdal, ogr  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ensemble_figures  # noqa: E402
+import energy_figures  # noqa: E402
 import mission_figures  # noqa: E402
 
 gdal.UseExceptions()
@@ -491,6 +492,11 @@ def figure_jobs(f):
         lambda f: mission_figures.mission_map(f, Raster, layer_features, lines),
         lambda f: mission_figures.mission_timeline(f, plt),
         lambda f: mission_figures.mission_comparison(f, plt),
+        lambda f: energy_figures.energy_map(f, Raster, layer_features, lines),
+        lambda f: energy_figures.energy_schedule(f, plt),
+        lambda f: f.scalar_map("energy_saving.tif", "energy_saving.png",
+                               "Energy saved against the minimum-time plan at full speed (each at its best departure)",
+                               "viridis", "share of the full-speed energy saved"),
         lambda f: ensemble_figures.ensemble_arrivals(f, plt),
         lambda f: ensemble_figures.ensemble_fragility(f, Raster),
     ]

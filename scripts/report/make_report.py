@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+FIGURE_ORDER = ["energy_schedule", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
                 "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
@@ -36,6 +36,12 @@ CAPTIONS = {
                         "recovery window shaded, and the forecast's water level at the recovery area beneath.",
     "mission_comparison": "Total mission time by launch time from the launch point: the optimal schedule and the "
                           "greedy one; crosses where flying each leg as early as possible misses a window.",
+    "energy_to_target": "Least energy to the target from each cell at its best departure for energy, the vehicle "
+                        "choosing its speed, with the energy plan's path and the battery budget's edge (white).",
+    "energy_schedule": "The energy plan's speed schedule (speed through the water to hold from each waypoint) and "
+                       "the energy it uses, against the minimum-time plan at full speed from the same place.",
+    "energy_saving": "Share of the energy the energy plan saves against the minimum-time plan at full speed, "
+                     "each leaving at its own best departure.",
     "mission_time": "Least total mission time from each cell at its best launch time, with the optimal (blue) and "
                     "greedy (dashed orange) legs and the sites to scale.",
 }
@@ -122,6 +128,26 @@ def figures(work):
     for n in names:
         with open(os.path.join(folder, n), "rb") as f:
             out.append((n, base64.b64encode(f.read()).decode("ascii")))
+    return out
+
+
+def energy_section(e):
+    """The energy plan: what it saves against full speed and what it costs in time."""
+    out = ["<h2>Energy plan: least energy, the vehicle choosing its speed</h2>"]
+    tp = e["time_plan"]
+    weight = e.get("time_weight_j_per_s") or 0
+    out.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, arrive after <b>%s</b> using "
+               "<b>%.1f Wh</b> (E predicts %.1f Wh), at %.1f to %.1f m/s through the water (the speed schedule is in "
+               "the waypoints).</p><p>Against the minimum-time plan at full speed from the same place (leaving at %s, "
+               "%s, %.1f Wh): <b>%.0f %% less energy</b> for <b>%s longer</b> under way.</p>"
+               "<p class=meta>Least %s over %d candidate cells%s.</p></div>" % (
+                   esc(position(e["position"])), nobreak(e["departure"]), esc(duration(e["duration_s"])),
+                   e["flown_wh"] or float("nan"), e["predicted_wh"], e["min_speed_mps"] or 0, e["max_speed_mps"] or 0,
+                   nobreak(tp["departure"]), esc(duration(tp["duration_s"])), tp["energy_wh"], 100 * e["saving"],
+                   esc(duration((e["duration_s"] or 0) - tp["duration_s"])),
+                   "energy" if not weight else "energy plus %g J per second under way" % weight,
+                   e.get("candidate_cells", 0),
+                   "; battery budget %.0f Wh" % e["battery_wh"] if e.get("battery_wh") else ""))
     return out
 
 
@@ -260,6 +286,8 @@ def report(work):
                          esc(", ".join("%s to %s" % tuple(a) for a in ex.get("allowed_departures", [])) or "whole window")))
     else:
         parts.append("<p class=warn>No candidate cell (%s) can reach the target within the window.</p>" % esc(area))
+    if ex.get("energy"):
+        parts.extend(energy_section(ex["energy"]))
     if ex.get("ensemble"):
         parts.extend(ensemble_section(ex["ensemble"]))
     t = ex.get("target", {})

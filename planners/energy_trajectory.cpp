@@ -1,0 +1,117 @@
+#include "planners/energy_trajectory.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/solver/value_solver.hpp"
+
+namespace tideplan {
+namespace {
+
+inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
+
+double heading_deg(double ex, double ey) {
+  double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
+  return d < 0 ? d + 360.0 : d;
+}
+
+struct Choice {
+  double cost = std::numeric_limits<double>::infinity();  // c dt + E at the foot, or c T on arriving
+  double ex = 1, ey = 0, xf = 0, yf = 0, dt = 0;
+  std::size_t speed = 0;
+  bool arrives = false;
+};
+
+}  // namespace
+
+EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                             UtcSeconds t0, double x0, double y0) {
+  const ValueFunction& vf = energy.value_function();
+  if (!vf.chooses_speed()) throw std::logic_error("least_energy_path: the value function does not choose its speed");
+  const RunningCost& cost = vf.cost;
+  EnergyPath out;
+  Trajectory& tr = out.path;
+  tr.departure = t0;
+  auto record = [&](UtcSeconds t, double x, double y, double ex, double ey, double sog, double speed) {
+    TrajectoryPoint q{t, x, y, heading_deg(ex, ey), sog, tr.path_length_m};
+    q.speed_through_water_mps = speed;
+    q.energy_used_j = out.energy_used_j;
+    tr.points.push_back(q);
+  };
+  if (target.contains(x0, y0)) {
+    tr.status = TrajectoryStatus::reached;
+    tr.arrival = t0;
+    record(t0, x0, y0, 0, 1, 0, 0);
+    return out;
+  }
+  const auto E0 = energy.value_near_front(t0, x0, y0);
+  if (!E0) return out;  // unreachable
+  out.expected_energy_j = *E0;
+  tr.status = TrajectoryStatus::lost;
+  // The slowest cost rate bounds the time any path within 1.5 E0 can take.
+  const UtcSeconds t_limit = std::min(vf.horizon_end, t0 + 1.5 * *E0 / cost.rates.front() + 3600.0);
+  const double L = 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
+  const double s_top = cost.top_speed();
+
+  double x = x0, y = y0;
+  UtcSeconds t = t0;
+  while (t < t_limit) {
+    double u, v;
+    if (!current.current(t, x, y, u, v)) return out;
+    const double dt = L / (s_top + length(u, v));
+    Choice best;
+    const double dcx = target.x_m - x, dcy = target.y_m - y;
+    // Arriving within the step, at any speed: exact for the local current.
+    for (std::size_t k = 0; k < cost.count(); ++k) {
+      const double s = cost.speeds_mps[k];
+      const double T = arrival_time_uniform(dcx, dcy, u, v, s, target.radius_m);
+      if (!(T <= dt) || !(cost.rates[k] * T < best.cost)) continue;
+      const double ax = x + u * T, ay = y + v * T, toward = std::hypot(target.x_m - ax, target.y_m - ay);
+      const double ex = toward > 0 ? (target.x_m - ax) / toward : 1, ey = toward > 0 ? (target.y_m - ay) / toward : 0;
+      const double xf = ax + s * T * ex, yf = ay + s * T * ey;
+      if (current.leg_is_clear(t, x, y, xf, yf)) best = {cost.rates[k] * T, ex, ey, xf, yf, T, k, true};
+    }
+    auto try_heading = [&](double ex, double ey) {
+      for (std::size_t k = 0; k < cost.count(); ++k) {
+        const double s = cost.speeds_mps[k];
+        const double xm = x + 0.5 * dt * (u + s * ex), ym = y + 0.5 * dt * (v + s * ey);
+        double um, vm;
+        if (!current.current(t + 0.5 * dt, xm, ym, um, vm)) continue;
+        const double xf = x + dt * (um + s * ex), yf = y + dt * (vm + s * ey);
+        const auto later = energy.value_near_front(t + dt, xf, yf);
+        if (!later) continue;
+        const double c = cost.rates[k] * dt + *later;
+        if (c < best.cost && current.leg_is_clear(t, x, y, xf, yf)) best = {c, ex, ey, xf, yf, dt, k, false};
+      }
+    };
+    double ex0, ey0;
+    if (energy.descent(t, x, y, ex0, ey0)) {
+      for (double a : {0.0, 0.05, -0.05, 0.15, -0.15, 0.3, -0.3, 0.6, -0.6})
+        try_heading(std::cos(a) * ex0 - std::sin(a) * ey0, std::sin(a) * ex0 + std::cos(a) * ey0);
+    }
+    if (!std::isfinite(best.cost)) {  // no clear step near the descent: every heading
+      for (int m = 0; m < 48; ++m) {
+        const double a = 2 * std::numbers::pi * m / 48;
+        try_heading(std::cos(a), std::sin(a));
+      }
+    }
+    if (!std::isfinite(best.cost)) return out;
+    const double s = cost.speeds_mps[best.speed], sog = length(best.xf - x, best.yf - y) / best.dt;
+    record(t, x, y, best.ex, best.ey, sog, s);  // the step's start, with its speed and heading
+    tr.path_length_m += length(best.xf - x, best.yf - y);
+    out.energy_used_j += cost.rates[best.speed] * best.dt;
+    t += best.dt;
+    x = best.xf, y = best.yf;
+    if (best.arrives || target.contains(x, y)) {
+      tr.arrival = t;
+      tr.status = TrajectoryStatus::reached;
+      record(t, x, y, best.ex, best.ey, sog, s);
+      return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace tideplan

@@ -1,0 +1,27 @@
+#pragma once
+// The path of least energy (docs/energy.md): from a departure (t0, x0), each step the vehicle
+// takes the speed and heading of the least cost c(s) dt + E(t + dt, foot) under the energy
+// value function E (the solver's own update, along the path): the headings round E's descent
+// direction, every candidate speed, a midpoint step in the current; where a step enters the
+// disc it is timed and costed exactly for the local current. Legs are checked against land as
+// for the minimum-time paths (planners/trajectory.hpp); where no heading near the descent has a
+// clear leg, all headings are tried. Points carry the speed through the water and the energy
+// used so far: the speed schedule a vehicle can follow.
+#include "core/flow/current_sampler.hpp"
+#include "core/products/trajectories.hpp"
+#include "core/target.hpp"
+#include "planners/value_sampler.hpp"
+
+namespace tideplan {
+
+struct EnergyPath {
+  Trajectory path;        // expected_time_s: none (the energy's is expected_energy_j)
+  double energy_used_j = 0;      // sum of c(s) over the steps flown
+  double expected_energy_j = 0;  // E(t0, x0)
+};
+
+// `energy`: a sampler of a value function that chooses its speed (ValueFunction::chooses_speed).
+EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                             UtcSeconds t0, double x0_m, double y0_m);
+
+}  // namespace tideplan
