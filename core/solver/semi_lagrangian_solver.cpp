@@ -299,9 +299,9 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   ApproachOptions approach_options;
   approach_options.reach_m = settings.approach_reach_m;
+  approach_options.cost_rate = c_top;  // flown at the top speed (docs/solver.md, "Energy")
   const TargetApproach approach(flow, target, r, valued_target ? &target_value : nullptr, approach_options, vmax);
-  // Flown approaches time their tries at the top speed: for minimum time only.
-  const bool approaches = !choosing_speed && settings.approach_reach_m > 0 && !approach.nodes().empty();
+  const bool approaches = settings.approach_reach_m > 0 && !approach.nodes().empty();
   std::vector<Step> by_speed;
   by_speed.reserve(cost.count());
   // Each point's speed at the later step (kSpeedUnknown: none yet).
@@ -360,9 +360,9 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
         const std::size_t p = g.index(i, j);
         if (in_target[p]) now[p] = kInTarget;
         else if (!choosing_speed) now[p] = update_node(s, i, j, heading_x[p], heading_y[p]);
-        else  // every candidate speed every few steps, staggered over the grid
+        else  // every candidate speed every 16th step, staggered over the grid (every 8th: 8 % slower, E the same)
           now[p] = update_node_choosing_speed(by_speed.data(), speeds, i, j, heading_x[p], heading_y[p],
-                                              node_speed[p], (k + i + j) % 8 == 0);
+                                              node_speed[p], (k + i + j) % 16 == 0);
       }
     // Shore points: only edges with an end within a cell of the shore can cross it.
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)

@@ -731,11 +731,19 @@ inline float update_node_choosing_speed(const Step* steps, int count, int i, int
       if (best != from) break;
     }
     if (at_best < kInvalid) {
-      std::uint8_t chosen = static_cast<std::uint8_t>(best);
       float hx = heading_x, hy = heading_y;
-      const float v = update(steps[best], hx, hy);
+      float v = update(steps[best], hx, hy);
+      // The top speed in full too: a probe along another speed's heading can miss the top
+      // speed's way (a crab angle in a cross current), and E would then exceed what the
+      // full-speed path costs, c(s_max) V: at 0.5 % of Sado's node-departures, by up to 7 %,
+      // without this, and as many when it is skipped where the top speed's probe is 1 % dearer.
+      if (best != count - 1) {
+        float tx = heading_x, ty = heading_y;
+        const float vt = update(steps[count - 1], tx, ty);
+        if (vt < v) v = vt, hx = tx, hy = ty, best = count - 1;
+      }
       if (v < s.cap - s.tolerance) {
-        heading_x = hx, heading_y = hy, speed = chosen;
+        heading_x = hx, heading_y = hy, speed = static_cast<std::uint8_t>(best);
         return v;
       }
     }

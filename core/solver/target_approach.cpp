@@ -87,7 +87,7 @@ double TargetApproach::handover_value(const LaterLayer& layer, double x, double 
   const float hi = std::max(std::max(c[0], c[1]), std::max(c[2], c[3]));
   const float lo = std::min(std::min(c[0], c[1]), std::min(c[2], c[3]));
   if (!(hi < layer.unreachable)) return kInf;
-  if (hi - lo > 2 * std::hypot(g.dx_m, g.dy_m) / r_) return hi;
+  if (hi - lo > opt_.cost_rate * 2 * std::hypot(g.dx_m, g.dy_m) / r_) return hi;
   return (1 - b) * ((1 - a) * c[0] + a * c[1]) + b * ((1 - a) * c[2] + a * c[3]);
 }
 
@@ -114,7 +114,8 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
     const double dx = x - target_.x_m, dy = y - target_.y_m, d2 = dx * dx + dy * dy;
     const double gap = std::sqrt(d2) - R;
     miss = std::min(miss, gap);
-    if ((t - t0) + gap / reach_speed_ + value_floor_ >= limit || t - t0 > opt_.max_flight_s) return handed;
+    if (opt_.cost_rate * ((t - t0) + gap / reach_speed_) + value_floor_ >= limit || t - t0 > opt_.max_flight_s)
+      return handed;
     double u, v, um, vm;
     if (!sampler_.current(bracket.at(t), x, y, u, v)) return handed;
     const double xm = x + 0.5 * h * (u + r_ * hx), ym = y + 0.5 * h * (v + r_ * hy);
@@ -132,7 +133,8 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
     // A later layer's time within this step: hand over to it there.
     for (; next_layer < later.size() && later[next_layer].t <= t + h; ++next_layer) {
       const double f = std::clamp((later[next_layer].t - t) / h, 0.0, 1.0);
-      const double cost = later[next_layer].t - t0 + handover_value(later[next_layer], x + f * mx, y + f * my);
+      const double cost =
+          opt_.cost_rate * (later[next_layer].t - t0) + handover_value(later[next_layer], x + f * mx, y + f * my);
       if (cost < limit) handed = limit = cost, miss = 0;
     }
     if (ex * ex + ey * ey <= R2) {
@@ -141,11 +143,12 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
       const double f = A > 0 ? std::clamp((-B - std::sqrt(std::max(0.0, B * B - A * C))) / A, 0.0, 1.0) : 1.0;
       const double tau = t - t0 + f * h;
       const double g = target_value_ && *target_value_ ? std::max(0.0, (*target_value_)(t0 + tau)) : 0.0;
-      if (tau + g < limit) {
+      const double cost = opt_.cost_rate * tau + g;
+      if (cost < limit) {
         miss = 0;
         if (path) path->push_back({t0 + tau, x + f * mx, y + f * my, hx, hy});
       }
-      return tau + g < limit ? tau + g : handed;
+      return cost < limit ? cost : handed;
     }
     x += mx, y += my, t += h;
     const double nx = turn_c * hx - turn_s * hy;

@@ -34,6 +34,10 @@ struct ApproachOptions {
   // A try longer than this ends: the approach is the last part of a path, and where the march
   // finds hours to go a flight of hours is no approach (the reference's laws stop at 1 h).
   double max_flight_s = 3600;
+  // What a second of flight costs: 1 for minimum time; an energy solve flies its approaches at
+  // the top speed and prices them at its rate (core/running_cost.hpp), so that E near the disc
+  // is never above the full-speed approach's energy.
+  double cost_rate = 1;
 };
 
 // A steering law of the family: heading theta0 + rate s (degrees, degrees per second).
