@@ -44,6 +44,7 @@ vehicle:
     min_speed_mps: 0.3    # candidate speeds through the water from this to speed_mps ...
     speeds: 8             # ... this many, evenly spaced
     battery_wh: null      # the energy budget: maps show where a plan needs no more
+    pareto_time_weights: []  # more time weights (J/s, ascending): the energy plan's time-energy trade-off, one solve each
   power:                  # electrical power at speed s: hotel_w + propulsion_w (s / reference_speed_mps)^exponent
     hotel_w: 15           # defaults: a light REMUS-100-class AUV, about 45 W at 1.4 m/s (docs/energy.md)
     propulsion_w: 30

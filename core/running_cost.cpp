@@ -21,6 +21,7 @@ RunningCost RunningCost::energy(const PowerModel& power, double s_min, double s_
   if (!(weight >= 0)) throw InputError("time weight: a cost per second >= 0 expected");
   RunningCost c;
   c.unit = "J";
+  c.time_weight = weight;
   for (int k = 0; k < count; ++k) {
     const double s = count == 1 ? s_max : s_min + (s_max - s_min) * k / (count - 1);
     c.speeds_mps.push_back(s);

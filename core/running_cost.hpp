@@ -26,6 +26,7 @@ struct RunningCost {
   std::vector<double> speeds_mps;  // candidate speeds through the water, ascending
   std::vector<double> rates;       // cost per second at each speed, non-decreasing, the last > 0
   std::string unit = "s";          // of the value: "s" (a time) or "J"
+  double time_weight = 0;          // of an energy cost: the part of each rate that is not power, J/s
 
   static RunningCost minimum_time(double speed_mps);
   // `count` speeds evenly from min_speed_mps to max_speed_mps (count 1: the maximum alone),

@@ -72,7 +72,7 @@ void run(const StageContext& ctx) {
   if (request.mission)
     derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
   if (request.energy)
-    derive_energy_products(request, *values.energy, CurrentSampler(flow), out, notes);
+    derive_energy_products(request, *values.energy, values.pareto, CurrentSampler(flow), out, notes);
   std::optional<EnsembleValueStatistics> ensemble;
   if (s.ensemble.enabled()) {
     const MemberFiles m = read_members(s, values);

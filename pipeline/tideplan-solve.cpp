@@ -59,7 +59,8 @@ void run(const StageContext& ctx) {
       s.mission.enabled() ? (2 * s.mission.sites.size() + 1) * mission_departures : 0;
   // Each speed's value function also keeps its en-route layers (docs/artefacts.md).
   const std::size_t kept = departures + launch.en_route_times().size();
-  const std::size_t value_functions = s.speeds().size() + (s.vehicle.energy ? 1 : 0);
+  const std::size_t value_functions =
+      s.speeds().size() + (s.vehicle.energy ? 1 + s.vehicle.energy->pareto_time_weights.size() : 0);
   s.check_memory(solver_memory_bytes(header.grid, header.times, kept * value_functions + mission_layers, 1),
                  flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
                      std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
@@ -113,6 +114,14 @@ void run(const StageContext& ctx) {
                   cost.top_rate() - s.vehicle.energy->time_weight_j_per_s, s.vehicle.energy->time_weight_j_per_s,
                   rep.internal_steps, rep.internal_step_s, 100.0 * reachable / out.energy->seconds.size());
     Log::info(buf);
+    for (double weight : s.vehicle.energy->pareto_time_weights) {
+      char label[64];
+      std::snprintf(label, sizeof label, "solve energy, time weight %g J/s", weight);
+      Progress p(label);
+      out.pareto.push_back(solve_value_function(flow, target, s.vehicle.energy_cost(weight), window, s.solver,
+                                                [&](double f) { p.update(f); }));
+      p.finish();
+    }
   }
   if (mission) solve_mission_stages(s, flow, window, *mission, out);
   write_values(s.artefact(names::kValue), out, {"tideplan-solve", s.name, ""});

@@ -26,7 +26,8 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
-void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes) {
+void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy,
+                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes) {
   const PlaneGrid& g = energy.grid;
   const std::size_t n = g.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -116,6 +117,23 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
                               "; the minimum-time plan from there " +
                               fmt("%.1f Wh in ", plan.time_plan_j / kJoulesPerWh) + format_duration(plan.time_plan_s) +
                               fmt(" (%.0f %% saved)", 100 * plan.saving())});
+  // The trade-off: from the same place, the least-cost plan at each time weight, flown.
+  auto point = [&](const ValueFunction& cost, const EnergyPath& flown, UtcSeconds departure) {
+    const bool reached = flown.path.status == TrajectoryStatus::reached;
+    const double T = reached ? flown.path.travel_time_s() : nan;
+    return ParetoPoint{cost.cost.time_weight, departure, T, reached ? flown.energy_used_j - cost.cost.time_weight * T : nan};
+  };
+  plan.pareto.push_back(point(energy, path, plan.departure));
+  for (const ValueFunction& w : pareto) {
+    const DepartureChoice c(w.departures, request.allowed, w.horizon_end);
+    const BestDeparture b = c.best(&w.seconds[p], n, 0.5 * w.unreachable_s);
+    if (!b.found) continue;
+    const ValueSampler s(w, &water);
+    plan.pareto.push_back(point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m), b.time));
+    const ParetoPoint& q = plan.pareto.back();
+    notes.push_back({false, fmt("time weight %g J/s: leaves ", q.time_weight_j_per_s) + format_iso8601(q.departure) +
+                                fmt(", %.1f Wh in ", q.energy_j / kJoulesPerWh) + format_duration(q.travel_s)});
+  }
   path.path.expected_time_s = nan;  // E predicts the energy, not the time
   NamedTrajectory t;
   t.name = "energy/" + request.vehicle_name;

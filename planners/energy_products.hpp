@@ -19,6 +19,8 @@ namespace tideplan {
 
 // Adds them to `out` (layers, trajectories, energy), which already holds the minimum-time
 // deployment maps (deploy_time, time_to_target) of the vehicle's full speed.
-void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes);
+// `pareto`: the least costs at more time weights (value.nc), for the plan's trade-off.
+void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy,
+                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes);
 
 }  // namespace tideplan

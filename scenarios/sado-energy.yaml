@@ -34,6 +34,7 @@ vehicle:
     min_speed_mps: 0.3
     speeds: 8
     battery_wh: 40
+    pareto_time_weights: [5, 15, 50]   # the trade-off from the energy plan's place (report)
 
 # In the south channel off Troia: 1.4 km from land, 12.7 km by water from the mouth
 # (checked on the 1 arc-second land mask; docs/synthetic-forecast.md).

@@ -123,6 +123,21 @@ TEST_CASE("sado-energy: the paths E steers use the energy it predicts", "[energy
   CHECK(plan.saving() > 0.05);                     // slowing down in the tide pays
   CHECK(plan.travel_s > plan.time_plan_s);         // ... and costs time
   CHECK(plan.predicted_j <= plan.time_plan_j);     // never more than full speed
+
+  // The trade-off (vehicle.cost.pareto_time_weights): a second under way worth more, the plan
+  // is quicker and dearer, never beyond the minimum-time plan's time and energy.
+  REQUIRE(plan.pareto.size() == 4);
+  CHECK(plan.pareto.front().time_weight_j_per_s == 0);
+  for (std::size_t k = 1; k < plan.pareto.size(); ++k) {
+    const ParetoPoint &a = plan.pareto[k - 1], &b = plan.pareto[k];
+    INFO("weights " << a.time_weight_j_per_s << " and " << b.time_weight_j_per_s << ": " << a.travel_s << " s, "
+                    << a.energy_j << " J and " << b.travel_s << " s, " << b.energy_j << " J");
+    CHECK(b.time_weight_j_per_s > a.time_weight_j_per_s);
+    CHECK(b.travel_s <= a.travel_s * 1.005);
+    CHECK(b.energy_j >= a.energy_j * 0.995);
+    CHECK(b.travel_s >= plan.time_plan_s * 0.99);
+    CHECK(b.energy_j <= plan.time_plan_j * 1.01);
+  }
 }
 
 TEST_CASE("sado-energy: the energy maps, rasters and waypoints as a GIS analyst reads them", "[energy][sado][export]") {

@@ -4,10 +4,19 @@
 // the same place, as planners/energy_products.hpp makes it and maps.nc, export.json and the
 // report carry it.
 #include <optional>
+#include <vector>
 
 #include "core/clock.hpp"
 
 namespace tideplan {
+
+// One point of the time-energy trade-off from the energy plan's place: the least-cost plan at a
+// time weight, flown, with the energy it uses (its cost less the weight times its time).
+struct ParetoPoint {
+  double time_weight_j_per_s = 0;
+  UtcSeconds departure = 0;
+  double travel_s = 0, energy_j = 0;  // NaN when the path was lost
+};
 
 struct EnergyPlan {
   int i = 0, j = 0;
@@ -24,6 +33,9 @@ struct EnergyPlan {
   // cost at the full speed's rate.
   UtcSeconds time_plan_departure = 0;
   double time_plan_s = 0, time_plan_j = 0;
+  // The plan's own time weight first, then vehicle.cost.pareto_time_weights'; the minimum-time
+  // plan above is the trade-off's other end.
+  std::vector<ParetoPoint> pareto;
   double saving() const { return 1 - predicted_j / time_plan_j; }  // share of the full-speed plan's energy saved
 };
 

@@ -38,6 +38,14 @@ void define_energy_plan(NcFile& nc, const EnergyPlan& e) {
   nc.put_att("", "energy_plan_candidate_cells", double(e.candidates));
   nc.put_att("", "energy_plan_cell", std::vector<double>{double(e.i), double(e.j)});
   if (e.battery_wh) nc.put_att("", "energy_plan_battery_wh", *e.battery_wh);
+  // The trade-off: one entry per time weight in each attribute.
+  std::vector<double> w, dep, T, J;
+  for (const ParetoPoint& q : e.pareto)
+    w.push_back(q.time_weight_j_per_s), dep.push_back(q.departure), T.push_back(q.travel_s), J.push_back(q.energy_j);
+  nc.put_att("", "energy_pareto_time_weight_j_per_s", w);
+  nc.put_att("", "energy_pareto_departure", dep);
+  nc.put_att("", "energy_pareto_travel_time_s", T);
+  nc.put_att("", "energy_pareto_energy_j", J);
 }
 
 std::optional<EnergyPlan> read_energy_plan(const NcFile& nc) {
@@ -53,6 +61,11 @@ std::optional<EnergyPlan> read_energy_plan(const NcFile& nc) {
   if (cell.size() != 2) nc.fail("global attribute 'energy_plan_cell' must hold the cell's i and j");
   e.i = static_cast<int>(cell[0]), e.j = static_cast<int>(cell[1]);
   e.battery_wh = nc.number_att("", "energy_plan_battery_wh");
+  const auto w = nc.numbers_att("", "energy_pareto_time_weight_j_per_s"), dep = nc.numbers_att("", "energy_pareto_departure");
+  const auto T = nc.numbers_att("", "energy_pareto_travel_time_s"), J = nc.numbers_att("", "energy_pareto_energy_j");
+  if (dep.size() != w.size() || T.size() != w.size() || J.size() != w.size())
+    nc.fail("global attributes 'energy_pareto_*' must have one entry per time weight");
+  for (std::size_t k = 0; k < w.size(); ++k) e.pareto.push_back({w[k], dep[k], T[k], J[k]});
   return e;
 }
 

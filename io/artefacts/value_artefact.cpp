@@ -81,8 +81,84 @@ void define_energy(NcFile& nc, const ValueFunction& e, bool en_route) {
     nc.put_att(var, "candidate_speeds_mps", e.cost.speeds_mps);
     nc.put_att(var, "cost_rates", e.cost.rates);
     nc.put_att(var, "cost_rates_units", e.cost.unit + " s-1");
+    nc.put_att(var, "time_weight_j_per_s", e.cost.time_weight);
     attach_grid_mapping(nc, var);
   }
+}
+
+// The least costs at more time weights: a stack on the energy value function's times, the
+// weights as coordinate, each weight's cost rates in one attribute (weight-major). Unreachable
+// cells all hold the largest weight's M, the variables' one _FillValue.
+double pareto_fill(const std::vector<ValueFunction>& pareto) {
+  double M = 0;
+  for (const ValueFunction& v : pareto) M = std::max(M, v.unreachable_s);
+  return M;
+}
+
+void define_pareto(NcFile& nc, const std::vector<ValueFunction>& pareto, bool en_route) {
+  nc.define_dim("pareto_weight", pareto.size());
+  nc.define_var("pareto_weight", NC_DOUBLE, {"pareto_weight"});
+  nc.put_att("pareto_weight", "long_name", "time weight: what a second under way costs besides the energy");
+  nc.put_att("pareto_weight", "units", "J s-1");
+  std::vector<double> rates;
+  for (const ValueFunction& v : pareto) rates.insert(rates.end(), v.cost.rates.begin(), v.cost.rates.end());
+  for (const char* var : {"pareto_energy_value", "pareto_energy_en_route"}) {
+    const bool departures = var == std::string("pareto_energy_value");
+    if (!departures && !en_route) continue;
+    nc.define_var(var, NC_FLOAT, {"pareto_weight", departures ? "time" : "en_route_time", "y", "x"}, true);
+    nc.put_att(var, "long_name",
+               "least energy plus the time weight times the time to reach the target, the vehicle choosing its speed");
+    nc.put_att(var, "units", pareto.front().cost.unit);
+    nc.put_att(var, "unreachable_value", pareto_fill(pareto));
+    nc.put_att_typed(var, "_FillValue", NC_FLOAT, {pareto_fill(pareto)});
+    nc.put_att(var, "candidate_speeds_mps", pareto.front().cost.speeds_mps);
+    nc.put_att(var, "cost_rates", rates);
+    attach_grid_mapping(nc, var);
+  }
+}
+
+void write_pareto(NcFile& nc, const std::vector<ValueFunction>& pareto, std::size_t departures, std::size_t en_route) {
+  const float M = static_cast<float>(pareto_fill(pareto));
+  const PlaneGrid& g = pareto.front().grid;
+  for (std::size_t w = 0; w < pareto.size(); ++w) {
+    auto filled = [&](std::vector<float> v) {
+      for (float& x : v)
+        if (!pareto[w].reachable(x)) x = M;
+      return v;
+    };
+    nc.write_slab("pareto_energy_value", {w, 0, 0, 0}, {1, departures, std::size_t(g.ny), std::size_t(g.nx)},
+                  filled(pareto[w].seconds).data());
+    if (en_route > 0)
+      nc.write_slab("pareto_energy_en_route", {w, 0, 0, 0}, {1, en_route, std::size_t(g.ny), std::size_t(g.nx)},
+                    filled(pareto[w].en_route_seconds).data());
+  }
+}
+
+std::vector<ValueFunction> read_pareto(const NcFile& nc, const ValueFunction& energy) {
+  std::vector<ValueFunction> out;
+  if (!nc.has_var("pareto_energy_value")) return out;
+  const std::vector<double> weights = nc.read_doubles("pareto_weight");
+  const std::vector<double> speeds = nc.numbers_att("pareto_energy_value", "candidate_speeds_mps");
+  const std::vector<double> rates = nc.numbers_att("pareto_energy_value", "cost_rates");
+  const auto M = nc.number_att("pareto_energy_value", "unreachable_value");
+  if (nc.var_dims("pareto_energy_value") != std::vector<std::string>{"pareto_weight", "time", "y", "x"} || !M ||
+      rates.size() != weights.size() * speeds.size())
+    nc.fail("variable 'pareto_energy_value' must have dimensions (pareto_weight, time, y, x), attributes "
+            "unreachable_value and a cost rate per weight and candidate speed");
+  const PlaneGrid& g = energy.grid;
+  for (std::size_t w = 0; w < weights.size(); ++w) {
+    ValueFunction v = energy;
+    v.cost.speeds_mps = speeds;
+    v.cost.rates.assign(rates.begin() + w * speeds.size(), rates.begin() + (w + 1) * speeds.size());
+    v.cost.time_weight = weights[w];
+    v.unreachable_s = *M;
+    v.seconds = nc.read_floats("pareto_energy_value", {w, 0, 0, 0}, {1, v.departures.size(), std::size_t(g.ny), std::size_t(g.nx)});
+    if (!v.en_route_times.empty())
+      v.en_route_seconds = nc.read_floats("pareto_energy_en_route", {w, 0, 0, 0},
+                                          {1, v.en_route_times.size(), std::size_t(g.ny), std::size_t(g.nx)});
+    out.push_back(std::move(v));
+  }
+  return out;
 }
 
 ValueFunction read_energy(const NcFile& nc, const ValueFunction& like) {
@@ -90,6 +166,7 @@ ValueFunction read_energy(const NcFile& nc, const ValueFunction& like) {
   e.cost.speeds_mps = nc.numbers_att("energy_value", "candidate_speeds_mps");
   e.cost.rates = nc.numbers_att("energy_value", "cost_rates");
   e.cost.unit = nc.text_att("energy_value", "units").value_or("");
+  e.cost.time_weight = nc.number_att("energy_value", "time_weight_j_per_s").value_or(0);
   const auto M = nc.number_att("energy_value", "unreachable_value");
   if (nc.var_dims("energy_value") != std::vector<std::string>{"time", "y", "x"} || !M || e.cost.unit.empty())
     nc.fail("variable 'energy_value' must have dimensions (time, y, x) and attributes units and unreachable_value");
@@ -187,6 +264,7 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       if (a.energy->departures != first.departures || a.energy->en_route_times != first.en_route_times)
         throw std::logic_error("value.nc: the energy value function's times differ from the speeds'");
       define_energy(nc, *a.energy, en_route > 0);
+      if (!a.pareto.empty()) define_pareto(nc, a.pareto, en_route > 0);
     }
     nc.end_definitions();
     nc.write("time", first.departures.data());
@@ -231,6 +309,12 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
       if (en_route > 0)
         nc.write_slab("energy_en_route", {0, 0, 0}, {en_route, std::size_t(first.grid.ny), std::size_t(first.grid.nx)},
                       a.energy->en_route_seconds.data());
+      if (!a.pareto.empty()) {
+        std::vector<double> weights;
+        for (const ValueFunction& v : a.pareto) weights.push_back(v.cost.time_weight);
+        nc.write("pareto_weight", weights.data());
+        write_pareto(nc, a.pareto, nt, en_route);
+      }
     }
     nc.close();
   }
@@ -306,7 +390,10 @@ ValueArtefact read_values(const fs::path& path) {
     a.mission_stages = read_stack(nc, "mission_value", "stage", like, later);
     a.greedy_legs = read_stack(nc, "greedy_value", "greedy_leg", like, later);
   }
-  if (nc.has_var("energy_value")) a.energy = read_energy(nc, a.by_speed.front());
+  if (nc.has_var("energy_value")) {
+    a.energy = read_energy(nc, a.by_speed.front());
+    a.pareto = read_pareto(nc, *a.energy);
+  }
   return a;
 }
 

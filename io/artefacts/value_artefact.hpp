@@ -29,6 +29,9 @@ struct ValueArtefact {
   // The main vehicle's least energy, choosing its speed (vehicle.cost.energy, docs/energy.md),
   // on the same departures and en-route times as by_speed; none without.
   std::optional<ValueFunction> energy;
+  // With vehicle.cost.pareto_time_weights: the least cost at each of those time weights
+  // (ascending), for the energy plan's time-energy trade-off; same times as `energy`.
+  std::vector<ValueFunction> pareto;
 
   // The value function of a vehicle speed (same_speed); nullptr when value.nc has none.
   const ValueFunction* for_speed(double speed_mps) const { return value_function_for_speed(by_speed, speed_mps); }

@@ -111,7 +111,14 @@ std::string energy_json(const Projection& proj, const EnergyPlan& e, const std::
     << ", \"battery_wh\": " << (e.battery_wh ? num(*e.battery_wh) : "null") << ", \"candidate_cells\": " << e.candidates
     << ", \"time_plan\": {\"departure\": " << time_or_null(e.time_plan_departure)
     << ", \"duration_s\": " << num(e.time_plan_s) << ", \"energy_wh\": " << num(e.time_plan_j / 3600) << "}"
-    << ", \"saving\": " << num(e.saving()) << ", \"schedule\": [";
+    << ", \"saving\": " << num(e.saving()) << ", \"pareto\": [";
+  for (std::size_t k = 0; k < e.pareto.size(); ++k) {
+    const ParetoPoint& q = e.pareto[k];
+    j << (k ? ", " : "") << "{\"time_weight_j_per_s\": " << num(q.time_weight_j_per_s) << ", \"departure\": "
+      << time_or_null(q.departure) << ", \"duration_s\": " << num(q.travel_s) << ", \"energy_wh\": " << num(q.energy_j / 3600)
+      << "}";
+  }
+  j << "], \"schedule\": [";
   for (const NamedTrajectory& t : trajectories) {
     if (t.name.rfind("energy/", 0) != 0) continue;
     bool first = true;

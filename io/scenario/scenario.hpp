@@ -69,6 +69,9 @@ struct EnergySpec {
   double min_speed_mps = 0.3;
   int speeds = 8;
   std::optional<double> battery_wh;  // the budget the maps show
+  // More time weights (J/s) for the time-energy trade-off of the energy plan's deployment: one
+  // more solve each (docs/energy.md, "Pareto front").
+  std::vector<double> pareto_time_weights;
 };
 
 struct VehicleSpec {
@@ -77,9 +80,9 @@ struct VehicleSpec {
   double min_depth_m = 0;
   std::optional<EnergySpec> energy;
   // The energy plans' running cost (energy must be set).
-  RunningCost energy_cost() const {
-    return RunningCost::energy(energy->power, energy->min_speed_mps, speed_mps, energy->speeds,
-                               energy->time_weight_j_per_s);
+  RunningCost energy_cost() const { return energy_cost(energy->time_weight_j_per_s); }
+  RunningCost energy_cost(double time_weight_j_per_s) const {
+    return RunningCost::energy(energy->power, energy->min_speed_mps, speed_mps, energy->speeds, time_weight_j_per_s);
   }
 };
 

@@ -2,7 +2,8 @@
 the least energy to the target from each cell at its best departure for energy, with the
 energy plan's path, the minimum-time plan's path from the same place and the battery budget's
 edge; energy_schedule.png, the energy plan's speed through the water and energy used against
-the time since departure, next to the minimum-time plan at full speed."""
+the time since departure, next to the minimum-time plan at full speed; energy_pareto.png, the
+time-energy trade-off from the plan's place by time weight."""
 import os
 
 import numpy as np
@@ -80,3 +81,33 @@ def energy_schedule(f, plt):
         f.summary["provenance"].get("TIDEPLAN_VERSION", ""), f.name), fontsize=6, color="#555")
     fig.tight_layout()
     f.save(fig, "energy_schedule.png")
+
+
+def energy_pareto(f, plt):
+    """The time-energy trade-off from the energy plan's place: the least-cost plan at each time
+    weight (vehicle.cost.pareto_time_weights), flown, and the minimum-time plan at full speed."""
+    plan = f.summary.get("energy")
+    points = [p for p in (plan or {}).get("pareto", []) if p.get("duration_s") and p.get("energy_wh")]
+    if len(points) < 2:
+        return
+    tp = plan["time_plan"]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=110)
+    t = [p["duration_s"] / 3600.0 for p in points]
+    e = [p["energy_wh"] for p in points]
+    ax.plot(t, e, "o-", color=ENERGY, linewidth=1.6, label="least energy + weight x time, flown")
+    for p, x, y in zip(points, t, e):
+        ax.annotate("%g J/s, leaves %s" % (p["time_weight_j_per_s"], p["departure"][11:16]), (x, y),
+                    xytext=(6, 4), textcoords="offset points", fontsize=7)
+    ax.plot([tp["duration_s"] / 3600.0], [tp["energy_wh"]], "s", color=TIME, markersize=8,
+            label="minimum-time plan at full speed (leaves %s)" % tp["departure"][11:16])
+    if plan.get("battery_wh"):
+        ax.axhline(plan["battery_wh"], color="#888", linewidth=1, linestyle=":", label="battery budget")
+    ax.set_xlabel("time under way (h)")
+    ax.set_ylabel("energy used (Wh)")
+    ax.set_title("Time against energy from %.4f N, %.4f E: the trade-off by time weight" % (
+        plan["position"]["lat"], plan["position"]["lon"]), fontsize=10)
+    ax.legend(loc="upper right", fontsize=7)
+    fig.text(0.01, 0.005, "tideplan %s, scenario %s, times UTC" % (
+        f.summary["provenance"].get("TIDEPLAN_VERSION", ""), f.name), fontsize=6, color="#555")
+    fig.tight_layout()
+    f.save(fig, "energy_pareto.png")

@@ -494,6 +494,7 @@ def figure_jobs(f):
         lambda f: mission_figures.mission_comparison(f, plt),
         lambda f: energy_figures.energy_map(f, Raster, layer_features, lines),
         lambda f: energy_figures.energy_schedule(f, plt),
+        lambda f: energy_figures.energy_pareto(f, plt),
         lambda f: f.scalar_map("energy_saving.tif", "energy_saving.png",
                                "Energy saved against the minimum-time plan at full speed (each at its best departure)",
                                "viridis", "share of the full-speed energy saved"),

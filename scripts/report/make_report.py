@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["energy_schedule", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+FIGURE_ORDER = ["energy_schedule", "energy_pareto", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
                 "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
@@ -40,6 +40,8 @@ CAPTIONS = {
                         "choosing its speed, with the energy plan's path and the battery budget's edge (white).",
     "energy_schedule": "The energy plan's speed schedule (speed through the water to hold from each waypoint) and "
                        "the energy it uses, against the minimum-time plan at full speed from the same place.",
+    "energy_pareto": "The time-energy trade-off from the energy plan's place: the least-cost plan at each time weight "
+                     "(what a second under way is worth in joules), flown, against the minimum-time plan at full speed.",
     "energy_saving": "Share of the energy the energy plan saves against the minimum-time plan at full speed, "
                      "each leaving at its own best departure.",
     "mission_time": "Least total mission time from each cell at its best launch time, with the optimal (blue) and "
@@ -148,6 +150,13 @@ def energy_section(e):
                    "energy" if not weight else "energy plus %g J per second under way" % weight,
                    e.get("candidate_cells", 0),
                    "; battery budget %.0f Wh" % e["battery_wh"] if e.get("battery_wh") else ""))
+    rows = [("%g J/s" % p["time_weight_j_per_s"], p["departure"], duration(p["duration_s"]),
+             "%.1f" % p["energy_wh"] if p.get("energy_wh") is not None else "lost") for p in e.get("pareto", [])]
+    if len(rows) > 1:
+        rows.append(("minimum time (full speed)", tp["departure"], duration(tp["duration_s"]), "%.1f" % tp["energy_wh"]))
+        out.append("<p>The trade-off from the same place: the plan of least energy plus the time weight times the "
+                   "time under way, for each weight.</p>")
+        out.append(table(rows, ["time weight", "leaves (UTC)", "under way", "energy (Wh)"]))
     return out
 
 
