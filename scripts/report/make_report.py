@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["energy_schedule", "energy_pareto", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+FIGURE_ORDER = ["energy_schedule", "energy_pareto", "qgis_energy", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
                 "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
@@ -40,6 +40,8 @@ CAPTIONS = {
                         "choosing its speed, with the energy plan's path and the battery budget's edge (white).",
     "energy_schedule": "The energy plan's speed schedule (speed through the water to hold from each waypoint) and "
                        "the energy it uses, against the minimum-time plan at full speed from the same place.",
+    "qgis_energy": "tideplan.qgs as QGIS draws it: the least energy to the target at each cell's best departure for "
+                   "energy, with the energy plan's and the minimum-time deployment's paths.",
     "energy_pareto": "The time-energy trade-off from the energy plan's place: the least-cost plan at each time weight "
                      "(what a second under way is worth in joules), flown, against the minimum-time plan at full speed.",
     "energy_saving": "Share of the energy the energy plan saves against the minimum-time plan at full speed, "

@@ -2,7 +2,8 @@
 as an analyst would, checks what they would see, and renders two maps into figures/ that the
 report embeds: qgis_time_to_target.png (time to target with the paths, isochrones and target)
 and qgis_rendezvous.png (the rendezvous bands and lines, the plans' paths) when there are
-rendezvous plans, qgis_mission.png (total mission time, legs, sites and stops) with a mission.
+rendezvous plans, qgis_mission.png (total mission time, legs, sites and stops) with a mission,
+qgis_energy.png (the least energy to the target with the paths) with energy plans.
 
 Checks, each a line on stderr and exit status 1 when it fails: every layer valid and in the
 project's CRS, the styles of the project and of the GeoPackage's layer_styles applied, the
@@ -196,6 +197,12 @@ def main():
         render(project, by, ["mission_stops", "mission_sites", "target", "trajectories", "land", "mission_time.tif"],
                os.path.join(work, "figures", "qgis_mission.png"),
                "QGIS: total mission time, the mission's legs, sites and stops" + synthetic)
+    if "energy_to_target.tif" in by:
+        check(by["energy_to_target.tif"].renderer().type() == "singlebandpseudocolor",
+              "energy_to_target.tif styled as pseudocolour")
+        render(project, by, ["target", "trajectories", "land", "energy_to_target.tif"],
+               os.path.join(work, "figures", "qgis_energy.png"),
+               "QGIS: least energy to the target E(t*_E, x), the plans' paths" + synthetic)
     app.exitQgis()
     print("%d checks failed" % len(failures) if failures else "all checks passed", file=sys.stderr)
     sys.exit(1 if failures else 0)
