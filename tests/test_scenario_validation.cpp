@@ -2,6 +2,8 @@
 // key path and what was expected.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "core/errors.hpp"
 #include "io/scenario/scenario.hpp"
 #include "tests/support/scenario_errors.hpp"
@@ -88,4 +90,30 @@ TEST_CASE("rendezvous plans: unknown keys inside list items are caught too, spee
   CHECK(s.speeds() == std::vector<double>{1.0, 1.5});
   const std::string e = scenario_error(kTarget + plan + "      - name: auv-3\n        colour: red\n");
   CHECK_THAT(e, Catch::Contains("unknown key"));
+}
+
+TEST_CASE("energy plans: vehicle.cost and vehicle.power are read and checked, key by key") {
+  const auto dir = temp_dir("scenario-energy");
+  write_text(dir / "bay.yaml", kTarget + "vehicle:\n  speed_mps: 1.2\n  cost: {energy: true, min_speed_mps: 0.4, speeds: 5, "
+                                         "battery_wh: 60, pareto_time_weights: [10, 40]}\n  power: {hotel_w: 20}\n");
+  const Scenario s = load_scenario(dir / "bay.yaml");
+  REQUIRE(s.vehicle.energy);
+  const RunningCost c = s.vehicle.energy_cost();
+  CHECK(c.speeds_mps == std::vector<double>{0.4, 0.6, 0.8, 1.0, 1.2});
+  CHECK(c.rates.front() == Approx(20 + 30 * std::pow(0.4 / 1.4, 3)));  // hotel 20 W, propulsion from the defaults
+  CHECK(c.unit == "J");
+  CHECK(*s.vehicle.energy->battery_wh == 60);
+  CHECK(s.vehicle.energy->pareto_time_weights == std::vector<double>{10, 40});
+  CHECK(s.vehicle.energy->time_weight_j_per_s == 0);  // least energy unless weighted
+  // Off by default, the keys still checked.
+  CHECK_FALSE(load_scenario(std::filesystem::path(TIDEPLAN_SOURCE_DIR) / "scenarios/sado.yaml").vehicle.energy);
+  CHECK_THAT(scenario_error(kTarget + "vehicle:\n  cost: {min_speed_mps: 2}\n"),
+             Catch::Contains("'vehicle.cost.min_speed_mps': expected a positive number of at most 1 m/s (vehicle.speed_mps)"));
+  CHECK_THAT(scenario_error(kTarget + "vehicle:\n  cost: {speeds: 40}\n"),
+             Catch::Contains("'vehicle.cost.speeds': expected a number of candidate speeds from 1 to 32"));
+  CHECK_THAT(scenario_error(kTarget + "vehicle:\n  cost: {pareto_time_weights: [40, 10]}\n"),
+             Catch::Contains("'vehicle.cost.pareto_time_weights[1]': expected time weights in ascending order"));
+  CHECK_THAT(scenario_error(kTarget + "vehicle:\n  power: {exponent: 9}\n"),
+             Catch::Contains("'vehicle.power.exponent': expected an exponent from 1 to 5"));
+  CHECK_THAT(scenario_error(kTarget + "vehicle:\n  cost: {tim_weight: 3}\n"), Catch::Contains("unknown key 'vehicle.cost.tim_weight'"));
 }

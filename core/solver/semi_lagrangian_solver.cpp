@@ -362,7 +362,7 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
         else if (!choosing_speed) now[p] = update_node(s, i, j, heading_x[p], heading_y[p]);
         else  // every candidate speed every 16th step, staggered over the grid (every 8th: 8 % slower, E the same)
           now[p] = update_node_choosing_speed(by_speed.data(), speeds, i, j, heading_x[p], heading_y[p],
-                                              node_speed[p], (k + i + j) % 16 == 0);
+                                              node_speed[p], (k + i + j) % 32 == 0);
       }
     // Shore points: only edges with an end within a cell of the shore can cross it.
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
