@@ -29,8 +29,8 @@ def energy_map(f, Raster, layer_features, lines):
     if plan.get("battery_wh"):
         ys = np.linspace(r.extent[3], r.extent[2], data.shape[0])
         xs = np.linspace(r.extent[0], r.extent[1], data.shape[1])
-        cs = ax.contour(xs, ys, data.filled(np.nan), levels=[plan["battery_wh"]], colors="white", linewidths=1.4,
-                        zorder=5)
+        ax.contour(xs, ys, data.filled(np.nan), levels=[plan["battery_wh"]], colors="white", linewidths=1.4,
+                   zorder=5)
         ax.plot([], [], color="white", linewidth=1.4, label="battery budget %.0f Wh reached" % plan["battery_wh"])
     for a, g in layer_features(f.gpkg, "trajectories"):
         if a["plan"] != "energy":

@@ -3,12 +3,12 @@
 // same grid and window: the uniform tidal current of exact case 2 (201 x 201 at 50 m, 3 h of
 // departures every 10 min, 9 h horizon); solver wall time only, best of 3.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "core/solver/value_solver.hpp"
 #include "tests/support/exact_solutions.hpp"
+#include "tests/bench/best_of.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace tideplan;
@@ -22,17 +22,8 @@ int main() {
   const TargetDisc target{8000, 5000, 100};
   const DepartureWindow window = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
   const RunningCost energy = RunningCost::energy(PowerModel{}, 0.4, 1.2, 8, 0.0);
-  auto best_of_3 = [](auto&& run) {
-    double best = 1e9;
-    for (int rep = 0; rep < 3; ++rep) {
-      const auto t0 = std::chrono::steady_clock::now();
-      run();
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    return best;
-  };
-  const double time_s = best_of_3([&] { solve_value_function(flow, target, 1.2, window, SolverSettings{}); });
-  const double energy_s = best_of_3([&] { solve_value_function(flow, target, energy, window, SolverSettings{}); });
+  const double time_s = bench::best_of(3, [&] { solve_value_function(flow, target, 1.2, window, SolverSettings{}); });
+  const double energy_s = bench::best_of(3, [&] { solve_value_function(flow, target, energy, window, SolverSettings{}); });
   std::printf("energy solve (8 speeds) against minimum time, 201 x 201, 3 h of departures, 9 h horizon\n");
   std::printf("%-24s %8.3f s\n%-24s %8.3f s\n%-24s %8.2f x (issue 18: <= 2.5 x)\n", "minimum time", time_s,
               "energy, 8 speeds", energy_s, "ratio", energy_s / time_s);

@@ -1,12 +1,12 @@
 // make bench: a 3-stage mission (two surveys, then a recovery window) against a single leg on
 // the same grid and window, in the uniform tidal current of exact case 2 (201 x 201 at 50 m,
 // 3 h of launches every 10 min, 9 h horizon); solver wall time only, best of 3.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "core/solver/mission_solver.hpp"
 #include "tests/support/exact_solutions.hpp"
+#include "tests/bench/best_of.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/mission_fixtures.hpp"
 
@@ -20,17 +20,8 @@ int main() {
   });
   const Mission m = two_survey_mission();
   const DepartureWindow launch = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
-  auto best_of_3 = [](auto&& run) {
-    double best = 1e9;
-    for (int rep = 0; rep < 3; ++rep) {
-      const auto t0 = std::chrono::steady_clock::now();
-      run();
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    return best;
-  };
-  const double single = best_of_3([&] { solve_value_function(flow, m.recovery, 1.0, launch, SolverSettings{}); });
-  const double mission = best_of_3([&] { solve_mission(flow, m, 1.0, launch, SolverSettings{}); });
+  const double single = bench::best_of(3, [&] { solve_value_function(flow, m.recovery, 1.0, launch, SolverSettings{}); });
+  const double mission = bench::best_of(3, [&] { solve_mission(flow, m, 1.0, launch, SolverSettings{}); });
   std::printf("3-stage mission, 201 x 201, 3 h of launches, 9 h horizon\n");
   std::printf("%-24s %8.3f s\n%-24s %8.3f s\n%-24s %8.2f x (issue 13: <= 3.5 x)\n", "single leg", single, "mission (3 stages)",
               mission, "ratio", mission / single);
