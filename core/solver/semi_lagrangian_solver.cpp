@@ -360,7 +360,8 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
         const std::size_t p = g.index(i, j);
         if (in_target[p]) now[p] = kInTarget;
         else if (!choosing_speed) now[p] = update_node(s, i, j, heading_x[p], heading_y[p]);
-        else  // every candidate speed every 16th step, staggered over the grid (every 8th: 8 % slower, E the same)
+        else  // every candidate speed every 32nd step, staggered over the grid (bench_energy: every 16th
+              // 6 % slower, every 8th 14 %, E the same within 0.001 % on average, 0.6 % at most)
           now[p] = update_node_choosing_speed(by_speed.data(), speeds, i, j, heading_x[p], heading_y[p],
                                               node_speed[p], (k + i + j) % 32 == 0);
       }
