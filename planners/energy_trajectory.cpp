@@ -52,8 +52,8 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   tr.status = TrajectoryStatus::lost;
   // The slowest cost rate bounds the time any path within 1.5 E0 can take.
   const UtcSeconds t_limit = std::min(vf.horizon_end, t0 + 1.5 * *E0 / cost.rates.front() + 3600.0);
-  // Steps of two cells over ground: from 334 Sado cells 75 % of the paths use within 1 % of E,
-  // against 70 % with half-cell steps (69 % at a quarter cell, 74 % at three cells, 72 % at six).
+  // Steps of two cells over ground: from 334 Sado cells 73-75 % of the paths use within 1 % of
+  // E, against 70 % with half-cell steps (69 % at a quarter cell, 74 % at three cells, 72 % at six).
   const double L = 2 * std::min(vf.grid.dx_m, vf.grid.dy_m);
   const double s_top = cost.top_speed();
 
