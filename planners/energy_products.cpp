@@ -75,17 +75,18 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
   // The candidate cell of least energy (ties: the earliest departure, then the first cell).
   EnergyPlan plan;
   bool found = false;
+  double least_wh = 0;
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t p = g.index(i, j);
       if (!std::isfinite(e_star[p]) || (!request.candidate.empty() && !request.candidate[p])) continue;
       if (out.target.contains(g.x(i), g.y(j))) continue;
       ++plan.candidates;
-      if (!found || e_star[p] < plan.predicted_j || (e_star[p] == plan.predicted_j && t_e[p] < plan.departure)) {
+      if (!found || e_star[p] < least_wh || (e_star[p] == least_wh && t_e[p] < plan.departure)) {
         found = true;
         plan.i = i, plan.j = j, plan.x_m = g.x(i), plan.y_m = g.y(j);
         plan.departure = t_e[p];
-        plan.predicted_j = e_star[p];  // Wh for now
+        least_wh = e_star[p];
       }
     }
   if (!found) {
@@ -93,22 +94,21 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
     return;
   }
   const std::size_t p = g.index(plan.i, plan.j);
-  plan.predicted_j *= kJoulesPerWh;
+  plan.predicted_j = least_wh * kJoulesPerWh;
   plan.battery_wh = request.battery_wh;
   plan.time_plan_departure = t_star->values[p];
   plan.time_plan_s = v_star->values[p];
   plan.time_plan_j = e_time[p] * kJoulesPerWh;
-  const CurrentSampler& water = current;
-  const ValueSampler sampler(energy, &water);
+  const ValueSampler sampler(energy, &current);
   EnergyPath path = least_energy_path(sampler, current, out.target, plan.departure, plan.x_m, plan.y_m);
   plan.used_j = path.path.status == TrajectoryStatus::reached ? path.energy_used_j : nan;
   plan.travel_s = path.path.status == TrajectoryStatus::reached ? path.path.travel_time_s() : nan;
-  plan.min_speed_mps = plan.max_speed_mps = nan;
+  plan.min_speed_mps = plan.max_speed_mps = nan;  // fmin and fmax skip a NaN
   for (const TrajectoryPoint& q : path.path.points) {
-    plan.min_speed_mps = std::isnan(plan.min_speed_mps) ? q.speed_through_water_mps : std::min(plan.min_speed_mps, q.speed_through_water_mps);
-    plan.max_speed_mps = std::isnan(plan.max_speed_mps) ? q.speed_through_water_mps : std::max(plan.max_speed_mps, q.speed_through_water_mps);
+    plan.min_speed_mps = std::fmin(plan.min_speed_mps, q.speed_through_water_mps);
+    plan.max_speed_mps = std::fmax(plan.max_speed_mps, q.speed_through_water_mps);
   }
-  plan.time_weight_j_per_s = request.energy_time_weight_j_per_s;
+  plan.time_weight_j_per_s = energy.cost.time_weight;
   notes.push_back({false, "energy plan from (" + fmt("%.0f, %.0f", plan.x_m, plan.y_m) + ") leaving " +
                               format_iso8601(plan.departure) + ": " +
                               fmt("%.1f Wh predicted, %.1f Wh flown in ", plan.predicted_j / kJoulesPerWh,
@@ -128,7 +128,7 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
     const DepartureChoice c(w.departures, request.allowed, w.horizon_end);
     const BestDeparture b = c.best(&w.seconds[p], n, 0.5 * w.unreachable_s);
     if (!b.found) continue;
-    const ValueSampler s(w, &water);
+    const ValueSampler s(w, &current);
     plan.pareto.push_back(point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m), b.time));
     const ParetoPoint& q = plan.pareto.back();
     notes.push_back({false, fmt("time weight %g J/s: leaves ", q.time_weight_j_per_s) + format_iso8601(q.departure) +

@@ -62,7 +62,6 @@ struct DeriveRequest {
   // Energy plans (vehicle.cost.energy; value.nc has the least energy): the battery budget, Wh.
   bool energy = false;
   std::optional<double> battery_wh;
-  double energy_time_weight_j_per_s = 0;
   int threads = 0;
 };
 

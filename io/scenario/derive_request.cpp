@@ -78,7 +78,6 @@ DeriveRequest derive_request(const Scenario& s, const ValueArtefact& values) {
                        "least-energy value function (variable energy_value; rerun tideplan-solve)");
     r.energy = true;
     r.battery_wh = s.vehicle.energy->battery_wh;
-    r.energy_time_weight_j_per_s = s.vehicle.energy->time_weight_j_per_s;
   }
 
   for (std::size_t k = 0; k < s.rendezvous.size(); ++k) {
