@@ -16,9 +16,7 @@ using namespace tideplan::test;
 
 int main() {
   const TideUniform tide;
-  const FlowField flow = uniform_flow(201, 201, 50, every(300, 12 * 3600.0), [&](double t) {
-    return std::pair{tide.w0 * std::sin(2 * M_PI * t / tide.period_s), tide.wy};
-  });
+  const FlowField flow = tidal_flow(tide, 201, 50, every(300, 12 * 3600.0));
   const TargetDisc target{8000, 5000, 100};
   const DepartureWindow window = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
   const RunningCost energy = RunningCost::energy(PowerModel{}, 0.4, 1.2, 8, 0.0);

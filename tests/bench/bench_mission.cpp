@@ -15,9 +15,7 @@ using namespace tideplan::test;
 
 int main() {
   const TideUniform tide;
-  const FlowField flow = uniform_flow(201, 201, 50, every(300, 12 * 3600.0), [&](double t) {
-    return std::pair{tide.w0 * std::sin(2 * M_PI * t / tide.period_s), tide.wy};
-  });
+  const FlowField flow = tidal_flow(tide, 201, 50, every(300, 12 * 3600.0));
   const Mission m = two_survey_mission();
   const DepartureWindow launch = DepartureWindow::from_duration(0, 3 * 3600, 600, 6 * 3600);
   const double single = bench::best_of(3, [&] { solve_value_function(flow, m.recovery, 1.0, launch, SolverSettings{}); });

@@ -1,8 +1,10 @@
 #pragma once
 // Shared helpers for tests: temporary folders, scenario files written from text, running
 // stage executables, and exact solutions of ../reference cases (docs/solver.md).
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/flow/flow_field.hpp"
@@ -58,6 +60,15 @@ FlowField uniform_flow(int nx, int ny, double h, const std::vector<double>& time
     }
   }
   return f;
+}
+
+// Exact case 2's tidal current (tests/support/exact_solutions.hpp) on an n x n grid of spacing h,
+// sampled at `times`.
+template <class Tide>
+FlowField tidal_flow(const Tide& tide, int n, double h, const std::vector<double>& times) {
+  return uniform_flow(n, n, h, times, [&](double t) {
+    return std::pair{tide.w0 * std::sin(2 * M_PI * t / tide.period_s), tide.wy};
+  });
 }
 
 }  // namespace tideplan::test
