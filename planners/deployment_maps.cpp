@@ -82,30 +82,19 @@ DeploymentMaps deployment_maps(const ValueSampler& value, const CurrentSampler& 
   return m;
 }
 
-namespace {
-
-template <class T>
-MapLayer layer(std::string name, std::string long_name, std::string units, LayerValues kind, std::string raster_title,
-               LayerRamp ramp, const std::vector<T>& values) {
-  return {std::move(name), std::move(long_name), std::move(units), kind, std::move(raster_title), ramp,
-          std::vector<double>(values.begin(), values.end())};
-}
-
-}  // namespace
-
 std::vector<MapLayer> deployment_layers(const DeploymentMaps& m) {
   using enum LayerValues;
   using enum LayerRamp;
   return {
-      layer("deploy_time", "best departure time t* (least time to target), refined between departure layers", "",
+      make_layer("deploy_time", "best departure time t* (least time to target), refined between departure layers", "",
             utc_time, "t*: best departure time", sequential, m.deploy_time),
-      layer("time_to_target", "least time to the target V(t*, x)", "s", quantity, "time to target V(t*, x)",
+      make_layer("time_to_target", "least time to the target V(t*, x)", "s", quantity, "time to target V(t*, x)",
             sequential, m.time_to_target_s),
-      layer("arrival_time", "arrival time t* + V(t*, x)", "", utc_time, "arrival time t* + V", sequential,
+      make_layer("arrival_time", "arrival time t* + V(t*, x)", "", utc_time, "arrival time t* + V", sequential,
             m.arrival_time),
-      layer("velocity_gain", "velocity gain s / (r V) - 1 of the optimal path from (t*, x)", "1", quantity,
+      make_layer("velocity_gain", "velocity gain s / (r V) - 1 of the optimal path from (t*, x)", "1", quantity,
             "velocity gain s / (r V) - 1", diverging, m.velocity_gain),
-      layer("path_length", "length over ground s of the optimal path from (t*, x)", "m", quantity, "", sequential,
+      make_layer("path_length", "length over ground s of the optimal path from (t*, x)", "m", quantity, "", sequential,
             m.path_length_m),
   };
 }

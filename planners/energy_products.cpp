@@ -13,11 +13,6 @@ namespace {
 
 constexpr double kJoulesPerWh = 3600.0;
 
-MapLayer layer(std::string name, std::string long_name, std::string units, LayerValues kind, std::string title,
-               LayerRamp ramp, std::vector<double> values) {
-  return {std::move(name), std::move(long_name), std::move(units), kind, std::move(title), ramp, std::move(values)};
-}
-
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c);
@@ -53,20 +48,20 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
   }
   using enum LayerValues;
   using enum LayerRamp;
-  out.layers.push_back(layer("energy_deploy_time", "best departure time for energy t*_E (least E), refined between layers",
+  out.layers.push_back(make_layer("energy_deploy_time", "best departure time for energy t*_E (least E), refined between layers",
                              "", utc_time, "t*_E: best departure time for energy", sequential, t_e));
-  out.layers.push_back(layer("energy_to_target",
+  out.layers.push_back(make_layer("energy_to_target",
                              "least energy to the target E(t*_E, x), the vehicle choosing its speed (plus the time "
                              "weight times the time when that is not 0)",
                              "W h", quantity, "energy to target E(t*_E, x), Wh", sequential, e_star));
-  out.layers.push_back(layer("energy_at_full_speed", "energy of the minimum-time plan at full speed, c(s_max) V(t*, x)",
+  out.layers.push_back(make_layer("energy_at_full_speed", "energy of the minimum-time plan at full speed, c(s_max) V(t*, x)",
                              "W h", quantity, "", sequential, e_time));
-  out.layers.push_back(layer("energy_saving", "share of the full-speed minimum-time plan's energy the energy plan saves",
+  out.layers.push_back(make_layer("energy_saving", "share of the full-speed minimum-time plan's energy the energy plan saves",
                              "1", quantity, "energy saved against full speed (share)", sequential, saving));
-  out.layers.push_back(layer("energy_departure_shift", "t*_E - t*: leaving for energy instead of for time", "s",
+  out.layers.push_back(make_layer("energy_departure_shift", "t*_E - t*: leaving for energy instead of for time", "s",
                              quantity, "", diverging, shift));
   if (request.battery_wh)
-    out.layers.push_back(layer("energy_budget_margin", "battery budget left on arrival where the energy plan fits in it",
+    out.layers.push_back(make_layer("energy_budget_margin", "battery budget left on arrival where the energy plan fits in it",
                                "W h", quantity, "battery left on arrival (Wh)", sequential, margin));
   notes.push_back({false, std::to_string(reachable) + " cells can reach the target at some energy" +
                               (request.battery_wh ? fmt("; %.0f within the %.0f Wh budget", double(within), *request.battery_wh)

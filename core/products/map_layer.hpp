@@ -4,6 +4,7 @@
 // style), so that a new map product is one planner file and its description, with no edit to
 // a writer (docs/architecture.md, "Adding a product").
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tideplan {
@@ -27,6 +28,14 @@ struct MapLayer {
   LayerRamp ramp = LayerRamp::sequential;
   std::vector<double> values;  // [y][x]; NaN where missing
 };
+
+// A layer from values of any arithmetic type ([y][x], NaN where missing).
+template <class T>
+MapLayer make_layer(std::string name, std::string long_name, std::string units, LayerValues kind,
+                    std::string raster_title, LayerRamp ramp, const std::vector<T>& values) {
+  return {std::move(name), std::move(long_name), std::move(units), kind, std::move(raster_title), ramp,
+          std::vector<double>(values.begin(), values.end())};
+}
 
 // The layer called `name`; nullptr when there is none.
 inline const MapLayer* find_layer(const std::vector<MapLayer>& layers, const std::string& name) {
