@@ -70,18 +70,16 @@ double exact_disc_obstacle(double x, double y, double cx, double cy, double R, d
   return std::max(around_disc(x, y, cx, cy, ox, oy, rho) - R, 0.0) / r;
 }
 
-double exact_energy_uniform(double x, double y, double cx, double cy, double R, double wx, double wy,
-                            const std::vector<double>& speeds, const std::vector<double>& rates) {
-  const double dx = cx - x, dy = cy - y;
+double exact_hull_gauge(double dx, double dy, double R, const std::vector<Move>& moves) {
   if (dx * dx + dy * dy <= R * R) return 0;
   auto ratio = [&](double a) {  // (n.D - R) / h(n), -inf where h(n) <= 0
     const double nx = std::cos(a), ny = std::sin(a);
     double h = -std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < speeds.size(); ++k) h = std::max(h, (nx * wx + ny * wy + speeds[k]) / rates[k]);
+    for (const Move& m : moves) h = std::max(h, (nx * m.wx_mps + ny * m.wy_mps + m.radius_mps) / m.rate);
     return h > 0 ? (nx * dx + ny * dy - R) / h : -std::numeric_limits<double>::infinity();
   };
   // A scan, then golden sections round the best: the ratio is smooth between the angles where
-  // the speed of h's maximum changes.
+  // the move of h's maximum changes.
   const int scan = 7200;
   int best = 0;
   for (int m = 1; m < scan; ++m)
@@ -94,6 +92,26 @@ double exact_energy_uniform(double x, double y, double cx, double cy, double R, 
     else lo = a;
   }
   return std::max(0.0, ratio(0.5 * (lo + hi)));
+}
+
+double exact_energy_uniform(double x, double y, double cx, double cy, double R, double wx, double wy,
+                            const std::vector<double>& speeds, const std::vector<double>& rates) {
+  std::vector<Move> moves;
+  for (std::size_t k = 0; k < speeds.size(); ++k) moves.push_back({wx, wy, speeds[k], rates[k]});
+  return exact_hull_gauge(cx - x, cy - y, R, moves);
+}
+
+double exact_depth_uniform(double x, double y, double cx, double cy, double R, const std::vector<Move>& moves,
+                           std::size_t start, const std::vector<double>& change_s) {
+  const Move& a = moves[start];
+  double best = exact_uniform_steady(x, y, cx, cy, R, a.radius_mps, a.wx_mps, a.wy_mps);
+  for (std::size_t b = 0; b < moves.size(); ++b) {
+    if (b == start) continue;
+    const double tau = change_s[b];
+    const double ox = 0.5 * (a.wx_mps + moves[b].wx_mps) * tau, oy = 0.5 * (a.wy_mps + moves[b].wy_mps) * tau;
+    best = std::min(best, tau + exact_hull_gauge(cx - x - ox, cy - y - oy, R, {a, moves[b]}));
+  }
+  return best;
 }
 
 double exact_energy_one_speed(double x, double y, double cx, double cy, double R, double wx, double wy,

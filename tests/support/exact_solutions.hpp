@@ -35,6 +35,22 @@ double exact_disc_obstacle(double x, double y, double cx, double cy, double R, d
 // speed at rate 1 gives case 1's time. K must hold the origin inside: some s_k > |w|.
 double exact_energy_uniform(double x, double y, double cx, double cy, double R, double wx, double wy,
                             const std::vector<double>& speeds, const std::vector<double>& rates);
+// The gauge behind case E for any set of moves: a second of move k at cost rate_k carries the
+// vehicle anywhere within radius_mps of (wx_mps, wy_mps); switching freely between moves, the
+// least cost from displacement (dx, dy) = centre - x to a disc of radius R is the convex hull's
+// gauge. Travel depths with a current each and free changes of depth are such moves.
+struct Move {
+  double wx_mps, wy_mps, radius_mps, rate = 1;
+};
+double exact_hull_gauge(double dx, double dy, double R, const std::vector<Move>& moves);
+// Case D (docs/solver.md, "Travel depth"): two depths with uniform steady currents moves[k]
+// (radius the vehicle's speed), changing from depth `start` to the other taking change_s[other]
+// seconds while drifting with the mean of the two currents. In a uniform current the legs at
+// each depth add up in any order, so one change is never worse than several, and the least
+// time is min(T_start, change_s + the gauge of the two discs' hull from D - drift), T_start
+// case 1's time at the start depth. (With more depths this is the best single change only.)
+double exact_depth_uniform(double x, double y, double cx, double cy, double R, const std::vector<Move>& moves,
+                           std::size_t start, const std::vector<double>& change_s);
 // The same without switching: the best single speed held straight to the disc,
 // min_k c_k T_k with T_k case 1's time at speed k, over the speeds faster than the current.
 double exact_energy_one_speed(double x, double y, double cx, double cy, double R, double wx, double wy,
