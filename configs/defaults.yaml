@@ -18,6 +18,8 @@ forecast:
     step: 10min
     resolution_m: 100
     land_mask: ""        # land/water raster (lon/lat, 1 = land) giving the model's shoreline
+    layers: 1            # sigma layers; > 1: a boundary-layer profile and an exchange flow (docs/synthetic-forecast.md)
+    exchange_speed_mps: 0.15  # the exchange flow's surface outflow in a deep channel (layers > 1)
 
 area:
   crs: auto               # "EPSG:32629", a WKT string, or auto (UTM zone of the area)
@@ -38,6 +40,9 @@ vehicle:
   name: vehicle-1
   speed_mps: 1.0
   min_depth_m: 0.0        # water shallower than this (depth + water level) is an obstacle
+  depths_m: []            # two or more travel depths below the surface: the depth is a decision (docs/depth.md)
+  vertical_speed_mps: 0.3 # of a dive or climb between travel depths
+  bottom_clearance_m: 1.0 # a travel depth needs this much water below it
   cost:                   # what the plans minimise besides time (docs/energy.md)
     energy: false         # true: also the energy-optimal plans, the vehicle choosing its speed
     time_weight_j_per_s: 0  # what a second costs besides the battery's energy: 0 = least energy

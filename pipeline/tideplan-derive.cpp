@@ -14,8 +14,10 @@
 #include "io/scenario/derive_request.hpp"
 #include "pipeline/stage/stage_main.hpp"
 #include "io/stages/ensemble_members.hpp"
+#include "io/stages/travel_depth_stages.hpp"
 #include "planners/derive_products.hpp"
 #include "planners/ensemble_products.hpp"
+#include "planners/depth_products.hpp"
 #include "planners/energy_products.hpp"
 #include "planners/mission_products.hpp"
 
@@ -57,6 +59,18 @@ MemberFiles read_members(const Scenario& s, const ValueArtefact& central) {
   return m;
 }
 
+// The main vehicle's value function at travel depth k (`file` of the depth's folder), checked
+// against value.nc: same grid and departures, or it is stale (InputError naming it).
+ValueFunction depth_value(const Scenario& s, std::size_t k, const char* file, const ValueArtefact& central) {
+  const auto path = travel_depth_artefact(s, k, file);
+  ValueArtefact a = read_values(path);
+  const ValueFunction& c = *central.for_speed(s.vehicle.speed_mps);
+  ValueFunction* mine = const_cast<ValueFunction*>(a.for_speed(s.vehicle.speed_mps));
+  if (!mine || !mine->grid.same_as(c.grid) || mine->departures != c.departures)
+    throw InputError(path.string() + ": expected value.nc's grid, vehicle speed and departures (rerun tideplan-solve)");
+  return std::move(*mine);
+}
+
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
   const ValueArtefact values = read_values(s.artefact(names::kValue));
@@ -73,6 +87,14 @@ void run(const StageContext& ctx) {
     derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
   if (request.energy)
     derive_energy_products(request, *values.energy, values.pareto, CurrentSampler(flow), out, notes);
+  if (s.vehicle.depth) {
+    std::vector<ValueFunction> chosen, held;
+    for (std::size_t k = 0; k < s.vehicle.depth->travel.count(); ++k) {
+      chosen.push_back(depth_value(s, k, names::kValue, values));
+      held.push_back(depth_value(s, k, kFixedDepthValue, values));
+    }
+    derive_depth_products(request, s.vehicle.depth->travel, chosen, held, out, notes);
+  }
   std::optional<EnsembleValueStatistics> ensemble;
   if (s.ensemble.enabled()) {
     const MemberFiles m = read_members(s, values);
@@ -101,6 +123,8 @@ void run(const StageContext& ctx) {
 StageFiles files(const Scenario& s) {
   StageFiles io{{s.artefact(names::kValue), s.artefact(names::kFlow)}, {s.artefact(names::kMaps)}};
   if (!s.deployment.candidate_area.empty()) io.inputs.push_back(s.deployment.candidate_area);
+  for (std::size_t k = 0; s.vehicle.depth && k < s.vehicle.depth->travel.count(); ++k)
+    for (const char* f : {names::kValue, kFixedDepthValue}) io.inputs.push_back(travel_depth_artefact(s, k, f));
   if (s.ensemble.enabled()) {
     for (int member = 1; member <= static_cast<int>(s.ensemble.count()); ++member)
       for (const char* f : {names::kValue, names::kFlow}) io.inputs.push_back(member_folder(s, member) / f);

@@ -1,10 +1,12 @@
 // Stage: flow.nc -> value.nc. The value function of each distinct vehicle speed; with energy
-// plans (vehicle.cost.energy) the main vehicle's least energy too.
+// plans (vehicle.cost.energy) the main vehicle's least energy too; with travel depths, the
+// main vehicle's at each depth, choosing the depth and holding it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
 
+#include "core/solver/depth_solver.hpp"
 #include "core/solver/mission_solver.hpp"
 #include "core/solver/value_solver.hpp"
 #include "io/artefacts/artefact_names.hpp"
@@ -13,6 +15,7 @@
 #include "io/scenario/scenario_window.hpp"
 #include "io/stages/mission_in_water.hpp"
 #include "io/stages/target_in_water.hpp"
+#include "io/stages/travel_depth_stages.hpp"
 #include "io/artefacts/value_artefact.hpp"
 #include "pipeline/stage/stage_main.hpp"
 
@@ -43,6 +46,51 @@ void solve_mission_stages(const Scenario& s, const FlowField& flow, const Depart
   progress.finish();
 }
 
+// Travel depths (docs/depth.md): the main vehicle's V_k with the choice of depth, and each
+// depth held throughout, to compare with; one value.nc pair per depth folder.
+void solve_travel_depths(const Scenario& s, const DepartureWindow& window, const TargetDisc& target) {
+  const DepthSpec& d = *s.vehicle.depth;
+  std::vector<FlowField> flows;
+  for (std::size_t k = 0; k < d.travel.count(); ++k) flows.push_back(read_flow(travel_depth_artefact(s, k, names::kFlow)));
+  std::vector<ValueFunction> fixed;
+  for (std::size_t k = 0; k < d.travel.count(); ++k) {
+    Progress progress("solve holding " + travel_depth_label(d.travel.depths_m[k]));
+    fixed.push_back(solve_value_function(flows[k], target, s.vehicle.speed_mps, window, s.solver,
+                                         [&](double f) { progress.update(f); }));
+    progress.finish();
+  }
+  Progress progress("solve choosing the depth");
+  SolveReport rep;
+  std::vector<ValueFunction> chosen = solve_depth_value_functions(flows, d.travel, target, s.vehicle.speed_mps, window,
+                                                                  s.solver, [&](double f) { progress.update(f); }, &rep);
+  progress.finish();
+  for (std::size_t k = 0; k < d.travel.count(); ++k) {
+    std::size_t reachable = 0, faster = 0;
+    for (std::size_t p = 0; p < chosen[k].seconds.size(); ++p) {
+      reachable += chosen[k].reachable(chosen[k].seconds[p]);
+      faster += chosen[k].seconds[p] < fixed[k].seconds[p] - 1;
+    }
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "depth %s: %.1f %% of space-time reachable choosing the depth (%.1f %% holding it), %.1f %% faster "
+                  "for the choice",
+                  travel_depth_label(d.travel.depths_m[k]).c_str(), 100.0 * reachable / chosen[k].seconds.size(),
+                  100.0 * std::count_if(fixed[k].seconds.begin(), fixed[k].seconds.end(),
+                                        [&](float v) { return fixed[k].reachable(v); }) / fixed[k].seconds.size(),
+                  100.0 * faster / chosen[k].seconds.size());
+    Log::info(buf);
+    ValueArtefact a, b;
+    a.target = b.target = target;
+    a.crs_wkt = b.crs_wkt = flows[k].crs_wkt;
+    a.settings = b.settings = s.solver;
+    a.by_speed.push_back(std::move(chosen[k]));
+    b.by_speed.push_back(std::move(fixed[k]));
+    const std::string note = "travel depth " + travel_depth_label(d.travel.depths_m[k]);
+    write_values(travel_depth_artefact(s, k, names::kValue), a, {"tideplan-solve", s.name, note + ", choosing the depth"});
+    write_values(travel_depth_artefact(s, k, kFixedDepthValue), b, {"tideplan-solve", s.name, note + " held"});
+  }
+}
+
 void run(const StageContext& ctx) {
   const Scenario& s = ctx.scenario;
   const auto flow_path = s.artefact(names::kFlow);
@@ -61,7 +109,9 @@ void run(const StageContext& ctx) {
   const std::size_t kept = departures + launch.en_route_times().size();
   const std::size_t value_functions =
       s.speeds().size() + (s.vehicle.energy ? 1 + s.vehicle.energy->pareto_time_weights.size() : 0);
-  s.check_memory(solver_memory_bytes(header.grid, header.times, kept * value_functions + mission_layers, 1),
+  // Travel depths: a flow per depth and two value functions (choosing, holding) each.
+  const std::size_t depths = s.vehicle.depth ? s.vehicle.depth->travel.count() : 0;
+  s.check_memory(solver_memory_bytes(header.grid, header.times * (1 + depths), kept * (value_functions + 2 * depths) + mission_layers, 1),
                  flow_path.string() + ": grid " + std::to_string(header.grid.nx) + " x " +
                      std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");
@@ -124,11 +174,21 @@ void run(const StageContext& ctx) {
     }
   }
   if (mission) solve_mission_stages(s, flow, window, *mission, out);
+  // Before value.nc, so that an up-to-date value.nc means the depths' are too.
+  if (s.vehicle.depth) solve_travel_depths(s, window, target);
   write_values(s.artefact(names::kValue), out, {"tideplan-solve", s.name, ""});
   Log::info("wrote " + s.artefact(names::kValue).string());
 }
 
-StageFiles files(const Scenario& s) { return {{s.artefact(names::kFlow)}, {s.artefact(names::kValue)}}; }
+StageFiles files(const Scenario& s) {
+  StageFiles io{{s.artefact(names::kFlow)}, {s.artefact(names::kValue)}};
+  for (std::size_t k = 0; s.vehicle.depth && k < s.vehicle.depth->travel.count(); ++k) {
+    io.inputs.push_back(travel_depth_artefact(s, k, names::kFlow));
+    io.outputs.push_back(travel_depth_artefact(s, k, names::kValue));
+    io.outputs.push_back(travel_depth_artefact(s, k, kFixedDepthValue));
+  }
+  return io;
+}
 
 }  // namespace
 

@@ -158,6 +158,11 @@ void ContinuityCurrents::step(double level_m, double rate_mps, double alongshore
   out.u_wet.assign(n_cells, 0);
   out.v_wet.assign(n_cells, 0);
   out.cell_wet = connected_;
+  out.u_seaward.assign(n_cells, 0.0f);
+  out.v_seaward.assign(n_cells, 0.0f);
+  out.u_depth_m.assign(n_cells, 0.0f);
+  out.v_depth_m.assign(n_cells, 0.0f);
+  std::vector<double> river_u(n_cells, 0.0), river_v(n_cells, 0.0);  // the river's face speeds
   auto potential = [&](const Eigen::VectorXd& p, std::size_t k) { return unknown_[k] >= 0 ? p[unknown_[k]] : 0.0; };
   auto psi = [&](int m, int n) { return psi_weight_[std::size_t(n + 1) * (M + 1) + (m + 1)]; };
   const double stream_scale = alongshore_phase * settings_.alongshore_speed_mps;
@@ -169,15 +174,37 @@ void ContinuityCurrents::step(double level_m, double rate_mps, double alongshore
     // Stream function across the face: +xi flux = psi(+eta end) - psi(-eta end), and so on.
     const double stream = f.u ? psi(m, n) - psi(m, n - 1) : psi(m - 1, n) - psi(m, n);
     const double q = -f.geometry * transmissivity(f, level_m) * (rate_mps * dphi + dpsi) + stream_scale * stream;
+    const double river = -f.geometry * transmissivity(f, level_m) * dpsi;
     if (f.u) {
+      const double h = u_face_depth_m(m, n, level_m);
       out.u_transport_m3s[f.a] = q;
-      out.u_mps[f.a] = static_cast<float>(q / (u_face_depth_m(m, n, level_m) * f.length_m));
+      out.u_mps[f.a] = static_cast<float>(q / (h * f.length_m));
       out.u_wet[f.a] = 1;
+      out.u_depth_m[f.a] = static_cast<float>(h);
+      river_u[f.a] = river / (h * f.length_m);
     } else {
+      const double h = v_face_depth_m(m, n, level_m);
       out.v_transport_m3s[f.a] = q;
-      out.v_mps[f.a] = static_cast<float>(q / (v_face_depth_m(m, n, level_m) * f.length_m));
+      out.v_mps[f.a] = static_cast<float>(q / (h * f.length_m));
       out.v_wet[f.a] = 1;
+      out.v_depth_m[f.a] = static_cast<float>(h);
+      river_v[f.a] = river / (h * f.length_m);
     }
+  }
+  // The river's speed at each cell from its four faces, and each face's seaward share of it.
+  std::vector<double> river_speed(n_cells, 0.0);
+  for (std::size_t k = 0; k < n_cells; ++k) {
+    const int m = int(k % M), n = int(k / M);
+    const double u = 0.5 * (river_u[k] + (m > 0 ? river_u[k - 1] : 0.0));
+    const double v = 0.5 * (river_v[k] + (n > 0 ? river_v[k - M] : 0.0));
+    river_speed[k] = std::hypot(u, v);
+  }
+  for (const Face& f : faces_) {
+    if (!(connected_[f.a] && connected_[f.b]) || !(cells_.inside[f.a] && cells_.inside[f.b])) continue;
+    const double scale = std::max(river_speed[f.a], river_speed[f.b]);
+    if (!(scale > 0)) continue;
+    const double share = std::clamp((f.u ? river_u : river_v)[f.a] / scale, -1.0, 1.0);
+    (f.u ? out.u_seaward : out.v_seaward)[f.a] = static_cast<float>(share);
   }
   std::size_t fed = 0;
   for (const RiverFace& r : river_faces_) fed += connected_[r.cell];

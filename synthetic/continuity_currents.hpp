@@ -34,6 +34,13 @@ struct StaggeredFlow {
   std::vector<float> u_mps, v_mps;
   std::vector<int> u_wet, v_wet;  // KFU, KFV
   std::vector<std::uint8_t> cell_wet;
+  // The seaward direction at each face, from the river's share of the flow (which runs to the
+  // sea everywhere in the estuary): its face speed over the larger of the speeds of the two
+  // cells it joins, in [-1, 1]; 0 outside the mouth. What the exchange flow of a layered
+  // forecast follows (synthetic/vertical_structure.hpp).
+  std::vector<float> u_seaward, v_seaward;
+  // The water depth at each face (m), as the face speeds were computed with.
+  std::vector<float> u_depth_m, v_depth_m;
 };
 
 class ContinuityCurrents {

@@ -15,12 +15,13 @@ std::string epoch_units(UtcSeconds epoch) {
 }  // namespace
 
 Delft3DMapWriter::Delft3DMapWriter(const std::filesystem::path& path, const Delft3DMapGrid& g, std::size_t times,
-                                   UtcSeconds epoch, const std::map<std::string, std::string>& attributes)
-    : output_(path), nc_(NcFile::create(output_.temporary())), m_(g.m), n_(g.n), epoch_(epoch) {
+                                   UtcSeconds epoch, const std::map<std::string, std::string>& attributes,
+                                   const VerticalStructure& layers)
+    : output_(path), nc_(NcFile::create(output_.temporary())), m_(g.m), n_(g.n), epoch_(epoch), layers_(layers) {
   nc_.define_dim("time", times);
   nc_.define_dim("N", std::size_t(g.n));
   nc_.define_dim("M", std::size_t(g.m));
-  nc_.define_dim("KMAXOUT_RESTR", 1);
+  nc_.define_dim("KMAXOUT_RESTR", std::size_t(layers.layers));
   nc_.define_var("time", NC_DOUBLE, {"time"});
   nc_.put_att("time", "standard_name", "time");
   nc_.put_att("time", "units", epoch_units(epoch));
@@ -52,6 +53,11 @@ Delft3DMapWriter::Delft3DMapWriter(const std::filesystem::path& path, const Delf
                                     (v[0] == 'U' ? "U" : "V") + "-point (synthetic)");
     nc_.put_att(v, "units", "m/s");
   }
+  if (layers.layers > 1) {
+    nc_.define_var("THICK", NC_FLOAT, {"KMAXOUT_RESTR"});
+    nc_.put_att("THICK", "long_name", "Fraction part of layer thickness of total water-height");
+    nc_.put_att("THICK", "units", "[ .01*% ]");
+  }
   for (const char* v : {"KFU", "KFV"}) {
     nc_.define_var(v, NC_INT, {"time", "N", "M"}, true);
     nc_.put_att(v, "long_name", std::string("Non-active/active in ") + (v[2] == 'U' ? "U" : "V") + "-point");
@@ -67,6 +73,11 @@ Delft3DMapWriter::Delft3DMapWriter(const std::filesystem::path& path, const Delf
   nc_.write("KCS", g.kcs.data());
   f.assign(g.dps0_m.begin(), g.dps0_m.end());
   nc_.write("DPS0", f.data());
+  if (layers.layers > 1) {
+    const std::vector<double> t = layers.thickness();
+    const std::vector<float> thick(t.begin(), t.end());
+    nc_.write("THICK", thick.data());
+  }
   active_ = g.kcs;
 }
 
@@ -77,8 +88,17 @@ void Delft3DMapWriter::write_step(std::size_t k, UtcSeconds t, double level_m, c
   nc_.check(nc_put_vara_double(nc_.id(), nc_.var("time"), start1, one, &seconds), "writing 'time'");
   std::vector<float> level(cells, static_cast<float>(level_m));
   nc_.write_slab("S1", {k, 0, 0}, {1, std::size_t(n_), std::size_t(m_)}, level.data());
-  nc_.write_slab("U1", {k, 0, 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, flow.u_mps.data());
-  nc_.write_slab("V1", {k, 0, 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, flow.v_mps.data());
+  if (layers_.layers == 1) {
+    nc_.write_slab("U1", {k, 0, 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, flow.u_mps.data());
+    nc_.write_slab("V1", {k, 0, 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, flow.v_mps.data());
+  } else {
+    std::vector<float> u, v;
+    for (int l = 0; l < layers_.layers; ++l) {
+      layers_.layer_currents(flow, l, u, v);
+      nc_.write_slab("U1", {k, std::size_t(l), 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, u.data());
+      nc_.write_slab("V1", {k, std::size_t(l), 0, 0}, {1, 1, std::size_t(n_), std::size_t(m_)}, v.data());
+    }
+  }
   const std::size_t start[3] = {k, 0, 0}, count[3] = {1, std::size_t(n_), std::size_t(m_)};
   nc_.check(nc_put_vara_int(nc_.id(), nc_.var("KFU"), start, count, flow.u_wet.data()), "writing 'KFU'");
   nc_.check(nc_put_vara_int(nc_.id(), nc_.var("KFV"), start, count, flow.v_wet.data()), "writing 'KFV'");

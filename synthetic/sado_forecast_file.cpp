@@ -56,7 +56,7 @@ void write_synthetic_sado_forecast(const Scenario& s) {
 
   ContinuitySettings settings;
   const std::size_t times = static_cast<std::size_t>(std::floor(syn.duration_s / syn.step_s + 1e-9)) + 1;
-  const std::map<std::string, std::string> attributes{
+  std::map<std::string, std::string> attributes{
       {"title", "Synthetic Delft3D-FLOW map file of the Sado estuary (tideplan)"},
       {"source", std::string("tideplan-synth-forecast ") + kVersion + " (commit " + kGitCommit +
                      "): SYNTHETIC currents, not a hydrodynamic model run"},
@@ -69,7 +69,16 @@ void write_synthetic_sado_forecast(const Scenario& s) {
       {"tideplan_scenario", s.name},
       {"tideplan_river_discharge_m3s", std::to_string(settings.river_discharge_m3s)},
   };
-  Delft3DMapWriter writer(synthetic_forecast_path(s), model.map_grid, times, kProductStart, attributes);
+  if (syn.layers > 1) {
+    attributes["tideplan_vertical_structure"] =
+        std::to_string(syn.layers) + " equal sigma layers: the depth-averaged current times (z/h)^(1/7) normalised to a "
+        "layer mean of 1, plus an exchange flow of " + std::to_string(syn.exchange_speed_mps) +
+        " m/s x h/(h + 5 m) x (2 z/h - 1) along the river's seaward direction (out at the surface, in at the bed)";
+  }
+  VerticalStructure layers;
+  layers.layers = syn.layers;
+  layers.exchange_speed_mps = syn.exchange_speed_mps;
+  Delft3DMapWriter writer(synthetic_forecast_path(s), model.map_grid, times, kProductStart, attributes, layers);
   Progress progress("synthetic forecast");
   // Each time step is a function of the tide's level alone (the wet set and the factorisation
   // of that level), so the threads take turns over the times, each with a model of its own

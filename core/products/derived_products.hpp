@@ -12,6 +12,7 @@
 #include "core/mission.hpp"
 #include "core/grid/plane_grid.hpp"
 #include "core/products/deployment.hpp"
+#include "core/products/depth_plan.hpp"
 #include "core/products/energy_plan.hpp"
 #include "core/products/ensemble_products.hpp"
 #include "core/products/isochrone_maps.hpp"
@@ -86,6 +87,7 @@ struct DerivedProducts {
   std::optional<MissionProducts> mission;  // with a `mission:` section
   std::optional<EnsembleSummary> ensemble;  // with an `ensemble:` section (its maps are layers)
   std::optional<EnergyPlan> energy;  // with energy plans (their maps are layers, the path a trajectory)
+  std::optional<DepthSummary> depth;  // with travel depths (their maps are layers)
 
   const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/artefacts/depth_summary.hpp"
 #include "io/artefacts/energy_plan_summary.hpp"
 #include "io/artefacts/ensemble_summary.hpp"
 #include "io/artefacts/mission_schedules.hpp"
@@ -231,6 +232,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     if (a.mission) define_mission_schedules(nc, *a.mission);
     if (a.ensemble) define_ensemble_summary(nc, *a.ensemble);
     if (a.energy) define_energy_plan(nc, *a.energy);
+    if (a.depth) define_depth_summary(nc, *a.depth);
     nc.end_definitions();
     write_plane_axes(nc, g);
 
@@ -450,6 +452,7 @@ MapsArtefact read_maps(const fs::path& path) {
   a.mission = read_mission_schedules(nc);
   a.ensemble = read_ensemble_summary(nc);
   a.energy = read_energy_plan(nc);
+  a.depth = read_depth_summary(nc);
   return a;
 }
 

@@ -11,6 +11,7 @@
 #include "io/geo/projection.hpp"
 #include "io/readers/model_layouts.hpp"
 #include "io/scenario/ensemble_spec.hpp"
+#include "io/scenario/depth_spec.hpp"
 #include "io/scenario/energy_spec.hpp"
 #include "io/scenario/mission_spec.hpp"
 #include "io/scenario/scenario_keys.hpp"
@@ -60,6 +61,10 @@ void read_forecast(const ScenarioFile& f, Scenario& s) {
   syn.step_s = f.duration_s("forecast.synthetic.step");
   syn.resolution_m = f.positive_at_most("forecast.synthetic.resolution_m", kMaxSyntheticResolutionM, "m");
   if (!(syn.step_s > 0)) f.fail("forecast.synthetic.step", "a positive duration");
+  syn.layers = f.integer("forecast.synthetic.layers");
+  if (syn.layers < 1 || syn.layers > 50) f.fail("forecast.synthetic.layers", "a number of sigma layers from 1 to 50");
+  syn.exchange_speed_mps = f.non_negative("forecast.synthetic.exchange_speed_mps");
+  if (syn.exchange_speed_mps > 2) f.fail("forecast.synthetic.exchange_speed_mps", "an exchange flow of at most 2 m/s");
   if (syn.enabled && s.forecast.path.empty()) s.forecast.path = (s.work_dir / kSyntheticForecastFile).string();
   syn.land_mask = f.file_path("forecast.synthetic.land_mask");
   if (syn.enabled && !fs::exists(syn.land_mask))
@@ -261,6 +266,7 @@ Scenario read_scenario(const fs::path& scenario_file, const fs::path& defaults_f
   s.vehicle.min_depth_m = f.non_negative("vehicle.min_depth_m");
   if (s.vehicle.min_depth_m > kMaxDepthM) f.fail("vehicle.min_depth_m", "a depth of at most 11000 m");
   read_energy(f, s);
+  read_depth(f, s);
   s.target.centre = read_place(f, "target", true);
   s.target.radius_m = f.positive_at_most("target.radius_m", kMaxRadiusM, "m");
   read_window(f, s);

@@ -12,6 +12,7 @@
 #include "core/clock.hpp"
 #include "core/products/ensemble_products.hpp"
 #include "core/running_cost.hpp"
+#include "core/travel_depths.hpp"
 #include "core/solver/solver_settings.hpp"
 #include "io/scenario/scenario_file.hpp"
 
@@ -45,6 +46,8 @@ struct ForecastSpec {
     UtcSeconds start = 0;
     double duration_s = 0, step_s = 600, resolution_m = 100;
     std::filesystem::path land_mask;  // GDAL raster, lon/lat, nonzero = land
+    int layers = 1;                   // sigma layers (synthetic/vertical_structure.hpp)
+    double exchange_speed_mps = 0.15;  // of the estuarine exchange flow in layered files
   } synthetic;
 };
 
@@ -74,11 +77,23 @@ struct EnergySpec {
   std::vector<double> pareto_time_weights;
 };
 
+// The travel depth as a decision (vehicle.depths_m with two or more depths; docs/depth.md): a
+// current and obstacles per depth, the vehicle diving, climbing and holding a depth where it pays.
+struct DepthSpec {
+  TravelDepths travel;
+  // A depth is an obstacle where the water column (with the water level) is shallower than it
+  // plus this.
+  double bottom_clearance_m = 1;
+  // The water depth a vehicle at travel depth k needs.
+  double min_water_m(std::size_t k) const { return travel.depths_m[k] + bottom_clearance_m; }
+};
+
 struct VehicleSpec {
   std::string name;
   double speed_mps = 1;
   double min_depth_m = 0;
   std::optional<EnergySpec> energy;
+  std::optional<DepthSpec> depth;
   // The energy plans' running cost (energy must be set).
   RunningCost energy_cost() const { return energy_cost(energy->time_weight_j_per_s); }
   RunningCost energy_cost(double time_weight_j_per_s) const {
