@@ -96,6 +96,31 @@ TEST_CASE("ROMS s-layers: surface is the last s_rho, depth_average weighs the la
   REQUIRE(centre_current_error(f, ingest_forecast(roms_scenario(d3, f, "5m")).forecast, 0.5, Centres::off_the_edge) < 1e-4);
 }
 
+TEST_CASE("ROMS s-coordinates, Vtransform 1 and 2: a current at a depth from the rho levels, to 1e-3 m/s") {
+  // A stretched grid (Song-Haidvogel, theta_s 6, theta_b 0.4) of 6 levels in 20 m of water
+  // with the tide 0.8 m up, and a current falling linearly with depth: at a travel depth the
+  // levels around it give the analytic value exactly where they are placed right (taken midway
+  // between the w levels instead, they err by up to 6.8e-3 m/s here).
+  for (int vt : {1, 2}) {
+    ModelFixture f;
+    f.times_s = every_10min(3);
+    f.roms_layers = 6;
+    f.roms_s = ModelFixture::RomsSCoordinates{vt, vt == 1 ? 5.0 : 10.0, 6.0};
+    f.depth = [](int, int) { return 20.0; };
+    f.level = [](double) { return 0.8; };
+    f.roms_profile = [](double depth_m) { return 1 - 0.04 * depth_m; };
+    for (double depth : {3.0, 7.5, 14.0}) {
+      const auto d = temp_dir("roms-s-" + std::to_string(vt) + "-" + std::to_string(int(depth)));
+      char layer[16];
+      std::snprintf(layer, sizeof layer, "%gm", depth);
+      const double want = 1 - 0.04 * depth;
+      const double e = centre_current_error(f, ingest_forecast(roms_scenario(d, f, layer)).forecast, want, Centres::off_the_edge);
+      std::printf("ROMS Vtransform %d, %s: error %.2e m/s\n", vt, layer, e);
+      CHECK(e < 1e-3);
+    }
+  }
+}
+
 TEST_CASE("ROMS land (mask_rho) is neither wet nor given a current") {
   const auto dir = temp_dir("roms-land");
   ModelFixture f;

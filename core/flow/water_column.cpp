@@ -5,7 +5,7 @@
 namespace tideplan {
 
 void layer_weights(const CurrentLayer& layer, const double* fractions, int layers,
-                   double water_depth_m, double* weights) {
+                   double water_depth_m, double* weights, const double* centres) {
   std::fill(weights, weights + layers, 0.0);
   switch (layer.kind) {
     case CurrentLayer::Kind::surface: weights[0] = 1; return;
@@ -17,7 +17,7 @@ void layer_weights(const CurrentLayer& layer, const double* fractions, int layer
   // Layer centres as depths below the surface.
   double top = 0, previous_centre = 0;
   for (int k = 0; k < layers; ++k) {
-    const double centre = (top + 0.5 * fractions[k]) * water_depth_m;
+    const double centre = (centres ? centres[k] : top + 0.5 * fractions[k]) * water_depth_m;
     if (layer.depth_m <= centre) {
       if (k == 0) {
         weights[0] = 1;

@@ -15,7 +15,10 @@ struct CurrentLayer {
 // Weights (summing to 1) of `layers` layers ordered from the surface down, whose thicknesses
 // are `fractions` of the water column (summing to 1). A depth between two layer centres is
 // interpolated linearly; above the first centre or below the last it takes that layer.
+// `centres`: where each layer's value is given, as fractions of the column below the surface
+// (ROMS's rho levels, which a stretched grid does not place midway between its w levels);
+// nullptr: midway.
 void layer_weights(const CurrentLayer& layer, const double* fractions, int layers,
-                   double water_depth_m, double* weights);
+                   double water_depth_m, double* weights, const double* centres = nullptr);
 
 }  // namespace tideplan

@@ -132,6 +132,23 @@ std::string energy_json(const Projection& proj, const EnergyPlan& e, const std::
   return j.str();
 }
 
+// What choosing the travel depth saves (docs/depth.md).
+std::string depth_json(const Projection& proj, const PlaneGrid& g, const DepthSummary& d) {
+  std::ostringstream j;
+  j << "{\"depths_m\": [";
+  for (std::size_t k = 0; k < d.depths_m.size(); ++k) j << (k ? ", " : "") << num(d.depths_m[k]);
+  j << "], \"vertical_speed_mps\": " << num(d.vertical_speed_mps) << ", \"cells\": " << d.cells
+    << ", \"median_saving_s\": " << num(d.median_saving_s) << ", \"p95_saving_s\": " << num(d.p95_saving_s)
+    << ", \"max_saving_s\": " << num(d.max_saving_s) << ", \"max_saving_share\": " << num(d.max_saving_share)
+    << ", \"max_saving_position\": " << position(proj, g.x(d.max_saving_i), g.y(d.max_saving_j))
+    << ", \"cells_saving_minute\": " << d.cells_saving_minute
+    << ", \"median_vs_depth_average_s\": " << num(d.median_vs_average_s)
+    << ", \"cells_depth_average_off_minute\": " << d.cells_average_off_minute << ", \"cells_starting_at\": [";
+  for (std::size_t k = 0; k < d.cells_starting_at.size(); ++k) j << (k ? ", " : "") << d.cells_starting_at[k];
+  j << "]}";
+  return j.str();
+}
+
 }  // namespace
 
 void write_export_summary(const std::filesystem::path& path, const Scenario& s, const ExportProvenance& prov,
@@ -192,6 +209,7 @@ void write_export_summary(const std::filesystem::path& path, const Scenario& s, 
   j << ",\n  \"ensemble\": " << (maps.ensemble ? ensemble_json(proj, *maps.ensemble) : "null");
   // schedule: [seconds since departure, speed through the water (m/s), energy used (Wh)] per point.
   j << ",\n  \"energy\": " << (maps.energy ? energy_json(proj, *maps.energy, trajectories) : "null");
+  j << ",\n  \"depth\": " << (maps.depth ? depth_json(proj, maps.grid, *maps.depth) : "null");
   j << ",\n  \"rasters\": [";
   for (std::size_t k = 0; k < rasters.size(); ++k) j << (k ? ", " : "") << quoted(rasters[k]);
   j << "]\n}\n";

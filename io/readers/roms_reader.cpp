@@ -18,7 +18,8 @@ class RomsReader final : public ModelFileReader {
                          {"mask_rho", "mask_rho"}, {"mask_u", "mask_u"}, {"mask_v", "mask_v"},
                          {"wetdry_mask_rho", "wetdry_mask_rho"}, {"wetdry_mask_u", "wetdry_mask_u"},
                          {"wetdry_mask_v", "wetdry_mask_v"}, {"u", "u"}, {"v", "v"}, {"water_level", "zeta"},
-                         {"depth", "h"}, {"s_w", "s_w"}, {"Cs_w", "Cs_w"}, {"hc", "hc"}, {"Vtransform", "Vtransform"}},
+                         {"depth", "h"}, {"s_w", "s_w"}, {"Cs_w", "Cs_w"},
+                         {"s_rho", "s_rho"}, {"Cs_r", "Cs_r"}, {"hc", "hc"}, {"Vtransform", "Vtransform"}},
                         spec) {
     times_ = read_model_times(file_, names_["time"]);
     const auto shape = file_.var_shape(names_["lon"]);
@@ -91,7 +92,8 @@ class RomsReader final : public ModelFileReader {
         if (!mask[p] || (!wd.empty() && wd[k * nf + p] != 1.0f)) return f;
         f.wet = true;
         const double depth = grid_.bed_depth_m.empty() ? 0 : grid_.bed_depth_m[centre] + (has_level_ ? zeta[k * n + centre] : 0.0f);
-        layer_weights(layer_, &fractions_[K * centre], int(K), depth, w.data());
+        layer_weights(layer_, &fractions_[K * centre], int(K), depth, w.data(),
+                      centres_.empty() ? nullptr : &centres_[K * centre]);
         double value = 0;
         for (std::size_t l = 0; l < K; ++l) {
           if (w[l] == 0) continue;
@@ -170,11 +172,24 @@ class RomsReader final : public ModelFileReader {
     const auto s = read_cf_doubles(file_, names_["s_w"]), C = read_cf_doubles(file_, names_["Cs_w"]);
     const double hc = file_.has_var(names_["hc"]) ? read_cf_doubles(file_, names_["hc"]).at(0) : 0.0;
     const double vt = file_.has_var(names_["Vtransform"]) ? read_cf_doubles(file_, names_["Vtransform"]).at(0) : 2.0;
+    if (vt != 1 && vt != 2) file_.fail("variable '" + names_["Vtransform"] + "' must be 1 or 2 (got " + std::to_string(vt) + ")");
+    // The rho levels, where u and v are given: without s_rho and Cs_r, midway between w levels.
+    const bool rho_levels = file_.has_var(names_["s_rho"]) && file_.has_var(names_["Cs_r"]);
+    std::vector<double> sr, Cr;
+    if (rho_levels) {
+      require_shape(file_, names_["s_rho"], {K}, "(s_rho) = (" + std::to_string(K) + ")");
+      require_shape(file_, names_["Cs_r"], {K}, "(s_rho) = (" + std::to_string(K) + ")");
+      sr = read_cf_doubles(file_, names_["s_rho"]), Cr = read_cf_doubles(file_, names_["Cs_r"]);
+      centres_.assign(n * K, 0.0);
+    }
+    // Both transforms give z = zeta + (zeta + h) S(s, C) below the surface, S in [-1, 0]: the
+    // fractions of the column do not depend on zeta.
     for (std::size_t p = 0; p < n; ++p) {
       const double h = grid_.bed_depth_m[p];
       if (!(h > 0)) continue;
-      auto S = [&](std::size_t k) { return vt == 1 ? (hc * s[k] + (h - hc) * C[k]) / h : (hc * s[k] + h * C[k]) / (hc + h); };
-      for (std::size_t l = 0; l < K; ++l) fractions_[p * K + l] = S(K - l) - S(K - 1 - l);
+      auto S = [&](double sk, double Ck) { return vt == 1 ? (hc * sk + (h - hc) * Ck) / h : (hc * sk + h * Ck) / (hc + h); };
+      for (std::size_t l = 0; l < K; ++l) fractions_[p * K + l] = S(s[K - l], C[K - l]) - S(s[K - 1 - l], C[K - 1 - l]);
+      for (std::size_t l = 0; rho_levels && l < K; ++l) centres_[p * K + l] = -S(sr[K - 1 - l], Cr[K - 1 - l]);
     }
   }
 
@@ -182,6 +197,7 @@ class RomsReader final : public ModelFileReader {
   std::vector<std::uint8_t> mask_rho_, mask_u_, mask_v_;
   std::size_t layers_ = 1;
   std::vector<double> fractions_;
+  std::vector<double> centres_;  // [cell][layer], surface first: rho levels as fractions below the surface
   bool has_level_ = false;
 };
 

@@ -10,7 +10,8 @@ import os
 import re
 import sys
 
-FIGURE_ORDER = ["energy_schedule", "energy_pareto", "qgis_energy", "energy_to_target", "energy_saving", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+FIGURE_ORDER = ["energy_schedule", "energy_pareto", "qgis_energy", "energy_to_target", "energy_saving",
+                "depth_saving", "depth_at_departure", "depth_vs_depth_average", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
                 "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
@@ -50,6 +51,12 @@ CAPTIONS = {
                     "greedy (dashed orange) legs and the sites to scale.",
 }
 CAPTIONS.update({
+    "depth_saving": "Time the vehicle saves by choosing its travel depth on the way (diving where the ebb runs "
+                    "slower at depth, climbing where the surface carries it), against the best single depth held "
+                    "throughout; each leaving at its own best departure.",
+    "depth_at_departure": "The travel depth to dive to after launch, leaving at the best departure t*_D.",
+    "depth_vs_depth_average": "The plan on the depth-averaged current (what a 2-D plan sees) minus the depth plan: "
+                              "red where the 2-D plan promises a slower trip, blue a faster one than any depth gives.",
     "ensemble_arrivals": "The best deployment's arrival time in each forecast member: steered by the member's own "
                          "value function (what a vehicle re-planning on that forecast would do) and flown by the "
                          "central plan's headings (what a vehicle that does not re-plan would do); the central "
@@ -159,6 +166,25 @@ def energy_section(e):
         out.append("<p>The trade-off from the same place: the plan of least energy plus the time weight times the "
                    "time under way, for each weight.</p>")
         out.append(table(rows, ["time weight", "leaves (UTC)", "under way", "energy (Wh)"]))
+    return out
+
+
+def depth_section(d):
+    """Travel depth: where and by how much choosing the depth beats the best single depth."""
+    depths = ", ".join("%g m" % z for z in d["depths_m"])
+    starts = ", ".join("%g m: %d" % (z, c) for z, c in zip(d["depths_m"], d["cells_starting_at"]))
+    out = ["<h2>Travel depth: the vehicle choosing its depth</h2>",
+           "<div class=best><p>Travelling at %s below the surface, diving and climbing at %.2f m/s where that "
+           "pays: of %d cells that reach the target, choosing the depth saves <b>more than a minute in %d</b> "
+           "against the best single depth held throughout; <b>at most %s (%.0f %%)</b>, from %s. Median %s, 95th "
+           "percentile %s.</p><p>Against the plan on the depth-averaged current (a 2-D plan): median %s %s; "
+           "more than a minute apart in %d cells.</p><p class=meta>Best depth to dive to at t*_D, cells: %s.</p>"
+           "</div>" % (esc(depths), d["vertical_speed_mps"], d["cells"], d["cells_saving_minute"],
+                       esc(duration(d["max_saving_s"])), 100 * d["max_saving_share"],
+                       esc(position(d["max_saving_position"])), esc(duration(max(0, d["median_saving_s"]))),
+                       esc(duration(max(0, d["p95_saving_s"]))), esc(duration(abs(d["median_vs_depth_average_s"]))),
+                       "faster choosing the depth" if d["median_vs_depth_average_s"] >= 0 else "slower choosing the depth",
+                       d["cells_depth_average_off_minute"], esc(starts))]
     return out
 
 
@@ -299,6 +325,8 @@ def report(work):
         parts.append("<p class=warn>No candidate cell (%s) can reach the target within the window.</p>" % esc(area))
     if ex.get("energy"):
         parts.extend(energy_section(ex["energy"]))
+    if ex.get("depth"):
+        parts.extend(depth_section(ex["depth"]))
     if ex.get("ensemble"):
         parts.extend(ensemble_section(ex["ensemble"]))
     t = ex.get("target", {})

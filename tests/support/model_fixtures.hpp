@@ -4,6 +4,7 @@
 // given in that plane, and the layout's own staggering, grid angles, masks and packing.
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,26 @@ struct ModelFixture {
   std::function<bool(double t, int r, int c)> dry = [](double, int, int) { return false; };
   bool pack_currents = false;  // as short integers with scale_factor, add_offset, _FillValue
   int roms_layers = 1;         // ROMS s_rho layers; the current shrinks by half a layer at a time downwards
+  // ROMS s-coordinates (s_w, Cs_w, s_rho, Cs_r, hc, Vtransform) on a Song-Haidvogel stretching;
+  // with them the current at each rho level is `roms_profile`(its depth below the surface, m)
+  // times `current` instead of the halving above.
+  struct RomsSCoordinates {
+    int vtransform = 2;
+    double hc = 10, theta_s = 3, theta_b = 0.4;
+    // Song and Haidvogel (1994): C(s) for s in [-1, 0].
+    double stretching(double s) const {
+      return (1 - theta_b) * std::sinh(theta_s * s) / std::sinh(theta_s) +
+             theta_b * (std::tanh(theta_s * (s + 0.5)) / (2 * std::tanh(0.5 * theta_s)) - 0.5);
+    }
+    // Depth below the surface of level (s, C) in a column of bed depth h and level zeta.
+    double depth_m(double s, double C, double h, double zeta) const {
+      const double z = vtransform == 1 ? hc * s + (h - hc) * C + zeta * (1 + (hc * s + (h - hc) * C) / h)
+                                       : zeta + (zeta + h) * (hc * s + h * C) / (hc + h);
+      return zeta - z;
+    }
+  };
+  std::optional<RomsSCoordinates> roms_s;
+  std::function<double(double depth_m)> roms_profile = [](double) { return 1.0; };
   bool roms_wetdry = false;    // ROMS: write wetdry_mask_rho/_u/_v from `dry` (else dry cells are not marked)
   // Delft3D: THICK, the layers' shares of the water column from the surface down (empty: a
   // 2-D run). The current in layer l (0 = surface) is 1 / (1 + l) times `current`.
@@ -286,7 +307,11 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
     const double ts = f.times_s[t] * f.seconds_per_unit;
     for (std::size_t k = 0; k < n; ++k) zeta[t * n + k] = static_cast<float>(f.level(ts));
     for (std::size_t l = 0; l < K; ++l) {
-      const double factor = std::pow(0.5, double(K - 1 - l));  // l = K - 1 is the surface
+      double factor = std::pow(0.5, double(K - 1 - l));  // l = K - 1 is the surface
+      if (f.roms_s) {  // uniform bed depth and level in a fixture: one depth per rho level
+        const double sr = -1 + (l + 0.5) / double(K);
+        factor = f.roms_profile(f.roms_s->depth_m(sr, f.roms_s->stretching(sr), f.depth(0, 0), f.level(ts)));
+      }
       for (std::size_t j = 0; j < E; ++j)
         for (std::size_t i = 0; i + 1 < X; ++i) {
           const PlaneVector at = grid_point(s, double(j), i + 0.5);
@@ -334,6 +359,15 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   nc.put_att("u", "_FillValue", 1e37);
   nc.define_var("v", NC_DOUBLE, {"ocean_time", "s_rho", "eta_v", "xi_v"});
   nc.put_att("v", "_FillValue", 1e37);
+  if (f.roms_s) {
+    nc.define_dim("s_w", K + 1);
+    nc.define_var("s_w", NC_DOUBLE, {"s_w"});
+    nc.define_var("Cs_w", NC_DOUBLE, {"s_w"});
+    nc.define_var("s_rho", NC_DOUBLE, {"s_rho"});
+    nc.define_var("Cs_r", NC_DOUBLE, {"s_rho"});
+    nc.define_var("hc", NC_DOUBLE, {});
+    nc.define_var("Vtransform", NC_INT, {});
+  }
   if (f.roms_wetdry) {
     nc.define_var("wetdry_mask_rho", NC_FLOAT, {"ocean_time", "eta_rho", "xi_rho"});
     nc.define_var("wetdry_mask_u", NC_FLOAT, {"ocean_time", "eta_u", "xi_u"});
@@ -351,6 +385,17 @@ inline void write_roms(const std::string& path, const ModelFixture& f) {
   nc.write("zeta", zeta.data());
   nc.write("u", U.data());
   nc.write("v", V.data());
+  if (f.roms_s) {
+    std::vector<double> sw(K + 1), Cw(K + 1), sr(K), Cr(K);
+    for (std::size_t k = 0; k <= K; ++k) sw[k] = -1 + k / double(K), Cw[k] = f.roms_s->stretching(sw[k]);
+    for (std::size_t k = 0; k < K; ++k) sr[k] = -1 + (k + 0.5) / double(K), Cr[k] = f.roms_s->stretching(sr[k]);
+    nc.write("s_w", sw.data());
+    nc.write("Cs_w", Cw.data());
+    nc.write("s_rho", sr.data());
+    nc.write("Cs_r", Cr.data());
+    nc.write("hc", &f.roms_s->hc);
+    nc.write("Vtransform", &f.roms_s->vtransform);
+  }
   if (f.roms_wetdry) {
     nc.write("wetdry_mask_rho", wd_rho.data());
     nc.write("wetdry_mask_u", wd_u.data());
