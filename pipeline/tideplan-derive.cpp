@@ -89,11 +89,15 @@ void run(const StageContext& ctx) {
     derive_energy_products(request, *values.energy, values.pareto, CurrentSampler(flow), out, notes);
   if (s.vehicle.depth) {
     std::vector<ValueFunction> chosen, held;
+    std::vector<FlowField> flows;
     for (std::size_t k = 0; k < s.vehicle.depth->travel.count(); ++k) {
       chosen.push_back(depth_value(s, k, names::kValue, values));
       held.push_back(depth_value(s, k, kFixedDepthValue, values));
+      flows.push_back(read_flow(travel_depth_artefact(s, k, names::kFlow)));
     }
-    derive_depth_products(request, s.vehicle.depth->travel, chosen, held, out, notes);
+    std::vector<const FlowField*> flow_of;
+    for (const FlowField& f : flows) flow_of.push_back(&f);
+    derive_depth_products(request, s.vehicle.depth->travel, chosen, held, flow_of, out, notes);
   }
   std::optional<EnsembleValueStatistics> ensemble;
   if (s.ensemble.enabled()) {
@@ -124,7 +128,7 @@ StageFiles files(const Scenario& s) {
   StageFiles io{{s.artefact(names::kValue), s.artefact(names::kFlow)}, {s.artefact(names::kMaps)}};
   if (!s.deployment.candidate_area.empty()) io.inputs.push_back(s.deployment.candidate_area);
   for (std::size_t k = 0; s.vehicle.depth && k < s.vehicle.depth->travel.count(); ++k)
-    for (const char* f : {names::kValue, kFixedDepthValue}) io.inputs.push_back(travel_depth_artefact(s, k, f));
+    for (const char* f : {names::kValue, kFixedDepthValue, names::kFlow}) io.inputs.push_back(travel_depth_artefact(s, k, f));
   if (s.ensemble.enabled()) {
     for (int member = 1; member <= static_cast<int>(s.ensemble.count()); ++member)
       for (const char* f : {names::kValue, names::kFlow}) io.inputs.push_back(member_folder(s, member) / f);

@@ -52,17 +52,12 @@ void solve_travel_depths(const Scenario& s, const DepartureWindow& window, const
   const DepthSpec& d = *s.vehicle.depth;
   std::vector<FlowField> flows;
   for (std::size_t k = 0; k < d.travel.count(); ++k) flows.push_back(read_flow(travel_depth_artefact(s, k, names::kFlow)));
-  std::vector<ValueFunction> fixed;
-  for (std::size_t k = 0; k < d.travel.count(); ++k) {
-    Progress progress("solve holding " + travel_depth_label(d.travel.depths_m[k]));
-    fixed.push_back(solve_value_function(flows[k], target, s.vehicle.speed_mps, window, s.solver,
-                                         [&](double f) { progress.update(f); }));
-    progress.finish();
-  }
-  Progress progress("solve choosing the depth");
+  Progress progress("solve choosing the depth, and holding each");
   SolveReport rep;
-  std::vector<ValueFunction> chosen = solve_depth_value_functions(flows, d.travel, target, s.vehicle.speed_mps, window,
-                                                                  s.solver, [&](double f) { progress.update(f); }, &rep);
+  std::vector<ValueFunction> fixed;
+  std::vector<ValueFunction> chosen =
+      solve_depth_value_functions(flows, d.travel, target, s.vehicle.speed_mps, window, s.solver,
+                                  [&](double f) { progress.update(f); }, &rep, &fixed);
   progress.finish();
   for (std::size_t k = 0; k < d.travel.count(); ++k) {
     std::size_t reachable = 0, faster = 0;

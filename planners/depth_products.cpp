@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planners/departure_choice.hpp"
+#include "planners/depth_trajectory.hpp"
 
 namespace tideplan {
 namespace {
@@ -15,6 +16,86 @@ double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+// The depth plan: the candidate cell of least L(t*_D) (ties: the earliest departure, then the
+// first cell), flown choosing the depth, and the best single depth held from there.
+void plan_depth(const DeriveRequest& request, const TravelDepths& depths, const std::vector<ValueFunction>& chosen,
+                const std::vector<const FlowField*>& flows, const std::vector<double>& v_d,
+                const std::vector<double>& t_d, const std::vector<double>& z_d, const std::vector<double>& v_fixed,
+                const std::vector<double>& z_fixed, const std::vector<std::vector<float>>& L_held,
+                const DepartureChoice& choice, double limit, DepthSummary& sum, DerivedProducts& out,
+                std::vector<DeriveNote>& notes) {
+  const PlaneGrid& g = chosen.front().grid;
+  std::size_t best = g.size();
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t p = g.index(i, j);
+      if (!std::isfinite(v_d[p]) || !std::isfinite(z_d[p]) || (!request.candidate.empty() && !request.candidate[p])) continue;
+      if (out.target.contains(g.x(i), g.y(j))) continue;
+      if (best == g.size() || v_d[p] < v_d[best] || (v_d[p] == v_d[best] && t_d[p] < t_d[best])) best = p;
+    }
+  if (best == g.size()) {
+    notes.push_back({true, "travel depth: no candidate cell reaches the target; no depth plan"});
+    return;
+  }
+  const std::size_t k0 = static_cast<std::size_t>(
+      std::find(depths.depths_m.begin(), depths.depths_m.end(), z_d[best]) - depths.depths_m.begin());
+  std::vector<CurrentSampler> currents;
+  std::vector<ValueSampler> values;
+  currents.reserve(flows.size());
+  values.reserve(flows.size());
+  for (std::size_t k = 0; k < flows.size(); ++k) currents.emplace_back(*flows[k]);
+  for (std::size_t k = 0; k < flows.size(); ++k) values.emplace_back(chosen[k], &currents[k]);
+  std::vector<const CurrentSampler*> cp;
+  std::vector<const ValueSampler*> vp;
+  for (std::size_t k = 0; k < flows.size(); ++k) cp.push_back(&currents[k]), vp.push_back(&values[k]);
+  sum.planned = true;
+  sum.x_m = g.x(static_cast<int>(best % g.nx)), sum.y_m = g.y(static_cast<int>(best / g.nx));
+  sum.departure = t_d[best];
+  sum.start_depth_m = z_d[best];
+  sum.predicted_s = v_d[best];
+  DepthPath path = launched_depth_path(vp, cp, depths, out.target, t_d[best], sum.x_m, sum.y_m, k0);
+  path.path.expected_time_s = v_d[best];
+  sum.flown_s = path.path.status == TrajectoryStatus::reached ? path.path.travel_time_s() : std::nan("");
+  sum.depth_changes = path.depth_changes;
+  sum.fixed_s = v_fixed[best];
+  sum.fixed_depth_m = z_fixed[best];
+  sum.fixed_departure = std::nan("");
+  if (std::isfinite(z_fixed[best])) {
+    const std::size_t kf = static_cast<std::size_t>(
+        std::find(depths.depths_m.begin(), depths.depths_m.end(), z_fixed[best]) - depths.depths_m.begin());
+    const BestDeparture h = choice.best(&L_held[kf][best], g.size(), limit);
+    if (h.found) sum.fixed_departure = h.time;
+  }
+  NamedTrajectory t;
+  t.name = "depth/" + request.vehicle_name;
+  t.speed_mps = chosen.front().speed_mps;
+  t.path = std::move(path.path);
+  out.trajectories.push_back(std::move(t));
+  // Where choosing the depth pays most, its path too ("depth-gain/<vehicle>"): how it does.
+  const std::size_t gain = g.index(sum.max_saving_i, sum.max_saving_j);
+  if (sum.max_saving_s > 60 && gain != best && std::isfinite(z_d[gain])) {
+    const std::size_t kg = static_cast<std::size_t>(
+        std::find(depths.depths_m.begin(), depths.depths_m.end(), z_d[gain]) - depths.depths_m.begin());
+    DepthPath p = launched_depth_path(vp, cp, depths, out.target, t_d[gain], g.x(sum.max_saving_i), g.y(sum.max_saving_j), kg);
+    NamedTrajectory tg;
+    tg.name = "depth-gain/" + request.vehicle_name;
+    tg.speed_mps = t.speed_mps;
+    char gbuf[200];
+    std::snprintf(gbuf, sizeof gbuf, "depth-gain path: L predicts %.0f s, flown %.0f s with %d depth changes",
+                  v_d[gain], p.path.status == TrajectoryStatus::reached ? p.path.travel_time_s() : NAN, p.depth_changes);
+    notes.push_back({false, gbuf});
+    tg.path = std::move(p.path);
+    out.trajectories.push_back(std::move(tg));
+  }
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "depth plan: from (%.0f, %.0f) diving to %g m, L predicts %.0f s, flown %.0f s with %d depth changes; "
+                "the best single depth (%g m) from there %.0f s",
+                sum.x_m, sum.y_m, sum.start_depth_m, sum.predicted_s, sum.flown_s, sum.depth_changes, sum.fixed_depth_m,
+                sum.fixed_s);
+  notes.push_back({false, buf});
 }
 
 }  // namespace
@@ -48,7 +129,8 @@ void launch_value(const TravelDepths& depths, const std::vector<ValueFunction>& 
 
 void derive_depth_products(const DeriveRequest& request, const TravelDepths& depths,
                            const std::vector<ValueFunction>& chosen, const std::vector<ValueFunction>& held,
-                           DerivedProducts& out, std::vector<DeriveNote>& notes) {
+                           const std::vector<const FlowField*>& flows, DerivedProducts& out,
+                           std::vector<DeriveNote>& notes) {
   const MapLayer* average = out.layer("time_to_target");
   if (!average) throw std::logic_error("derive_depth_products: the deployment maps come first");
   const ValueFunction& V0 = chosen.front();
@@ -142,6 +224,7 @@ void derive_depth_products(const DeriveRequest& request, const TravelDepths& dep
                 sum.cells, sum.median_saving_s, sum.p95_saving_s, sum.max_saving_s, 100 * sum.max_saving_share,
                 sum.cells_saving_minute);
   notes.push_back({false, buf});
+  plan_depth(request, depths, chosen, flows, v_d, t_d, z_d, v_fixed, z_fixed, L_held, choice, limit, sum, out, notes);
   out.depth = sum;
 }
 

@@ -135,7 +135,8 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
   if (!V0) return tr;  // unreachable: no path
   tr.expected_time_s = *V0;
   tr.status = TrajectoryStatus::lost;
-  const UtcSeconds t_limit = t0 + 1.5 * *V0 + 3600.0;
+  const UtcSeconds t_limit = options.max_duration_s > 0 ? std::min(t0 + options.max_duration_s, t0 + 1.5 * *V0 + 3600.0)
+                                                        : t0 + 1.5 * *V0 + 3600.0;
 
   const Integrator in{value, current, target, r};
   double x = x0, y = y0;

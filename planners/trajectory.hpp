@@ -27,6 +27,9 @@ struct TrajectoryOptions {
   // is tried too, and the quicker of it and the feedback law's way in is kept: next to the
   // disc, in a current as strong as the vehicle, V's gradient is no guide across its cliff.
   const TargetApproach* final_approach = nullptr;
+  // > 0: stop after this long under way (status lost, the last point where it stopped), for a
+  // caller that flies a path in pieces (planners/depth_trajectory.hpp, a depth decision after each).
+  double max_duration_s = 0;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,

@@ -20,6 +20,13 @@ struct DepthSummary {
   std::size_t cells_average_off_minute = 0;
   // Cells whose best start depth at t* is each depth.
   std::vector<std::size_t> cells_starting_at;
+  // The depth plan: the candidate cell of least L, its path flown choosing the depth (the
+  // trajectory "depth/<vehicle>"), and the best single depth held from there.
+  bool planned = false;
+  double x_m = 0, y_m = 0, departure = 0;
+  double start_depth_m = 0, predicted_s = 0, flown_s = 0;
+  int depth_changes = 0;
+  double fixed_depth_m = 0, fixed_departure = 0, fixed_s = 0;  // fixed_s NaN: no single depth reaches
 };
 
 }  // namespace tideplan

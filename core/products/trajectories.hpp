@@ -34,6 +34,9 @@ struct TrajectoryPoint {
   // from this point and the energy used so far, J; NaN for a vehicle at constant speed.
   double speed_through_water_mps = std::numeric_limits<double>::quiet_NaN();
   double energy_used_j = std::numeric_limits<double>::quiet_NaN();
+  // Of a vehicle choosing its travel depth (docs/depth.md): the depth held from this point, m
+  // below the surface; NaN otherwise.
+  double depth_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Trajectory {

@@ -52,10 +52,14 @@ void check_depth_inputs(const std::vector<FlowField>& flows, const TravelDepths&
 std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowField>& flows, const TravelDepths& depths,
                                                        const TargetDisc& target, double speed_mps,
                                                        const DepartureWindow& window, const SolverSettings& settings,
-                                                       const ProgressFn& progress, SolveReport* report) {
+                                                       const ProgressFn& progress, SolveReport* report,
+                                                       std::vector<ValueFunction>* held) {
   check_depth_inputs(flows, depths, settings);
-  if (flows.size() == 1)
-    return {solve_value_function(flows[0], target, speed_mps, window, settings, progress, report)};
+  if (flows.size() == 1) {
+    std::vector<ValueFunction> one{solve_value_function(flows[0], target, speed_mps, window, settings, progress, report)};
+    if (held) *held = one;
+    return one;
+  }
   double vmax = 0;
   for (const FlowField& f : flows) vmax = std::max(vmax, f.max_speed_mps());
   // One schedule for all depths: the step of the strongest current of any.
@@ -63,6 +67,8 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
   const std::size_t K = flows.size();
   std::vector<std::unique_ptr<LayerMarch>> marches;
   for (const FlowField& f : flows) marches.push_back(std::make_unique<LayerMarch>(f, plan));
+  std::vector<std::unique_ptr<LayerMarch>> holding;
+  for (std::size_t k = 0; held && k < flows.size(); ++k) holding.push_back(std::make_unique<LayerMarch>(flows[k], plan));
   const int steps = marches[0]->steps();
   const PlaneGrid& g = flows[0].grid;
   double longest_change = 0;
@@ -82,9 +88,11 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
       own[a] = marches[a]->now();
       own_edges[a] = marches[a]->edge_now();
     }
+    for (auto& h : holding) h->step(k);
     for (std::size_t a = 0; a < K; ++a) {
       flows[a].currents_at(t, u_a, v_a);
       std::vector<float>& now = marches[a]->now();
+      const std::vector<float>& clearance_a = marches[a]->clearance_now();
       std::vector<float>& edge_now = marches[a]->edge_now();
       for (std::size_t b = 0; b < K; ++b) {
         if (b == a) continue;
@@ -119,7 +127,8 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
         for (int j = 0; j < g.ny; ++j)
           for (int i = 0; i < g.nx; ++i) {
             const std::size_t p = g.index(i, j);
-            if (marches[a]->in_target(p)) continue;
+            // Not in the disc, nor where depth a is no water (too shallow for it).
+            if (marches[a]->in_target(p) || !(clearance_a[p] > 0)) continue;
             float value;
             if (tau == 0) value = own[b][p];
             else {
@@ -129,14 +138,30 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
             }
             if (value >= 0 && value < now[p]) now[p] = value;
           }
-        // A shore point changes depth where it is (its water end's drift would leave the bank).
+        // A shore point changes depth where it is (its water end's drift would leave the bank),
+        // on edges that depth a's shoreline crosses.
         for (std::size_t e = 0; e < edge_now.size(); ++e) {
+          std::size_t ea, eb;
+          edge_nodes(g, e, ea, eb);
+          if ((clearance_a[ea] > 0) == (clearance_a[eb] > 0)) continue;
           const float a0 = e0[e], a1 = e1[e];
           if (!(a0 < kInvalid) || !(a1 < kInvalid) || a0 < 0 || a1 < 0) continue;
           const float value = static_cast<float>(tau + (1 - w1) * a0 + w1 * a1);
           if (value < edge_now[e]) edge_now[e] = value;
         }
       }
+    }
+    // Holding the depth is one way the choice may go: where the held march came out lower (its
+    // flown approaches keep seeds of their own, and the bicubic step is not monotone), its value
+    // stands, so that choosing is never slower than holding.
+    for (std::size_t a = 0; a < holding.size(); ++a) {
+      std::vector<float>& now = marches[a]->now();
+      const std::vector<float>& h = holding[a]->now();
+      for (std::size_t p = 0; p < now.size(); ++p) now[p] = std::min(now[p], h[p]);
+      std::vector<float>& edge_now = marches[a]->edge_now();
+      const std::vector<float>& he = holding[a]->edge_now();
+      for (std::size_t e = 0; e < edge_now.size(); ++e) edge_now[e] = std::min(edge_now[e], he[e]);
+      holding[a]->finish(k);
     }
     for (std::size_t a = 0; a < K; ++a) {
       marches[a]->finish(k);
@@ -155,6 +180,10 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
   }
   std::vector<ValueFunction> out;
   for (auto& m : marches) out.push_back(m->take());
+  if (held) {
+    held->clear();
+    for (auto& h : holding) held->push_back(h->take());
+  }
   return out;
 }
 

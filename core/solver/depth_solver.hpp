@@ -15,9 +15,13 @@ namespace tideplan {
 // forecast times. Returns V_k for each depth, in seconds. One depth is solve_value_function, bit
 // for bit. Needs a forecast with several times and the `unreachable` terminal condition
 // (InputError otherwise).
+// `held`: when given, also V of each depth held throughout, marched on the same internal times
+// (the step of the strongest current of any depth), so that the two differ by the choice of
+// depth alone and not by their steps.
 std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowField>& flows, const TravelDepths& depths,
                                                        const TargetDisc& target, double speed_mps,
                                                        const DepartureWindow& window, const SolverSettings& settings,
-                                                       const ProgressFn& progress = {}, SolveReport* report = nullptr);
+                                                       const ProgressFn& progress = {}, SolveReport* report = nullptr,
+                                                       std::vector<ValueFunction>* held = nullptr);
 
 }  // namespace tideplan

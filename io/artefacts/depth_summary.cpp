@@ -22,6 +22,21 @@ const std::vector<Field>& fields() {
   };
   return f;
 }
+// The depth plan's, present when it was planned.
+const std::vector<Field>& plan_fields() {
+  static const std::vector<Field> f = {
+      {"x", &DepthSummary::x_m},
+      {"y", &DepthSummary::y_m},
+      {"departure", &DepthSummary::departure},
+      {"start_depth_m", &DepthSummary::start_depth_m},
+      {"predicted_s", &DepthSummary::predicted_s},
+      {"flown_s", &DepthSummary::flown_s},
+      {"fixed_depth_m", &DepthSummary::fixed_depth_m},
+      {"fixed_departure", &DepthSummary::fixed_departure},
+      {"fixed_s", &DepthSummary::fixed_s},
+  };
+  return f;
+}
 
 }  // namespace
 
@@ -33,6 +48,9 @@ void define_depth_summary(NcFile& nc, const DepthSummary& d) {
   nc.put_att("", "depth_cells_depth_average_off_minute", double(d.cells_average_off_minute));
   nc.put_att("", "depth_max_saving_cell", std::vector<double>{double(d.max_saving_i), double(d.max_saving_j)});
   nc.put_att("", "depth_cells_starting_at", std::vector<double>(d.cells_starting_at.begin(), d.cells_starting_at.end()));
+  if (!d.planned) return;
+  for (const Field& f : plan_fields()) nc.put_att("", std::string("depth_plan_") + f.name, d.*(f.value));
+  nc.put_att("", "depth_plan_depth_changes", double(d.depth_changes));
 }
 
 std::optional<DepthSummary> read_depth_summary(const NcFile& nc) {
@@ -53,6 +71,14 @@ std::optional<DepthSummary> read_depth_summary(const NcFile& nc) {
   const std::vector<double> at = nc.numbers_att("", "depth_cells_starting_at");
   if (at.size() != d.depths_m.size()) nc.fail("global attribute 'depth_cells_starting_at' must have one entry per depth");
   for (double c : at) d.cells_starting_at.push_back(static_cast<std::size_t>(c));
+  d.planned = nc.number_att("", "depth_plan_x").has_value();
+  for (const Field& f : plan_fields()) {
+    if (!d.planned) break;
+    const auto v = nc.number_att("", std::string("depth_plan_") + f.name);
+    if (!v) nc.fail(std::string("global attribute 'depth_plan_") + f.name + "' missing");
+    d.*(f.value) = *v;
+  }
+  d.depth_changes = static_cast<int>(nc.number_att("", "depth_plan_depth_changes").value_or(0));
   return d;
 }
 

@@ -128,6 +128,10 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
   bool scheduled = false;
   for (const NamedTrajectory& t : a.trajectories)
     for (const TrajectoryPoint& q : t.path.points) scheduled = scheduled || std::isfinite(q.speed_through_water_mps);
+  // Trajectories of a vehicle choosing its travel depth carry the depth profile (docs/depth.md).
+  bool profiled = false;
+  for (const NamedTrajectory& t : a.trajectories)
+    for (const TrajectoryPoint& q : t.path.points) profiled = profiled || std::isfinite(q.depth_m);
   AtomicOutput out(path);
   {
     NcFile nc = NcFile::create(out.temporary());
@@ -219,6 +223,9 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
                "speed through the water from the point (missing: the trajectory's constant speed)", "m s-1", false);
         define(nc, "trajectory_energy_used", NC_FLOAT, tp, "energy used so far (missing: not planned for energy)", "J", false);
       }
+      if (profiled)  // a vehicle choosing its travel depth: its depth profile
+        define(nc, "trajectory_depth", NC_FLOAT, tp,
+               "travel depth below the surface held from the point (missing: not planned for depth)", "m", false);
       nc.put_att("trajectory_x", "standard_name", "projection_x_coordinate");
       nc.put_att("trajectory_y", "standard_name", "projection_y_coordinate");
       for (const char* v : {"trajectory_heading", "trajectory_speed_over_ground", "trajectory_path_length"}) {
@@ -294,7 +301,8 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
       std::vector<double> speed(nt), dep(nt), arr(nt);
       std::vector<float> expected(nt), length(nt), mismatch(nt);
       std::vector<double> time(nt * np, kNaN), xs(nt * np, kNaN), ys(nt * np, kNaN);
-      std::vector<float> heading(nt * np, NAN), sog(nt * np, NAN), s(nt * np, NAN), stw(nt * np, NAN), used(nt * np, NAN);
+      std::vector<float> heading(nt * np, NAN), sog(nt * np, NAN), s(nt * np, NAN), stw(nt * np, NAN), used(nt * np, NAN),
+          depth(nt * np, NAN);
       for (std::size_t k = 0; k < nt; ++k) {
         const NamedTrajectory& t = a.trajectories[k];
         const Trajectory& pth = t.path;
@@ -319,6 +327,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
           s[k * np + q] = static_cast<float>(pt.path_length_m);
           stw[k * np + q] = static_cast<float>(pt.speed_through_water_mps);
           used[k * np + q] = static_cast<float>(pt.energy_used_j);
+          depth[k * np + q] = static_cast<float>(pt.depth_m);
         }
       }
       nc.write("trajectory_plan", plan.data());
@@ -341,6 +350,7 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
         nc.write("trajectory_speed_through_water", stw.data());
         nc.write("trajectory_energy_used", used.data());
       }
+      if (profiled) nc.write("trajectory_depth", depth.data());
     }
     if (a.mission) write_mission_schedules(nc, *a.mission);
     if (a.ensemble) write_ensemble_summary(nc, *a.ensemble);
@@ -429,6 +439,7 @@ MapsArtefact read_maps(const fs::path& path) {
     const bool scheduled = nc.has_var("trajectory_speed_through_water");
     const auto stw = scheduled ? nc.read_doubles("trajectory_speed_through_water") : std::vector<double>{};
     const auto used = scheduled ? nc.read_doubles("trajectory_energy_used") : std::vector<double>{};
+    const auto depth = nc.has_var("trajectory_depth") ? nc.read_doubles("trajectory_depth") : std::vector<double>{};
     for (std::size_t k = 0; k < names.size(); ++k) {
       NamedTrajectory t;
       t.name = names[k];
@@ -445,6 +456,7 @@ MapsArtefact read_maps(const fs::path& path) {
         const std::size_t i = k * np + q;
         t.path.points.push_back({time[i], xs[i], ys[i], heading[i], sog[i], s[i]});
         if (!stw.empty()) t.path.points.back().speed_through_water_mps = stw[i], t.path.points.back().energy_used_j = used[i];
+        if (!depth.empty()) t.path.points.back().depth_m = depth[i];
       }
       a.trajectories.push_back(std::move(t));
     }

@@ -145,7 +145,15 @@ std::string depth_json(const Projection& proj, const PlaneGrid& g, const DepthSu
     << ", \"median_vs_depth_average_s\": " << num(d.median_vs_average_s)
     << ", \"cells_depth_average_off_minute\": " << d.cells_average_off_minute << ", \"cells_starting_at\": [";
   for (std::size_t k = 0; k < d.cells_starting_at.size(); ++k) j << (k ? ", " : "") << d.cells_starting_at[k];
-  j << "]}";
+  j << "], \"plan\": ";
+  if (!d.planned) j << "null";
+  else
+    j << "{\"position\": " << position(proj, d.x_m, d.y_m) << ", \"departure\": " << time_or_null(d.departure)
+      << ", \"start_depth_m\": " << num(d.start_depth_m) << ", \"predicted_s\": " << num(d.predicted_s)
+      << ", \"duration_s\": " << num(d.flown_s) << ", \"depth_changes\": " << d.depth_changes
+      << ", \"fixed_depth_m\": " << num(d.fixed_depth_m) << ", \"fixed_departure\": " << time_or_null(d.fixed_departure)
+      << ", \"fixed_duration_s\": " << num(d.fixed_s) << "}";
+  j << "}";
   return j.str();
 }
 

@@ -40,7 +40,9 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
                {{"trajectory", OFTString}, {"seq", OFTInteger}, {"time", OFTDateTime}, {"time_iso", OFTString},
                 {"heading_deg", OFTReal}, {"speed_over_ground_mps", OFTReal}, {"path_length_m", OFTReal},
                 // The speed schedule of a vehicle choosing its speed (energy plans); null otherwise.
-                {"speed_through_water_mps", OFTReal}, {"energy_used_wh", OFTReal}});
+                {"speed_through_water_mps", OFTReal}, {"energy_used_wh", OFTReal},
+                // The depth profile of a vehicle choosing its travel depth; null otherwise.
+                {"depth_m", OFTReal}});
   for (const NamedTrajectory& t : v.trajectories) {
     const Trajectory& p = t.path;
     const std::string vehicle = t.name.substr(t.name.find('/') + 1);
@@ -80,6 +82,7 @@ void write_trajectories(GDALDataset& ds, OGRSpatialReference& srs, const VectorP
       g->SetField("path_length_m", q.path_length_m);
       set_number(g, "speed_through_water_mps", q.speed_through_water_mps);
       set_number(g, "energy_used_wh", q.energy_used_j / 3600);
+      set_number(g, "depth_m", q.depth_m);
       OGRPoint pt(q.x_m, q.y_m);
       g->SetGeometry(&pt);
       points.add(g);

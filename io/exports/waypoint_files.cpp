@@ -28,16 +28,24 @@ void write_waypoints_csv(const std::filesystem::path& path, const NamedTrajector
   AtomicOutput file(path);
   {
     std::ofstream out(file.temporary());
-    out << "lat,lon,time,speed,heading_deg,speed_over_ground_mps\n";
+    // A vehicle choosing its travel depth also gets the depth to hold from each point.
+    bool profiled = false;
+    for (const TrajectoryPoint& q : t.path.points) profiled = profiled || std::isfinite(q.depth_m);
+    out << "lat,lon,time,speed,heading_deg,speed_over_ground_mps" << (profiled ? ",depth_m" : "") << "\n";
     char line[256];
     for (const TrajectoryPoint& q : t.path.points) {
       double lon, lat;
       proj.to_geo(q.x_m, q.y_m, lon, lat);
       // A vehicle choosing its speed (energy plans) follows the schedule's speed from each point.
       const double speed = std::isfinite(q.speed_through_water_mps) ? q.speed_through_water_mps : t.speed_mps;
-      std::snprintf(line, sizeof line, "%.7f,%.7f,%s,%.3f,%.1f,%.3f\n", lat, lon, format_iso8601(q.time).c_str(), speed,
+      std::snprintf(line, sizeof line, "%.7f,%.7f,%s,%.3f,%.1f,%.3f", lat, lon, format_iso8601(q.time).c_str(), speed,
                     heading_tenths(q.heading_deg), q.speed_over_ground_mps);
       out << line;
+      if (profiled) {
+        std::snprintf(line, sizeof line, ",%.1f", q.depth_m);
+        out << line;
+      }
+      out << "\n";
     }
     if (!out) throw std::runtime_error(path.string() + ": cannot write waypoints");
   }
