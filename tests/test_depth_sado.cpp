@@ -21,7 +21,7 @@
 #include "synthetic/vertical_structure.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/gdal_datasets.hpp"
-#include "tests/support/hostile_paths.hpp"
+#include "tests/support/published_scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;
@@ -30,16 +30,7 @@ using namespace tideplan::test;
 namespace {
 
 const fs::path& published() {
-  static const fs::path out = [] {
-    const fs::path dir = temp_dir("sado-depth");
-    write_text(dir / "sado-depth.yaml",
-               "work_dir: " + (dir / "out" / "sado-depth").string() + "\n" + shipped_scenario_text("sado-depth"));
-    const ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "sado-depth.yaml").string()});
-    INFO(r.output);
-    REQUIRE(r.status == 0);
-    CHECK(r.output.find("found problems") == std::string::npos);  // QGIS's checks
-    return dir / "out" / "sado-depth";
-  }();
+  static const fs::path out = publish_shipped_scenario("sado-depth");
   return out;
 }
 

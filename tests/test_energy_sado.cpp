@@ -19,7 +19,7 @@
 #include "planners/energy_trajectory.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/gdal_datasets.hpp"
-#include "tests/support/hostile_paths.hpp"
+#include "tests/support/published_scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;
@@ -28,16 +28,7 @@ using namespace tideplan::test;
 namespace {
 
 const fs::path& published() {
-  static const fs::path out = [] {
-    const fs::path dir = temp_dir("sado-energy");
-    write_text(dir / "sado-energy.yaml",
-               "work_dir: " + (dir / "out" / "sado-energy").string() + "\n" + shipped_scenario_text("sado-energy"));
-    const ProgramRun r = run_in(dir, {"BIN=" TIDEPLAN_BIN_DIR, kRunScenarioScript, (dir / "sado-energy.yaml").string()});
-    INFO(r.output);
-    REQUIRE(r.status == 0);
-    CHECK(r.output.find("found problems") == std::string::npos);  // QGIS's checks
-    return dir / "out" / "sado-energy";
-  }();
+  static const fs::path out = publish_shipped_scenario("sado-energy");
   return out;
 }
 

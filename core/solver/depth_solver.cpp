@@ -79,7 +79,9 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
   std::vector<std::deque<KeptValues>> kept(K);
   for (std::size_t a = 0; a < K; ++a) kept[a].push_back({plan.times[0], marches[a]->later(), marches[a]->edge_later()});
   std::vector<std::vector<float>> own(K), own_edges(K);
-  std::vector<float> u_a, v_a, u_b, v_b;
+  std::vector<std::vector<float>> u_at(K), v_at(K);  // each depth's current at t
+  std::vector<std::vector<float>> landing(K), landing_edges(K);  // V_b at a change's landing time
+  const std::size_t n = g.size();
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   for (int k = 0; k < steps; ++k) {
     const UtcSeconds t = plan.times[k + 1];
@@ -89,15 +91,19 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
       own_edges[a] = marches[a]->edge_now();
     }
     for (auto& h : holding) h->step(k);
+    for (std::size_t a = 0; a < K; ++a)
+      if (longest_change > 0) flows[a].currents_at(t, u_at[a], v_at[a]);
     for (std::size_t a = 0; a < K; ++a) {
-      flows[a].currents_at(t, u_a, v_a);
+      const std::vector<float>& u_a = u_at[a];
+      const std::vector<float>& v_a = v_at[a];
       std::vector<float>& now = marches[a]->now();
       const std::vector<float>& clearance_a = marches[a]->clearance_now();
       std::vector<float>& edge_now = marches[a]->edge_now();
       for (std::size_t b = 0; b < K; ++b) {
         if (b == a) continue;
         const double tau = depths.change_time_s(a, b);
-        flows[b].currents_at(t, u_b, v_b);
+        const std::vector<float>& u_b = u_at[b];
+        const std::vector<float>& v_b = v_at[b];
         // The landing layers: V_b at t (this step's own update) and at the kept times after it.
         const double land = t + tau;
         const float* v0 = own[b].data();
@@ -122,7 +128,24 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
           }
         }
         if (!lands) continue;
-        const Step s0 = marches[b]->sampler(k, v0, e0), s1 = marches[b]->sampler(k, v1, e1);
+        // V_b at the landing time, linear between the two layers around it: one layer to sample.
+        // Obstacles (+inf) and the disc's marks stay what they are.
+        if (w1 > 0) {
+          std::vector<float>& mixed = landing[b];
+          mixed.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+          for (std::size_t p = 0; p < n; ++p)
+            mixed[p] = v0[p] < 0 || !(v1[p] < kInvalid) || !(v0[p] < kInvalid)
+                           ? std::max(v0[p], v1[p])
+                           : static_cast<float>((1 - w1) * v0[p] + w1 * v1[p]);
+          std::vector<float>& mixed_edges = landing_edges[b];
+          mixed_edges.resize(own_edges[b].size());
+          for (std::size_t e = 0; e < mixed_edges.size(); ++e)
+            mixed_edges[e] = !(e1[e] < kInvalid) || !(e0[e] < kInvalid) ? kInvalid
+                                                                          : static_cast<float>((1 - w1) * e0[e] + w1 * e1[e]);
+          v0 = mixed.data(), e0 = mixed_edges.data();
+        }
+        const Step s0 = marches[b]->sampler(k, v0, e0);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
         for (int j = 0; j < g.ny; ++j)
           for (int i = 0; i < g.nx; ++i) {
@@ -133,20 +156,20 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
             if (tau == 0) value = own[b][p];
             else {
               const double x = g.x(i) + 0.5 * (u_a[p] + u_b[p]) * tau, y = g.y(j) + 0.5 * (v_a[p] + v_b[p]) * tau;
-              const float va = sample_later(s0, x, y), vb = w1 > 0 ? sample_later(s1, x, y) : 0.0f;
-              value = static_cast<float>(tau + (1 - w1) * va + w1 * vb);
+              value = static_cast<float>(tau + sample_later(s0, x, y));
             }
             if (value >= 0 && value < now[p]) now[p] = value;
           }
         // A shore point changes depth where it is (its water end's drift would leave the bank),
         // on edges that depth a's shoreline crosses.
+#pragma omp parallel for schedule(static, 4096) num_threads(threads)
         for (std::size_t e = 0; e < edge_now.size(); ++e) {
           std::size_t ea, eb;
           edge_nodes(g, e, ea, eb);
           if ((clearance_a[ea] > 0) == (clearance_a[eb] > 0)) continue;
-          const float a0 = e0[e], a1 = e1[e];
-          if (!(a0 < kInvalid) || !(a1 < kInvalid) || a0 < 0 || a1 < 0) continue;
-          const float value = static_cast<float>(tau + (1 - w1) * a0 + w1 * a1);
+          const float a0 = e0[e];
+          if (!(a0 < kInvalid) || a0 < 0) continue;
+          const float value = static_cast<float>(tau + a0);
           if (value < edge_now[e]) edge_now[e] = value;
         }
       }
