@@ -170,21 +170,35 @@ def energy_section(e):
 
 
 def depth_section(d):
-    """Travel depth: where and by how much choosing the depth beats the best single depth."""
+    """Travel depth: the depth plan, and where and by how much choosing the depth beats the best
+    single depth."""
+    def short(s):
+        return "%.0f s" % s if s is not None and abs(s) < 60 else duration(s)
     depths = ", ".join("%g m" % z for z in d["depths_m"])
     starts = ", ".join("%g m: %d" % (z, c) for z, c in zip(d["depths_m"], d["cells_starting_at"]))
-    out = ["<h2>Travel depth: the vehicle choosing its depth</h2>",
-           "<div class=best><p>Travelling at %s below the surface, diving and climbing at %.2f m/s where that "
-           "pays: of %d cells that reach the target, choosing the depth saves <b>more than a minute in %d</b> "
-           "against the best single depth held throughout; <b>at most %s (%.0f %%)</b>, from %s. Median %s, 95th "
-           "percentile %s.</p><p>Against the plan on the depth-averaged current (a 2-D plan): median %s %s; "
-           "more than a minute apart in %d cells.</p><p class=meta>Best depth to dive to at t*_D, cells: %s.</p>"
-           "</div>" % (esc(depths), d["vertical_speed_mps"], d["cells"], d["cells_saving_minute"],
-                       esc(duration(d["max_saving_s"])), 100 * d["max_saving_share"],
-                       esc(position(d["max_saving_position"])), esc(duration(max(0, d["median_saving_s"]))),
-                       esc(duration(max(0, d["p95_saving_s"]))), esc(duration(abs(d["median_vs_depth_average_s"]))),
-                       "faster choosing the depth" if d["median_vs_depth_average_s"] >= 0 else "slower choosing the depth",
-                       d["cells_depth_average_off_minute"], esc(starts))]
+    out = ["<h2>Travel depth: the vehicle choosing its depth</h2>"]
+    plan = d.get("plan")
+    if plan:
+        fixed = ("holding %g m from the same place (leaving at %s) takes %s" % (
+            plan["fixed_depth_m"], nobreak(plan["fixed_departure"]), esc(duration(plan["fixed_duration_s"])))
+                 if plan.get("fixed_duration_s") is not None else "no single depth held reaches the target from there")
+        out.append("<div class=best><p><b>Deploy at %s</b></p><p><b>Leave at %s UTC</b>, dive to <b>%g m</b>: "
+                   "arrive after <b>%s</b> (L predicts %s) with %d change%s of depth on the way (the depth to hold "
+                   "from each waypoint is in waypoints/depth_*.csv); %s.</p></div>" % (
+                       esc(position(plan["position"])), nobreak(plan["departure"]), plan["start_depth_m"],
+                       esc(duration(plan["duration_s"])), esc(duration(plan["predicted_s"])), plan["depth_changes"],
+                       "" if plan["depth_changes"] == 1 else "s", fixed))
+    out.append("<p>Travelling at %s below the surface, diving and climbing at %.2f m/s where that pays: of %d cells "
+               "that reach the target, choosing the depth saves <b>more than a minute in %d</b> against the best "
+               "single depth held throughout; <b>at most %s (%.0f %%)</b>, from %s. Median %s, 95th percentile "
+               "%s.</p><p>Against the plan on the depth-averaged current (a 2-D plan): median %s %s; more than a "
+               "minute apart in %d cells.</p><p class=meta>Best depth to dive to at t*_D, cells: %s.</p>" % (
+                   esc(depths), d["vertical_speed_mps"], d["cells"], d["cells_saving_minute"],
+                   esc(short(d["max_saving_s"])), 100 * d["max_saving_share"], esc(position(d["max_saving_position"])),
+                   esc(short(max(0, d["median_saving_s"]))), esc(short(max(0, d["p95_saving_s"]))),
+                   esc(short(abs(d["median_vs_depth_average_s"]))),
+                   "faster choosing the depth" if d["median_vs_depth_average_s"] >= 0 else "slower choosing the depth",
+                   d["cells_depth_average_off_minute"], esc(starts)))
     return out
 
 
