@@ -5,6 +5,7 @@ target_link_libraries(tideplan_catch_main PUBLIC Catch2::Catch2)
 add_library(tideplan_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/fixtures.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/exact_solutions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/reference_least_time.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/reference_depth_time.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/reference_shooting.cpp)
 target_link_libraries(tideplan_test_support PUBLIC tideplan_io tideplan_synthetic Catch2::Catch2)
 target_compile_definitions(tideplan_test_support PUBLIC

@@ -22,6 +22,7 @@
 #include "tests/support/fixtures.hpp"
 #include "tests/support/gdal_datasets.hpp"
 #include "tests/support/published_scenario.hpp"
+#include "tests/support/reference_depth_time.hpp"
 
 namespace fs = std::filesystem;
 using namespace tideplan;
@@ -143,6 +144,62 @@ TEST_CASE("sado-depth: V with the choice of depth against holding one and physic
     CHECK(lost == 0);
     CHECK(faster_than_physics == 0);
     CHECK(lower > both / 10);  // the choice matters somewhere: the deeper depths especially
+  }
+
+  SECTION("V and what the choice saves against an independent search over depths and nodes") {
+    // tests/support/reference_depth_time.hpp: a label-setting search over (depth, node), its own
+    // interpolation, changes of depth in place. From a lattice of cells at 2 and 6 m, leaving 1 h
+    // and 2 h into the window (the flood; later departures crawl against the ebb, where the
+    // search's 32 headings through nodes come out 5-7 % long, with or without the choice).
+    std::vector<const FlowField*> fp;
+    for (const FlowField& f : flows) fp.push_back(&f);
+    DepthReferenceOptions o;
+    const ReferenceDepthTime ref(fp, depths, target, chosen[0].speed_mps, o);
+    o.change_depth = false;
+    const ReferenceDepthTime ref_held(fp, depths, target, chosen[0].speed_mps, o);
+    const ValueFunction& V0 = chosen[0];
+    struct Sample {
+      std::size_t d, k;
+      int i, j;
+    };
+    std::vector<Sample> samples;
+    for (std::size_t d : {6, 12})
+      for (std::size_t k : {0, 1})
+        for (int j = 8; j < V0.grid.ny; j += 14)
+          for (int i = 8; i < V0.grid.nx; i += 18)
+            if (chosen[k].reachable(chosen[k].at(d, i, j)) && chosen[k].reachable(held[k].at(d, i, j)) &&
+                target.distance_to_centre(V0.grid.x(i), V0.grid.y(j)) > 1000)
+              samples.push_back({d, k, i, j});
+    std::vector<double> rc(samples.size()), rh(samples.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t m = 0; m < samples.size(); ++m) {
+      const Sample& q = samples[m];
+      rc[m] = ref.least_time(V0.departures[q.d], q.i, q.j, q.k, V0.horizon_end);
+      rh[m] = ref_held.least_time(V0.departures[q.d], q.i, q.j, q.k, V0.horizon_end);
+    }
+    int in_band = 0, savings = 0, savings_agree = 0;
+    double worst_above = -1;
+    for (std::size_t m = 0; m < samples.size(); ++m) {
+      const Sample& q = samples[m];
+      const double vc = chosen[q.k].at(q.d, q.i, q.j), vh = held[q.k].at(q.d, q.i, q.j);
+      REQUIRE(std::isfinite(rc[m]));
+      const double e = vc / rc[m] - 1;
+      in_band += e >= -0.02 && e <= 0.01;
+      worst_above = std::max(worst_above, e);
+      const double s_solver = vh - vc, s_ref = rh[m] - rc[m];
+      if (std::max(s_solver, s_ref) > 60) {
+        ++savings;
+        savings_agree += std::fabs(s_solver - s_ref) <= std::max(60.0, 0.25 * s_ref);
+      }
+    }
+    std::printf("sado-depth against the search over depths: %zu samples, %d with V within -2 .. +1 %% of it (worst "
+                "%+.2f %% above); choosing saves more than a minute at %d, the two savings agreeing (60 s or 25 %%) at %d\n",
+                samples.size(), in_band, 100 * worst_above, savings, savings_agree);
+    CHECK(samples.size() > 60);
+    CHECK(in_band >= 0.9 * samples.size());
+    CHECK(worst_above < 0.02);
+    CHECK(savings > 10);
+    CHECK(savings_agree >= 0.85 * savings);
   }
 
   SECTION("paths steered by the depth value functions arrive when they predict, and change depth where it pays") {
