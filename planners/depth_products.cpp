@@ -140,6 +140,12 @@ void derive_depth_products(const DeriveRequest& request, const TravelDepths& dep
   std::vector<float> L;
   std::vector<int> start;
   launch_value(depths, chosen, L, start);
+  DepthByDeparture by_departure;
+  by_departure.departures = V0.departures;
+  by_departure.depth_m.assign(start.size(), std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t q = 0; q < start.size(); ++q)
+    if (start[q] >= 0) by_departure.depth_m[q] = static_cast<float>(depths.depths_m[start[q]]);
+  out.depth_by_departure = std::move(by_departure);
   // Each depth held, launched the same way.
   std::vector<std::vector<float>> L_held(held.size());
   for (std::size_t k = 0; k < held.size(); ++k) {

@@ -3,6 +3,7 @@
 // depth and those of each depth held throughout (tideplan-solve's depth folders):
 // - the launch value L(t, x) = min over k of [the dive to depth k + V_k(t + dive, x)], the
 //   vehicle launched at the surface;
+// - the depth to dive to at every departure of the window (a map per departure);
 // - maps over the allowed departures: t*_D (least L, ties to the earliest), L(t*_D, x), the depth
 //   to dive to then, the best single depth held and its time, what choosing saves against it and
 //   against the plan on the depth-averaged current (the deployment maps' time_to_target);

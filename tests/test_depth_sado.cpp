@@ -301,6 +301,42 @@ TEST_CASE("sado-depth: V with the choice of depth against holding one and physic
       CHECK(compared > 1000);
       CHECK(differ == 0);
     }
+    // The depth to dive to at each departure: a band per departure, its time the description,
+    // the depths the vehicle has, and at t*_D's departure the depth_at_departure map.
+    {
+      REQUIRE(maps.depth_by_departure);
+      const Dataset tif = open_raster(out / "depth_by_departure.tif");
+      const ValueFunction& V0 = chosen.front();
+      REQUIRE(tif->GetRasterCount() == static_cast<int>(V0.departures.size()));
+      const int nx = maps.grid.nx, ny = maps.grid.ny;
+      std::vector<float> band(std::size_t(nx) * ny);
+      long mapped = 0, foreign = 0, agree = 0, compared = 0;
+      for (int b = 0; b < tif->GetRasterCount(); b += 12) {
+        GDALRasterBand* rb = tif->GetRasterBand(b + 1);
+        CHECK(std::string(rb->GetDescription()) == format_iso8601(V0.departures[b]));
+        REQUIRE(rb->RasterIO(GF_Read, 0, 0, nx, ny, band.data(), nx, ny, GDT_Float32, 0, 0) == CE_None);
+        for (float z : band) {
+          if (std::isnan(z)) continue;
+          ++mapped;
+          foreign += std::find(kDepths.begin(), kDepths.end(), z) == kDepths.end();
+        }
+      }
+      const MapLayer* t_d = maps.layer("depth_deploy_time");
+      const MapLayer* z_d = maps.layer("depth_at_departure");
+      const std::size_t n = maps.grid.size();
+      for (std::size_t p = 0; p < n; ++p) {
+        if (std::isnan(z_d->values[p])) continue;
+        std::size_t layer = 0;
+        for (std::size_t d = 1; d < V0.departures.size(); ++d)
+          if (std::fabs(V0.departures[d] - t_d->values[p]) < std::fabs(V0.departures[layer] - t_d->values[p])) layer = d;
+        ++compared;
+        agree += maps.depth_by_departure->depth_m[layer * n + p] == z_d->values[p];
+      }
+      CHECK(mapped > 10000);
+      CHECK(foreign == 0);
+      CHECK(compared > 1000);
+      CHECK(agree == compared);
+    }
     // The travel depths are depths the vehicle has; the depth plan's path flies as predicted.
     const MapLayer* start = maps.layer("depth_at_departure");
     for (double z : start->values)

@@ -5,6 +5,13 @@
 
 namespace tideplan {
 
+// The depth to dive to at every departure of the window (a map per departure): [departure][y][x],
+// m below the surface, NaN where no depth reaches the target.
+struct DepthByDeparture {
+  std::vector<double> departures;  // UTC seconds
+  std::vector<float> depth_m;
+};
+
 struct DepthSummary {
   std::vector<double> depths_m;
   double vertical_speed_mps = 0;

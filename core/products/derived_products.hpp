@@ -88,6 +88,7 @@ struct DerivedProducts {
   std::optional<EnsembleSummary> ensemble;  // with an `ensemble:` section (its maps are layers)
   std::optional<EnergyPlan> energy;  // with energy plans (their maps are layers, the path a trajectory)
   std::optional<DepthSummary> depth;  // with travel depths (their maps are layers)
+  std::optional<DepthByDeparture> depth_by_departure;  // with travel depths
 
   const MapLayer* layer(const std::string& name) const { return find_layer(layers, name); }
 };

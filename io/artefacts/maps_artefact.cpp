@@ -240,8 +240,17 @@ void write_maps(const fs::path& path, const MapsArtefact& a, const Provenance& p
     if (a.ensemble) define_ensemble_summary(nc, *a.ensemble);
     if (a.energy) define_energy_plan(nc, *a.energy);
     if (a.depth) define_depth_summary(nc, *a.depth);
+    if (a.depth_by_departure) {
+      define_time_axis(nc, "depth_departure", a.depth_by_departure->departures.size(), "departure time of depth_at_each_departure");
+      define(nc, "depth_at_each_departure", NC_FLOAT, {"depth_departure", "y", "x"},
+             "travel depth to dive to when leaving at the departure (travel depths, docs/depth.md)", "m", true);
+    }
     nc.end_definitions();
     write_plane_axes(nc, g);
+    if (a.depth_by_departure) {
+      nc.write("depth_departure", a.depth_by_departure->departures.data());
+      nc.write("depth_at_each_departure", a.depth_by_departure->depth_m.data());
+    }
 
     for (const MapLayer& l : a.layers) {
       if (l.values.size() != n) throw std::logic_error("write_maps: layer '" + l.name + "' is not (y, x)");
@@ -465,6 +474,13 @@ MapsArtefact read_maps(const fs::path& path) {
   a.ensemble = read_ensemble_summary(nc);
   a.energy = read_energy_plan(nc);
   a.depth = read_depth_summary(nc);
+  if (nc.has_var("depth_at_each_departure")) {
+    DepthByDeparture d;
+    d.departures = read_cf_times(nc, "depth_departure");
+    d.depth_m = nc.read_floats("depth_at_each_departure");
+    if (d.depth_m.size() != d.departures.size() * n) nc.fail("variable 'depth_at_each_departure' must be (depth_departure, y, x)");
+    a.depth_by_departure = std::move(d);
+  }
   return a;
 }
 

@@ -71,6 +71,8 @@ std::vector<WrittenRaster> write_rasters(const Scenario& s, const ValueArtefact&
   }
   for (auto& p : map_layer_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
   for (auto& p : rendezvous_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
+  for (auto& p : depth_rasters(maps))
+    out.push_back(write_raster(s.work_dir, std::move(p), meta, maps.depth_by_departure->departures));
   Log::info("wrote the GeoTIFFs and their QGIS styles");
   return out;
 }
@@ -170,6 +172,7 @@ std::vector<std::string> exported_rasters(const Scenario& s, const std::vector<s
   for (const auto& plan : s.rendezvous)
     for (const auto& fo : plan.followers)
       for (const char* kind : {"_band.tif", "_tr.tif"}) out.push_back(file_stem(plan.name, fo.name) + kind);
+  if (s.vehicle.depth) out.push_back("depth_by_departure.tif");
   return out;
 }
 

@@ -125,4 +125,30 @@ std::vector<ProductRaster> rendezvous_rasters(const MapsArtefact& m, UtcSeconds 
   return out;
 }
 
+std::vector<ProductRaster> depth_rasters(const MapsArtefact& m) {
+  if (!m.depth_by_departure) return {};
+  const DepthByDeparture& d = *m.depth_by_departure;
+  ProductRaster p;
+  p.file = "depth_by_departure.tif";
+  p.raster.grid = m.grid;
+  p.raster.crs_wkt = m.crs_wkt;
+  const std::string metres("m");  // (the literal trips GCC 12's -Wrestrict false positive, as above)
+  p.raster.units = metres;
+  p.raster.metadata = {{"QUANTITY", "travel depth to dive to when leaving at the band's departure time"}};
+  const std::size_t n = m.grid.size();
+  for (std::size_t k = 0; k < d.departures.size(); ++k) {
+    RasterBand b;
+    b.description = format_iso8601(d.departures[k]);
+    b.metadata = {{"DEPARTURE_TIME", b.description}};
+    b.values.assign(d.depth_m.begin() + k * n, d.depth_m.begin() + (k + 1) * n);
+    p.raster.bands.push_back(std::move(b));
+  }
+  // Depths are classes, not a continuum: nearest for the overviews.
+  p.raster.overview_resampling = "NEAREST";
+  p.style.ramp = ColourRamp::sequential;
+  p.style.units = metres;
+  finite_range(d.depth_m, p.style.min, p.style.max, false);
+  return {p};
+}
+
 }  // namespace tideplan

@@ -25,6 +25,8 @@ ProductRaster value_raster(const std::string& file, const ValueFunction& v, cons
 // `time_origin`).
 std::vector<ProductRaster> map_layer_rasters(const MapsArtefact& m, UtcSeconds time_origin);
 std::vector<ProductRaster> rendezvous_rasters(const MapsArtefact& m, UtcSeconds time_origin);
+// With travel depths: depth_by_departure.tif, the depth to dive to, a band per departure.
+std::vector<ProductRaster> depth_rasters(const MapsArtefact& m);
 
 // "auv 2" -> "auv-2": file-name safe.
 std::string file_name_part(std::string text);
