@@ -11,8 +11,8 @@
 // Two back ends use it: the backward march of the time-dependent problem
 // (semi_lagrangian_solver.cpp) and the Gauss-Seidel sweeps of the steady one
 // (steady_semi_lagrangian.cpp). A target's value g(arrival) enters here (value_on_target), and
-// the running cost (a Step per candidate speed, update_node_choosing_speed); another state
-// would change this step too, while another march
+// the running cost (a Step per candidate speed, update_node_choosing_speed); a discrete state
+// (the travel depth, depth_solver.cpp) couples several marches between steps, and another march
 // (distributed, another time stepping) reuses it unchanged (docs/architecture.md).
 // A header so that the update inlines into each back end's loop: it runs some 10^8 times a solve.
 #include <algorithm>
