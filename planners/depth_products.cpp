@@ -70,6 +70,7 @@ void plan_depth(const DeriveRequest& request, const TravelDepths& depths, const 
   }
   NamedTrajectory t;
   t.name = "depth/" + request.vehicle_name;
+  t.mismatch_s = std::numeric_limits<double>::quiet_NaN();  // no leader to meet
   t.speed_mps = chosen.front().speed_mps;
   t.path = std::move(path.path);
   out.trajectories.push_back(std::move(t));
@@ -81,6 +82,7 @@ void plan_depth(const DeriveRequest& request, const TravelDepths& depths, const 
     DepthPath p = launched_depth_path(vp, cp, depths, out.target, t_d[gain], g.x(sum.max_saving_i), g.y(sum.max_saving_j), kg);
     NamedTrajectory tg;
     tg.name = "depth-gain/" + request.vehicle_name;
+    tg.mismatch_s = std::numeric_limits<double>::quiet_NaN();
     tg.speed_mps = t.speed_mps;
     char gbuf[200];
     std::snprintf(gbuf, sizeof gbuf, "depth-gain path: L predicts %.0f s, flown %.0f s with %d depth changes",

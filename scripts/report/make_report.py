@@ -355,7 +355,13 @@ def report(work):
                                   "leader arrives (UTC)", "band eps", "cells in band", "cells with a matching t_r"]))
     if ex.get("trajectories"):
         parts.append("<h2>Trajectories</h2>")
-        rows = [(t["name"], t["status"], t["speed_mps"], position(t["start"]), t["departure"], t["arrival"] or "-",
+        def speed(t):
+            # The energy plan follows its speed schedule: its range, not the top speed.
+            e = ex.get("energy")
+            if t["name"].startswith("energy/") and e and e.get("min_speed_mps") is not None:
+                return "%.1f-%.1f" % (e["min_speed_mps"], e["max_speed_mps"])
+            return t["speed_mps"]
+        rows = [(t["name"], t["status"], speed(t), position(t["start"]), t["departure"], t["arrival"] or "-",
                  duration(t["duration_s"]), "%.0f" % t["length_m"] if t["length_m"] is not None else "-",
                  "%+.0f" % t["mismatch_s"] if t["mismatch_s"] is not None else "-") for t in ex["trajectories"]]
         parts.append(table(rows, ["trajectory", "status", "speed (m/s)", "start", "departs (UTC)", "arrives (UTC)",
