@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/solver/value_solver.hpp"
+#include "planners/trajectory.hpp"
 
 namespace tideplan {
 namespace {
@@ -16,6 +17,11 @@ double heading_deg(double ex, double ey) {
   double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
   return d < 0 ? d + 360.0 : d;
 }
+
+// How long a path holds the speed it chose before choosing again. From 334 Sado cells, paths
+// within 1 % of E: 84 % at 5 min, 81 % at 2 min and 1 min, 79 % at 30 s, 73 % choosing at every
+// two-cell step (the step alone, before the feedback law flew between choices).
+constexpr double kDecisionS = 300;
 
 struct Choice {
   double cost = std::numeric_limits<double>::infinity();  // c dt + E at the foot, or c T on arriving
@@ -109,6 +115,36 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
     }
     if (!std::isfinite(best.cost)) return out;
     const double s = cost.speeds_mps[best.speed], sog = length(best.xf - x, best.yf - y) / best.dt;
+    // Not arriving in this step: hold the chosen speed for a decision interval, flying E's
+    // feedback law (the optimal heading at any speed, planners/trajectory.hpp), as the depth
+    // paths hold a depth; where that cannot go on, the step itself.
+    if (!best.arrives) {
+      TrajectoryOptions hold;
+      hold.max_duration_s = kDecisionS;
+      hold.speed_mps = s;
+      const Trajectory piece = optimal_trajectory(energy, current, target, t, x, y, hold);
+      if (piece.points.size() >= 2 && piece.points.back().time > t) {
+        const double used0 = out.energy_used_j;
+        for (std::size_t q = 0; q + 1 < piece.points.size(); ++q) {
+          const TrajectoryPoint& a = piece.points[q];
+          out.energy_used_j = used0 + cost.rates[best.speed] * (a.time - t);
+          record(a.time, a.x_m, a.y_m, std::sin(a.heading_deg * std::numbers::pi / 180),
+                 std::cos(a.heading_deg * std::numbers::pi / 180), a.speed_over_ground_mps, s);
+          tr.path_length_m += length(piece.points[q + 1].x_m - a.x_m, piece.points[q + 1].y_m - a.y_m);
+        }
+        const TrajectoryPoint& last = piece.points.back();
+        out.energy_used_j = used0 + cost.rates[best.speed] * (last.time - t);
+        t = last.time, x = last.x_m, y = last.y_m;
+        if (piece.status == TrajectoryStatus::reached) {
+          tr.arrival = t;
+          tr.status = TrajectoryStatus::reached;
+          record(t, x, y, std::sin(last.heading_deg * std::numbers::pi / 180),
+                 std::cos(last.heading_deg * std::numbers::pi / 180), last.speed_over_ground_mps, s);
+          return out;
+        }
+        continue;
+      }
+    }
     record(t, x, y, best.ex, best.ey, sog, s);  // the step's start, with its speed and heading
     tr.path_length_m += length(best.xf - x, best.yf - y);
     out.energy_used_j += cost.rates[best.speed] * best.dt;

@@ -1,12 +1,13 @@
 #pragma once
-// The path of least energy (docs/energy.md): from a departure (t0, x0), each step the vehicle
-// takes the speed and heading of the least cost c(s) dt + E(t + dt, foot) under the energy
-// value function E (the solver's own update, along the path): the headings round E's descent
-// direction, every candidate speed, a midpoint step in the current; where a step enters the
-// disc it is timed and costed exactly for the local current. Legs are checked against land as
-// for the minimum-time paths (planners/trajectory.hpp); where no heading near the descent has a
-// clear leg, all headings are tried. Points carry the speed through the water and the energy
-// used so far: the speed schedule a vehicle can follow.
+// The path of least energy (docs/energy.md): from a departure (t0, x0), the vehicle chooses the
+// speed (and heading) of the least cost c(s) dt + E(t + dt, foot) under the energy value
+// function E (the solver's own update, along the path): the headings round E's descent
+// direction, every candidate speed, a midpoint step in the current; then it holds that speed for
+// five minutes, flying E's feedback law (the optimal heading at any speed, -grad E / |grad E|;
+// planners/trajectory.hpp, land checks included), and chooses again. Where a step enters the disc
+// it is timed and costed exactly for the local current; where the feedback law cannot go on, the
+// chosen step is taken (all headings where none near the descent has a clear leg). Points carry
+// the speed through the water and the energy used so far: the speed schedule a vehicle can follow.
 #include "core/flow/current_sampler.hpp"
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"

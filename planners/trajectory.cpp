@@ -115,7 +115,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
   Trajectory tr;
   tr.departure = t0;
   const ValueFunction& vf = value.value_function();
-  const double r = vf.speed_mps;
+  const double r = options.speed_mps > 0 ? options.speed_mps : vf.speed_mps;
   const double L = options.step_length_m > 0 ? options.step_length_m
                                              : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
   auto record = [&](UtcSeconds t, double x, double y, double ex, double ey, double sog) {

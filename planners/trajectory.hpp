@@ -30,6 +30,9 @@ struct TrajectoryOptions {
   // > 0: stop after this long under way (status lost, the last point where it stopped), for a
   // caller that flies a path in pieces (planners/depth_trajectory.hpp, a depth decision after each).
   double max_duration_s = 0;
+  // > 0: the speed through the water to fly at instead of the value function's (a vehicle
+  // choosing its speed: the energy paths fly E's feedback law at the speed they chose).
+  double speed_mps = 0;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,

@@ -101,10 +101,11 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 75 % within 1 %, 95th percentile +2.6 % on 2026-12-20 (docs/energy.md): paths of several
-    // hours that wait for the tide along banks and flats use 1-3 % more than E says, and a few
-    // next to the disc in the flood more still. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.70);
+    // 84 % within 1 %, 95th percentile +2.3 % on 2026-12-20 (docs/energy.md; 73 % and +2.6 %
+    // before the feedback law flew between speed choices): paths of several hours that wait for
+    // the tide along banks and flats use 1-3 % more than E says, and a few next to the disc in the
+    // flood more still. Not yet the 1 % of issue 18; guarded here.
+    CHECK(within >= 0.80);
     CHECK(off[off.size() * 19 / 20] <= 0.04);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate
 
