@@ -65,10 +65,11 @@ ValueFunction depth_value(const Scenario& s, std::size_t k, const char* file, co
   const auto path = travel_depth_artefact(s, k, file);
   ValueArtefact a = read_values(path);
   const ValueFunction& c = *central.for_speed(s.vehicle.speed_mps);
-  ValueFunction* mine = const_cast<ValueFunction*>(a.for_speed(s.vehicle.speed_mps));
-  if (!mine || !mine->grid.same_as(c.grid) || mine->departures != c.departures)
+  // The depth files hold the main vehicle's speed alone.
+  if (a.by_speed.size() != 1 || !same_speed(a.by_speed.front().speed_mps, c.speed_mps) ||
+      !a.by_speed.front().grid.same_as(c.grid) || a.by_speed.front().departures != c.departures)
     throw InputError(path.string() + ": expected value.nc's grid, vehicle speed and departures (rerun tideplan-solve)");
-  return std::move(*mine);
+  return std::move(a.by_speed.front());
 }
 
 void run(const StageContext& ctx) {

@@ -1,8 +1,6 @@
 #include "planners/depth_trajectory.hpp"
 
 #include <cmath>
-#include <limits>
-#include <numbers>
 
 #include "planners/trajectory.hpp"
 

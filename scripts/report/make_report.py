@@ -11,7 +11,7 @@ import re
 import sys
 
 FIGURE_ORDER = ["energy_schedule", "energy_pareto", "qgis_energy", "energy_to_target", "energy_saving",
-                "depth_saving", "depth_at_departure", "depth_vs_depth_average", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
+                "qgis_depth", "depth_saving", "depth_at_departure", "depth_vs_depth_average", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
                 "ensemble_fragility", "qgis_time_to_target", "qgis_rendezvous",
                 "value_contours", "deploy_time", "time_to_target",
                 "arrival_time", "velocity_gain"]
@@ -54,6 +54,8 @@ CAPTIONS.update({
     "depth_saving": "Time the vehicle saves by choosing its travel depth on the way (diving where the ebb runs "
                     "slower at depth, climbing where the surface carries it), against the best single depth held "
                     "throughout; each leaving at its own best departure.",
+    "qgis_depth": "tideplan.qgs as QGIS draws it: the time choosing the travel depth saves against the best single "
+                  "depth held, with the depth plans' paths.",
     "depth_at_departure": "The travel depth to dive to after launch, leaving at the best departure t*_D.",
     "depth_vs_depth_average": "The plan on the depth-averaged current (what a 2-D plan sees) minus the depth plan: "
                               "red where the 2-D plan promises a slower trip, blue a faster one than any depth gives.",

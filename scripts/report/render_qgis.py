@@ -3,7 +3,8 @@ as an analyst would, checks what they would see, and renders two maps into figur
 report embeds: qgis_time_to_target.png (time to target with the paths, isochrones and target)
 and qgis_rendezvous.png (the rendezvous bands and lines, the plans' paths) when there are
 rendezvous plans, qgis_mission.png (total mission time, legs, sites and stops) with a mission,
-qgis_energy.png (the least energy to the target with the paths) with energy plans.
+qgis_energy.png (the least energy to the target with the paths) with energy plans,
+qgis_depth.png (the time choosing the travel depth saves, with the paths) with travel depths.
 
 Checks, each a line on stderr and exit status 1 when it fails: every layer valid and in the
 project's CRS, the styles of the project and of the GeoPackage's layer_styles applied, the
@@ -203,6 +204,11 @@ def main():
         render(project, by, ["target", "trajectories", "land", "energy_to_target.tif"],
                os.path.join(work, "figures", "qgis_energy.png"),
                "QGIS: least energy to the target E(t*_E, x), the plans' paths" + synthetic)
+    if "depth_saving.tif" in by:
+        check(by["depth_saving.tif"].renderer().type() == "singlebandpseudocolor", "depth_saving.tif styled as pseudocolour")
+        render(project, by, ["target", "trajectories", "land", "depth_saving.tif"],
+               os.path.join(work, "figures", "qgis_depth.png"),
+               "QGIS: time saved choosing the travel depth, the depth plans' paths" + synthetic)
     app.exitQgis()
     print("%d checks failed" % len(failures) if failures else "all checks passed", file=sys.stderr)
     sys.exit(1 if failures else 0)

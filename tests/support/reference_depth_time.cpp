@@ -38,26 +38,34 @@ ReferenceDepthTime::ReferenceDepthTime(const std::vector<const FlowField*>& flow
     }
 }
 
-bool ReferenceDepthTime::current(std::size_t k, double fi, double fj, double t, double& u, double& v) const {
+ReferenceDepthTime::Sample ReferenceDepthTime::locate(std::size_t k, double fi, double fj, double t) const {
   const FlowField& f = *flows_[k];
   const PlaneGrid& g = f.grid;
-  if (fi < 0 || fj < 0 || fi > g.nx - 1 || fj > g.ny - 1) return false;
+  Sample s;
+  if (fi < 0 || fj < 0 || fi > g.nx - 1 || fj > g.ny - 1) return s;
   const int i = std::min(static_cast<int>(fi), g.nx - 2), j = std::min(static_cast<int>(fj), g.ny - 2);
   const double a = fi - i, b = fj - j;
   std::size_t k0, k1;
-  double w;
-  bracket(f.times, t, k0, k1, w);
+  bracket(f.times, t, k0, k1, s.w);
   const std::size_t n = g.size();
   const std::size_t p[4] = {g.index(i, j), g.index(i + 1, j), g.index(i, j + 1), g.index(i + 1, j + 1)};
   const double wt[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  for (int c = 0; c < 4; ++c) s.q0[c] = k0 * n + p[c], s.q1[c] = k1 * n + p[c], s.weight[c] = wt[c];
+  s.inside = true;
+  return s;
+}
+
+bool ReferenceDepthTime::current(std::size_t k, double fi, double fj, double t, double& u, double& v) const {
+  const FlowField& f = *flows_[k];
+  const Sample s = locate(k, fi, fj, t);
+  if (!s.inside) return false;
   double su = 0, sv = 0, sw = 0;
   for (int c = 0; c < 4; ++c) {
     // Water corners only: what a flow file holds at an obstacle node is not what the vehicle meets.
-    const double cl = (1 - w) * f.clearance_m[k0 * n + p[c]] + w * f.clearance_m[k1 * n + p[c]];
-    if (!(cl > 0)) continue;
-    su += wt[c] * ((1 - w) * f.u_mps[k0 * n + p[c]] + w * f.u_mps[k1 * n + p[c]]);
-    sv += wt[c] * ((1 - w) * f.v_mps[k0 * n + p[c]] + w * f.v_mps[k1 * n + p[c]]);
-    sw += wt[c];
+    if (!(s.at(f.clearance_m, c) > 0)) continue;
+    su += s.weight[c] * s.at(f.u_mps, c);
+    sv += s.weight[c] * s.at(f.v_mps, c);
+    sw += s.weight[c];
   }
   if (!(sw > 0)) return false;
   u = su / sw, v = sv / sw;
@@ -65,18 +73,11 @@ bool ReferenceDepthTime::current(std::size_t k, double fi, double fj, double t, 
 }
 
 double ReferenceDepthTime::clearance(std::size_t k, double fi, double fj, double t) const {
-  const FlowField& f = *flows_[k];
-  const PlaneGrid& g = f.grid;
-  if (fi < 0 || fj < 0 || fi > g.nx - 1 || fj > g.ny - 1) return -1;
-  const int i = std::min(static_cast<int>(fi), g.nx - 2), j = std::min(static_cast<int>(fj), g.ny - 2);
-  const double a = fi - i, b = fj - j;
-  std::size_t k0, k1;
-  double w;
-  bracket(f.times, t, k0, k1, w);
-  const std::size_t n = g.size();
-  auto at = [&](std::size_t p) { return (1 - w) * f.clearance_m[k0 * n + p] + w * f.clearance_m[k1 * n + p]; };
-  return (1 - a) * (1 - b) * at(g.index(i, j)) + a * (1 - b) * at(g.index(i + 1, j)) + (1 - a) * b * at(g.index(i, j + 1)) +
-         a * b * at(g.index(i + 1, j + 1));
+  const Sample s = locate(k, fi, fj, t);
+  if (!s.inside) return -1;
+  double c = 0;
+  for (int m = 0; m < 4; ++m) c += s.weight[m] * s.at(flows_[k]->clearance_m, m);
+  return c;
 }
 
 double ReferenceDepthTime::crossing(std::size_t k, double fi0, double fj0, double fi1, double fj1, double ux, double uy,

@@ -57,6 +57,15 @@ class ReferenceDepthTime {
     double ux, uy, length_m;
     int legs, samples;
   };
+  // Where (fi, fj, t) falls in depth k's field: the four corners of its cell at the two forecast
+  // layers around t (flat indices), their bilinear weights and the later layer's weight.
+  struct Sample {
+    bool inside = false;
+    std::size_t q0[4] = {}, q1[4] = {};
+    double weight[4] = {}, w = 0;
+    double at(const std::vector<float>& field, int c) const { return (1 - w) * field[q0[c]] + w * field[q1[c]]; }
+  };
+  Sample locate(std::size_t k, double fi, double fj, double t) const;
   bool current(std::size_t k, double fi, double fj, double t, double& u, double& v) const;
   double clearance(std::size_t k, double fi, double fj, double t) const;
   // Time to cross a straight edge from (fi0, fj0) to (fi1, fj1) at depth k leaving at t: +inf when
