@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace tideplan {
 namespace {
@@ -91,14 +93,16 @@ double TargetApproach::handover_value(const LaterLayer& layer, double x, double 
   return (1 - b) * ((1 - a) * c[0] + a * c[1]) + b * ((1 - a) * c[2] + a * c[3]);
 }
 
-// One try: cost of the path, or +inf when it runs aground, leaves the grid, or cannot beat
-// `limit` any more (its distance to the disc at the strongest current plus the disc's least
-// value). `miss`: the closest it came to the disc's edge.
+// One try: cost of the path into the disc, or +inf when it runs aground, leaves the grid, or
+// cannot beat `limit` any more (its distance to the disc at the strongest current plus the
+// disc's least value). `miss`: the closest it came to the disc's edge; `handed`: the least
+// cost of handing over to a later layer on the way (+inf: none). A handover does not end the
+// try nor lower its limit: the search ranks tries by the disc alone (best_cost).
 double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
-                           double& miss, const std::vector<LaterLayer>& later,
+                           double& miss, const std::vector<LaterLayer>& later, double& handed,
                            std::vector<ApproachPoint>* path) const {
   std::size_t next_layer = 0;
-  double handed = kInf;  // the best handover so far
+  handed = kInf;
   const double h = step_s_, R = target_.radius_m, R2 = R * R;
   ForwardBracket bracket(sampler_.flow().times);
   // The heading turns by the same angle every step: a fixed rotation, no trigonometry per step.
@@ -115,19 +119,19 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
     const double gap = std::sqrt(d2) - R;
     miss = std::min(miss, gap);
     if (opt_.cost_rate * ((t - t0) + gap / reach_speed_) + value_floor_ >= limit || t - t0 > opt_.max_flight_s)
-      return handed;
+      return kInf;
     double u, v, um, vm;
-    if (!sampler_.current(bracket.at(t), x, y, u, v)) return handed;
+    if (!sampler_.current(bracket.at(t), x, y, u, v)) return kInf;
     const double xm = x + 0.5 * h * (u + r_ * hx), ym = y + 0.5 * h * (v + r_ * hy);
     const FlowField::Bracket mid = bracket.at(t + 0.5 * h);
-    if (!sampler_.current(mid, xm, ym, um, vm)) return handed;
+    if (!sampler_.current(mid, xm, ym, um, vm)) return kInf;
     const double mx = h * (um + r_ * hx), my = h * (vm + r_ * hy);
     const double ex = dx + mx, ey = dy + my, move = std::sqrt(mx * mx + my * my);
     if (path) path->push_back({t, x, y, hx, hy});
     free_m -= move, since_check_s += h;
     if (free_m <= 0 || since_check_s > 60) {
       const double c = sampler_.clearance(mid, xm, ym);
-      if (!(c > 0)) return handed;
+      if (!(c > 0)) return kInf;
       free_m = 0.5 * c - 0.5 * move, since_check_s = 0;
     }
     // A later layer's time within this step: hand over to it there.
@@ -135,7 +139,7 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
       const double f = std::clamp((later[next_layer].t - t) / h, 0.0, 1.0);
       const double cost =
           opt_.cost_rate * (later[next_layer].t - t0) + handover_value(later[next_layer], x + f * mx, y + f * my);
-      if (cost < limit) handed = limit = cost, miss = 0;
+      handed = std::min(handed, cost);
     }
     if (ex * ex + ey * ey <= R2) {
       // Into the disc within this step: the entry along the straight move.
@@ -148,7 +152,7 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
         miss = 0;
         if (path) path->push_back({t0 + tau, x + f * mx, y + f * my, hx, hy});
       }
-      return cost < limit ? cost : handed;
+      return cost < limit ? cost : kInf;
     }
     x += mx, y += my, t += h;
     const double nx = turn_c * hx - turn_s * hy;
@@ -159,8 +163,8 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
 bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                              std::vector<ApproachPoint>& path) const {
   std::vector<ApproachPoint> flown;
-  double miss;
-  if (!(fly(t, x, y, law.theta0_deg, law.rate_deg_s, limit, miss, {}, &flown) < kInf)) return false;
+  double miss, handed;
+  if (!(fly(t, x, y, law.theta0_deg, law.rate_deg_s, limit, miss, {}, handed, &flown) < kInf)) return false;
   path.insert(path.end(), flown.begin(), flown.end());
   return true;
 }
@@ -168,22 +172,39 @@ bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw
 // The search ranks a try that arrives by its cost and one that does not after all that do,
 // by how close it came: where a current nearly as strong as the vehicle leaves a narrow cone
 // of ground tracks into the disc (about 1 % of the family on the Sado grid), the near misses
-// lead the pattern search to it, which no grid of tries affordable at every node finds.
+// lead the pattern search to it, which no grid of tries affordable at every node finds. So
+// that they can, a try is not cut short by the bound to beat until one has arrived (cut at the
+// bound, a near miss is judged on its first part only, and the search went astray: V 7 % above
+// the law the reference found next to the Sado target), and handovers to later layers are
+// candidates beside the search, not ranks in it (their costs would make every try "arrive"
+// and lead the search to the best handover nearby instead of the cone).
 double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound, double cap,
                                  const std::vector<ApproachLaw>& seeds, bool wide, ApproachLaw* found,
                                  const std::vector<LaterLayer>& later) const {
   constexpr double kMissed = 1e12;
   const double limit0 = std::min(bound, cap);
   double best = kInf, b0 = 0, b1 = 0;
-  auto consider = [&](double th, double rate) {
-    double miss;
-    const double c = fly(t, x, y, th, rate, std::min(best, limit0), miss, later);
+  double handover = kInf, h0 = 0, h1 = 0;
+  // The score of a try (cost, or kMissed + its closest approach), the best kept.
+  auto score_of = [&](double th, double rate) {
+    double miss, handed;
+    const double c = fly(t, x, y, th, rate, best < kMissed ? std::min(best, cap) : cap, miss, later, handed);
+    if (handed < handover) handover = handed, h0 = th, h1 = rate;
     const double score = c < kInf ? c : kMissed + miss;
-    if (score < best) {
-      best = score, b0 = th, b1 = rate;
-      return true;
-    }
-    return false;
+    if (score < best) best = score, b0 = th, b1 = rate;
+    return score;
+  };
+  // A pattern search on (theta0, rate) from a start, halving its steps.
+  auto pattern_search = [&](double s0, double s1, double score, double d0, double d1, int levels) {
+    for (int level = 0; level < levels; ++level, d0 *= 0.5, d1 *= 0.5)
+      for (bool moved = true; moved;) {
+        moved = false;
+        const double c0 = s0, c1 = s1;
+        for (const auto [a0, a1] : {std::pair{c0 + d0, c1}, {c0 - d0, c1}, {c0, c1 + d1}, {c0, c1 - d1}}) {
+          const double sc = score_of(a0, a1);
+          if (sc < score) score = sc, s0 = a0, s1 = a1, moved = true;
+        }
+      }
   };
   // Seeds first: the node's best law at the previous time is usually still near the best
   // (the current changes little in 10 min), and then a short pattern search from it, led by
@@ -191,19 +212,29 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
   // pass runs only when asked (every few times).
   bool any_seed = false;
   for (const ApproachLaw& law : seeds)
-    if (law.known) consider(law.theta0_deg, law.rate_deg_s), any_seed = true;
+    if (law.known) score_of(law.theta0_deg, law.rate_deg_s), any_seed = true;
   if (!wide && !any_seed) return bound;
-  if (wide)
-    for (double rate : {0.0, opt_.rate_deg_s, -opt_.rate_deg_s})
-      for (int k = 0; k < opt_.headings; ++k) consider(360.0 * k / opt_.headings, rate);
-  if (!(best < kInf)) return bound;
-  // A pattern search on (theta0, rate), halving its steps.
-  double d0 = wide ? 360.0 / opt_.headings : 2.0, d1 = wide ? opt_.rate_deg_s : 0.02;
-  for (int level = 0; level < (wide ? 6 : 4); ++level, d0 *= 0.5, d1 *= 0.5)
-    for (bool moved = true; moved;) {
-      const double c0 = b0, c1 = b1;
-      moved = consider(c0 + d0, c1) | consider(c0 - d0, c1) | consider(c0, c1 + d1) | consider(c0, c1 - d1);
+  if (!wide) {
+    if (best < kInf) pattern_search(b0, b1, best, 2.0, 0.02, 4);
+  } else {
+    // The pattern search from the best tries of the two best rates: from the best alone it
+    // ended in a local optimum where two cones compete (the Sado target at 0.7 m/s, docs/solver.md).
+    const double rates[] = {0.0, 0.5 * opt_.rate_deg_s, -0.5 * opt_.rate_deg_s, opt_.rate_deg_s, -opt_.rate_deg_s};
+    struct Start { double score, th, rate; };
+    std::vector<Start> starts;
+    for (double rate : rates) {
+      Start s{kInf, 0, rate};
+      for (int k = 0; k < opt_.headings; ++k) {
+        const double th = 360.0 * k / opt_.headings, sc = score_of(th, rate);
+        if (sc < s.score) s.score = sc, s.th = th;
+      }
+      if (s.score < kInf) starts.push_back(s);
     }
+    std::sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) { return a.score < b.score; });
+    if (starts.size() > 2) starts.resize(2);
+    for (const Start& s : starts) pattern_search(s.th, s.rate, s.score, 360.0 / opt_.headings, 0.5 * opt_.rate_deg_s, 6);
+  }
+  if (handover < best) best = handover, b0 = h0, b1 = h1;
   if (!(best < limit0)) return bound;
   if (found) *found = {b0, b1, true};
   return best;

@@ -87,7 +87,7 @@ class TargetApproach {
 
  private:
   double fly(UtcSeconds t, double x, double y, double theta0, double rate, double limit, double& miss,
-             const std::vector<LaterLayer>& later, std::vector<ApproachPoint>* path = nullptr) const;
+             const std::vector<LaterLayer>& later, double& handed, std::vector<ApproachPoint>* path = nullptr) const;
   double handover_value(const LaterLayer& layer, double x, double y) const;
   CurrentSampler sampler_;
   TargetDisc target_;
