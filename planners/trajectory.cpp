@@ -11,6 +11,7 @@ namespace tideplan {
 namespace {
 
 constexpr int kFallbackHeadings = 48;
+constexpr double kFallbackLookahead = 3;  // steps
 
 // |(x, y)|: a square root, not std::hypot, whose care for overflow made it 15 % of a gain map.
 inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
@@ -43,19 +44,28 @@ struct Integrator {
     return current.leg_is_clear(t, x, y, xf, yf);
   }
 
-  // The solver's step: the heading whose clear leg leads to the least V(t + dt).
+  // The solver's step, where the feedback law's step would cross land: the heading whose clear
+  // leg leads to the least V, judged three steps ahead (its leg clear too) and flown for one.
+  // Judged one step ahead, along a bank V's differences over half a cell were mostly the
+  // interpolation's, and slow paths crept along the shore (Sado, 0.7 m/s: 89 % of paths within
+  // 1 % of V, 96 % judged three steps ahead; docs/planners.md). Where no heading clears three
+  // steps, one.
   bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v,
                                 State& next, double& ex, double& ey) const {
-    double best = INFINITY;
-    for (int k = 0; k < kFallbackHeadings; ++k) {
-      const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
-      const double hx = std::cos(a), hy = std::sin(a);
-      const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
-      if (!clear(t, x, y, xf, yf)) continue;
-      const auto later = value.value_near_front(t + dt, xf, yf);
-      if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
+    for (const double ahead : {kFallbackLookahead * dt, dt}) {
+      double best = INFINITY;
+      for (int k = 0; k < kFallbackHeadings; ++k) {
+        const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
+        const double hx = std::cos(a), hy = std::sin(a);
+        const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
+        const double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
+        if (!clear(t, x, y, xf, yf) || (ahead > dt && !clear(t, x, y, xa, ya))) continue;
+        const auto later = value.value_near_front(t + ahead, xa, ya);
+        if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
+      }
+      if (best < INFINITY) return true;
     }
-    return best < INFINITY;
+    return false;
   }
 };
 

@@ -16,9 +16,9 @@
 // beyond +-3.5 %. Everywhere: V at most 3 % below the reference where its path never met a
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
-// arriving within 1 % of V, and of the paths V steers from every sample at least 88 % (1.0 m/s)
-// and 76 % (0.7 m/s). Next to the target V at most 4 % (1.0 m/s) and 12 % (0.7 m/s) above the
-// references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
+// arriving within 1 % of V, and of the paths V steers from every sample at least 90 % (both
+// speeds), none more than 15 % late. Next to the target V at most 2 % (1.0 m/s) and 8 % (0.7 m/s)
+// above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
 // to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
 // ("|v|>=r": reference paths that met a current at least as strong as the vehicle; "waited":
@@ -341,9 +341,10 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
-    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +0.6 % and
-    // +8.5 % at worst (2026-12-20), against +15 % and +20 % by the march alone.
-    CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.04 : 0.12));
+    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +0.5 % and
+    // +6.0 % at worst (2026-12-21; +0.6 % and +8.5 % before their search ranked tries by the disc
+    // alone), against +15 % and +20 % by the march alone.
+    CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.02 : 0.08));
   }
   std::fclose(csv);
   const double ref_s = seconds_since(t_ref);
@@ -427,10 +428,13 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 91 % and 80 % on 2026-12-20 (85 % and 68 % before value.nc kept the en-route layers and
-    // shore points; docs/solver.md); the rest next to the target and along banks and flats.
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.88 : 0.76));
+    // 94 % and 93 % on 2026-12-21, the worst +8 % and +6 % (91 % and 80 %, the worst +205 % and
+    // +110 %, before the fallback step judged its heading three steps ahead; 85 % and 68 %
+    // before value.nc kept the en-route layers and shore points; docs/solver.md); the rest next
+    // to the target.
+    CHECK(within >= 0.90);
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
+    CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
   }
   std::fflush(stdout);
 
