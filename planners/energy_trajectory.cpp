@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "core/solver/value_solver.hpp"
@@ -18,9 +19,9 @@ double heading_deg(double ex, double ey) {
   return d < 0 ? d + 360.0 : d;
 }
 
-// How long a path holds the speed it chose before choosing again. From 334 Sado cells, paths
-// within 1 % of E: 84 % at 5 min, 81 % at 2 min and 1 min, 79 % at 30 s, 73 % choosing at every
-// two-cell step (the step alone, before the feedback law flew between choices).
+// How long a path holds the speed it chose before choosing again. From 1282 sado-energy paths,
+// within 1 % of E: 92.7 % at 5 min, 92.0-92.3 % at 1, 2 and 10 min (with the speed of the DP step,
+// before the Hamiltonian's: 84-87 % at 5 min, 81 % at 1-2 min, 73 % choosing at every two-cell step).
 constexpr double kDecisionS = 300;
 
 struct Choice {
@@ -29,6 +30,27 @@ struct Choice {
   std::size_t speed = 0;
   bool arrives = false;
 };
+
+// The speed to hold from (t, x): the one that minimises the Hamiltonian c(s) - s |grad E| (for the
+// optimal heading -grad E / |grad E| the HJB's other terms do not depend on s), |grad E| by a
+// central difference of half a cell along the descent; nullopt where E gives no descent there.
+// From 1282 sado-energy paths, 93 % within 1 % of E with it, 87 % with the speed of the DP step
+// of two cells (whose foot lies a few metres away at the slow speeds along a bank, where E's
+// differences are the interpolation's: paths crept along the shore at 0.3 m/s).
+std::optional<std::size_t> speed_from_gradient(const ValueSampler& energy, const RunningCost& cost, UtcSeconds t,
+                                               double x, double y) {
+  double ex, ey;
+  if (!energy.descent(t, x, y, ex, ey)) return std::nullopt;
+  const double h = 0.5 * std::min(energy.value_function().grid.dx_m, energy.value_function().grid.dy_m);
+  const auto behind = energy.value_near_front(t, x - h * ex, y - h * ey);
+  const auto ahead = energy.value_near_front(t, x + h * ex, y + h * ey);
+  if (!behind || !ahead || !(*behind > *ahead)) return std::nullopt;
+  const double slope = (*behind - *ahead) / (2 * h);
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < cost.count(); ++k)
+    if (cost.rates[k] - cost.speeds_mps[k] * slope < cost.rates[best] - cost.speeds_mps[best] * slope) best = k;
+  return best;
+}
 
 }  // namespace
 
@@ -115,31 +137,32 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
     }
     if (!std::isfinite(best.cost)) return out;
     const double s = cost.speeds_mps[best.speed], sog = length(best.xf - x, best.yf - y) / best.dt;
+    const std::size_t hold_speed = speed_from_gradient(energy, cost, t, x, y).value_or(best.speed);
     // Not arriving in this step: hold the chosen speed for a decision interval, flying E's
     // feedback law (the optimal heading at any speed, planners/trajectory.hpp), as the depth
     // paths hold a depth; where that cannot go on, the step itself.
     if (!best.arrives) {
       TrajectoryOptions hold;
       hold.max_duration_s = kDecisionS;
-      hold.speed_mps = s;
+      hold.speed_mps = cost.speeds_mps[hold_speed];
       const Trajectory piece = optimal_trajectory(energy, current, target, t, x, y, hold);
       if (piece.points.size() >= 2 && piece.points.back().time > t) {
         const double used0 = out.energy_used_j;
         for (std::size_t q = 0; q + 1 < piece.points.size(); ++q) {
           const TrajectoryPoint& a = piece.points[q];
-          out.energy_used_j = used0 + cost.rates[best.speed] * (a.time - t);
+          out.energy_used_j = used0 + cost.rates[hold_speed] * (a.time - t);
           record(a.time, a.x_m, a.y_m, std::sin(a.heading_deg * std::numbers::pi / 180),
-                 std::cos(a.heading_deg * std::numbers::pi / 180), a.speed_over_ground_mps, s);
+                 std::cos(a.heading_deg * std::numbers::pi / 180), a.speed_over_ground_mps, hold.speed_mps);
           tr.path_length_m += length(piece.points[q + 1].x_m - a.x_m, piece.points[q + 1].y_m - a.y_m);
         }
         const TrajectoryPoint& last = piece.points.back();
-        out.energy_used_j = used0 + cost.rates[best.speed] * (last.time - t);
+        out.energy_used_j = used0 + cost.rates[hold_speed] * (last.time - t);
         t = last.time, x = last.x_m, y = last.y_m;
         if (piece.status == TrajectoryStatus::reached) {
           tr.arrival = t;
           tr.status = TrajectoryStatus::reached;
           record(t, x, y, std::sin(last.heading_deg * std::numbers::pi / 180),
-                 std::cos(last.heading_deg * std::numbers::pi / 180), last.speed_over_ground_mps, s);
+                 std::cos(last.heading_deg * std::numbers::pi / 180), last.speed_over_ground_mps, hold.speed_mps);
           return out;
         }
         continue;

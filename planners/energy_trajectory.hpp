@@ -1,13 +1,14 @@
 #pragma once
-// The path of least energy (docs/energy.md): from a departure (t0, x0), the vehicle chooses the
-// speed (and heading) of the least cost c(s) dt + E(t + dt, foot) under the energy value
-// function E (the solver's own update, along the path): the headings round E's descent
-// direction, every candidate speed, a midpoint step in the current; then it holds that speed for
-// five minutes, flying E's feedback law (the optimal heading at any speed, -grad E / |grad E|;
-// planners/trajectory.hpp, land checks included), and chooses again. Where a step enters the disc
-// it is timed and costed exactly for the local current; where the feedback law cannot go on, the
-// chosen step is taken (all headings where none near the descent has a clear leg). Points carry
-// the speed through the water and the energy used so far: the speed schedule a vehicle can follow.
+// The path of least energy (docs/energy.md): from a departure (t0, x0), the vehicle chooses a
+// speed, holds it for five minutes flying E's feedback law (the optimal heading at any speed,
+// -grad E / |grad E|; planners/trajectory.hpp, land checks included), and chooses again. The
+// speed minimises the Hamiltonian c(s) - s |grad E| (the HJB's minimum over s for that heading);
+// where E gives no gradient, it is the speed of the solver's own update along the path, the least
+// c(s) dt + E(t + dt, foot) over the headings round E's descent and every candidate speed. Where
+// a step enters the disc it is timed and costed exactly for the local current; where the feedback
+// law cannot go on, that update's step is taken (all headings where none near the descent has a
+// clear leg). Points carry the speed through the water and the energy used so far: the speed
+// schedule a vehicle can follow.
 #include "core/flow/current_sampler.hpp"
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"

@@ -101,12 +101,12 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 84 % within 1 %, 95th percentile +2.3 % on 2026-12-20 (docs/energy.md; 73 % and +2.6 %
-    // before the feedback law flew between speed choices): paths of several hours that wait for
-    // the tide along banks and flats use 1-3 % more than E says, and a few next to the disc in the
-    // flood more still. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.80);
-    CHECK(off[off.size() * 19 / 20] <= 0.04);
+    // 91 % within 1 %, 95th percentile +1.5 % on 2026-12-21 with the speed from the Hamiltonian
+    // (docs/energy.md; 84 % and +2.3 % with the DP step's speed, 73 % and +2.6 % before the
+    // feedback law flew between speed choices); the rest mostly next to the disc in the flood,
+    // where the energy paths fly no final approach. Not yet the 1 % of issue 18; guarded here.
+    CHECK(within >= 0.88);
+    CHECK(off[off.size() * 19 / 20] <= 0.025);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate
 
     const MapsArtefact maps = read_maps(out / "maps.nc");
