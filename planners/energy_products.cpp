@@ -95,7 +95,8 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
   plan.time_plan_s = v_star->values[p];
   plan.time_plan_j = e_time[p] * kJoulesPerWh;
   const ValueSampler sampler(energy, &current);
-  EnergyPath path = least_energy_path(sampler, current, out.target, plan.departure, plan.x_m, plan.y_m);
+  const TargetApproach approach = energy_final_approach(current.flow(), out.target, energy.cost);
+  EnergyPath path = least_energy_path(sampler, current, out.target, plan.departure, plan.x_m, plan.y_m, &approach);
   plan.used_j = path.path.status == TrajectoryStatus::reached ? path.energy_used_j : nan;
   plan.travel_s = path.path.status == TrajectoryStatus::reached ? path.path.travel_time_s() : nan;
   plan.min_speed_mps = plan.max_speed_mps = nan;  // fmin and fmax skip a NaN
@@ -124,7 +125,8 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
     const BestDeparture b = c.best(&w.seconds[p], n, 0.5 * w.unreachable_s);
     if (!b.found) continue;
     const ValueSampler s(w, &current);
-    plan.pareto.push_back(point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m), b.time));
+    const TargetApproach a = energy_final_approach(current.flow(), out.target, w.cost);
+    plan.pareto.push_back(point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m, &a), b.time));
     const ParetoPoint& q = plan.pareto.back();
     notes.push_back({false, fmt("time weight %g J/s: leaves ", q.time_weight_j_per_s) + format_iso8601(q.departure) +
                                 fmt(", %.1f Wh in ", q.energy_j / kJoulesPerWh) + format_duration(q.travel_s)});

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/solver/value_solver.hpp"
+#include "core/solver/target_approach.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -52,10 +53,19 @@ std::optional<std::size_t> speed_from_gradient(const ValueSampler& energy, const
   return best;
 }
 
-}  // namespace
 
-EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
-                             UtcSeconds t0, double x0, double y0) {
+// Where the final approach was tried: the path's state there and the best law from it.
+struct ApproachTry {
+  bool found = false;
+  UtcSeconds t = 0;
+  double x = 0, y = 0, cost_j = 0, used_j = 0, path_length_m = 0;
+  std::size_t points = 0;
+  ApproachLaw law;
+};
+
+EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                                UtcSeconds t0, double x0, double y0, const TargetApproach* approach,
+                                ApproachTry& tried) {
   const ValueFunction& vf = energy.value_function();
   if (!vf.chooses_speed()) throw std::logic_error("least_energy_path: the value function does not choose its speed");
   const RunningCost& cost = vf.cost;
@@ -95,9 +105,20 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   };
   double x = x0, y = y0;
   UtcSeconds t = t0;
+  bool approach_tried = approach == nullptr;
   while (t < t_limit) {
     double u, v;
     if (!current.current(t, x, y, u, v)) return out;
+    // First within the approach's reach: its best law from here at the top speed, priced at that
+    // speed's rate, to compare with the way in flown (least_energy_path).
+    if (!approach_tried && target.distance_to_centre(x, y) - target.radius_m <= approach->reach_m()) {
+      approach_tried = true;
+      ApproachLaw law;
+      const double budget = cost.top_rate() * (t_limit - t);
+      const double c = approach->best_cost(t, x, y, budget, budget, {}, true, &law);
+      if (law.known && c < budget)
+        tried = {true, t, x, y, c, out.energy_used_j, tr.path_length_m, tr.points.size(), law};
+    }
     const double dt = L / (s_top + length(u, v));
     Choice best;
     const double dcx = target.x_m - x, dcy = target.y_m - y;
@@ -180,6 +201,45 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
       return out;
     }
   }
+  return out;
+}
+
+}  // namespace
+
+TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost) {
+  ApproachOptions o;
+  o.cost_rate = cost.top_rate();
+  return TargetApproach(flow, target, cost.top_speed(), nullptr, o);
+}
+
+EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                             UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach) {
+  ApproachTry tried;
+  EnergyPath out = feedback_energy_path(energy, current, target, t0, x0, y0, final_approach, tried);
+  Trajectory& tr = out.path;
+  if (!tried.found || (tr.status == TrajectoryStatus::reached && out.energy_used_j - tried.used_j <= tried.cost_j))
+    return out;
+  std::vector<ApproachPoint> flown;
+  if (!final_approach->path_of(tried.t, tried.x, tried.y, tried.law, tried.cost_j + 1, flown) || flown.size() < 2)
+    return out;
+  // The tail from the approach's start replaced by the flown approach at the top speed.
+  const RunningCost& cost = energy.value_function().cost;
+  tr.points.resize(tried.points);
+  tr.path_length_m = tried.path_length_m;
+  for (std::size_t k = 0; k < flown.size(); ++k) {
+    const ApproachPoint& q = flown[k];
+    if (k > 0) tr.path_length_m += length(q.x - flown[k - 1].x, q.y - flown[k - 1].y);
+    const ApproachPoint& next = flown[std::min(k + 1, flown.size() - 1)];
+    const ApproachPoint& prev = k + 1 < flown.size() ? q : flown[k - 1];
+    const double sog = next.t > prev.t ? length(next.x - prev.x, next.y - prev.y) / (next.t - prev.t) : 0;
+    TrajectoryPoint p{q.t, q.x, q.y, heading_deg(q.ex, q.ey), sog, tr.path_length_m};
+    p.speed_through_water_mps = cost.top_speed();
+    p.energy_used_j = tried.used_j + cost.top_rate() * (q.t - tried.t);
+    tr.points.push_back(p);
+  }
+  tr.arrival = flown.back().t;
+  tr.status = TrajectoryStatus::reached;
+  out.energy_used_j = tr.points.back().energy_used_j;
   return out;
 }
 

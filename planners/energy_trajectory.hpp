@@ -10,6 +10,7 @@
 // clear leg). Points carry the speed through the water and the energy used so far: the speed
 // schedule a vehicle can follow.
 #include "core/flow/current_sampler.hpp"
+#include "core/solver/target_approach.hpp"
 #include "core/products/trajectories.hpp"
 #include "core/target.hpp"
 #include "planners/value_sampler.hpp"
@@ -23,7 +24,14 @@ struct EnergyPath {
 };
 
 // `energy`: a sampler of a value function that chooses its speed (ValueFunction::chooses_speed).
+// `final_approach`: where the path first comes within its reach of the disc, its best law from
+// there (at the top speed, priced at the top rate: ApproachOptions::cost_rate, as the solver
+// bounds E there) replaces the rest of the path when it uses less (energy_final_approach).
 EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
-                             UtcSeconds t0, double x0_m, double y0_m);
+                             UtcSeconds t0, double x0_m, double y0_m, const TargetApproach* final_approach = nullptr);
+
+// The final approach for the paths of an energy value function: the solver's flown approaches at
+// the cost's top speed and rate.
+TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost);
 
 }  // namespace tideplan

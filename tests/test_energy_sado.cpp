@@ -85,13 +85,15 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     const ValueFunction& E = *va.energy;
     const CurrentSampler current(flow);
     const ValueSampler sampler(E, &current);
+    const TargetApproach approach = energy_final_approach(flow, va.target, E.cost);  // as derive flies them
     std::vector<double> off;  // (used - E) / E
     for (std::size_t k : {std::size_t(0), E.departures.size() / 3, 2 * E.departures.size() / 3})
       for (int j = 3; j < E.grid.ny; j += 9)
         for (int i = 3; i < E.grid.nx; i += 9) {
           const float e = E.at(k, i, j);
           if (!E.reachable(e) || e <= 0) continue;
-          const EnergyPath p = least_energy_path(sampler, current, va.target, E.departures[k], E.grid.x(i), E.grid.y(j));
+          const EnergyPath p =
+              least_energy_path(sampler, current, va.target, E.departures[k], E.grid.x(i), E.grid.y(j), &approach);
           off.push_back(p.path.status == TrajectoryStatus::reached ? (p.energy_used_j - p.expected_energy_j) / p.expected_energy_j
                                                                   : INFINITY);
         }
@@ -101,12 +103,14 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 91 % within 1 %, 95th percentile +1.5 % on 2026-12-21 with the speed from the Hamiltonian
-    // (docs/energy.md; 84 % and +2.3 % with the DP step's speed, 73 % and +2.6 % before the
-    // feedback law flew between speed choices); the rest mostly next to the disc in the flood,
-    // where the energy paths fly no final approach. Not yet the 1 % of issue 18; guarded here.
+    // 92 % within 1 %, 95th percentile +1.4 %, worst +4.9 % on 2026-12-21 with the speed from the
+    // Hamiltonian and the final approach (docs/energy.md; 84 %, +2.3 % and +16 % with the DP step's
+    // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices):
+    // the rest paths of hours along banks, and next to the disc where E is above the flown
+    // approach. Not yet the 1 % of issue 18; guarded here.
     CHECK(within >= 0.88);
     CHECK(off[off.size() * 19 / 20] <= 0.025);
+    CHECK(off.back() <= 0.08);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate
 
     const MapsArtefact maps = read_maps(out / "maps.nc");
