@@ -200,7 +200,7 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
       for (bool moved = true; moved;) {
         moved = false;
         const double c0 = s0, c1 = s1;
-        for (const auto [a0, a1] : {std::pair{c0 + d0, c1}, {c0 - d0, c1}, {c0, c1 + d1}, {c0, c1 - d1}}) {
+        for (const auto& [a0, a1] : {std::pair{c0 + d0, c1}, {c0 - d0, c1}, {c0, c1 + d1}, {c0, c1 - d1}}) {
           const double sc = score_of(a0, a1);
           if (sc < score) score = sc, s0 = a0, s1 = a1, moved = true;
         }
