@@ -223,22 +223,12 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   if (!final_approach->path_of(tried.t, tried.x, tried.y, tried.law, tried.cost_j + 1, flown) || flown.size() < 2)
     return out;
   // The tail from the approach's start replaced by the flown approach at the top speed.
+  replace_tail_by_approach(flown, tried.points, tried.path_length_m, tr);
   const RunningCost& cost = energy.value_function().cost;
-  tr.points.resize(tried.points);
-  tr.path_length_m = tried.path_length_m;
-  for (std::size_t k = 0; k < flown.size(); ++k) {
-    const ApproachPoint& q = flown[k];
-    if (k > 0) tr.path_length_m += length(q.x - flown[k - 1].x, q.y - flown[k - 1].y);
-    const ApproachPoint& next = flown[std::min(k + 1, flown.size() - 1)];
-    const ApproachPoint& prev = k + 1 < flown.size() ? q : flown[k - 1];
-    const double sog = next.t > prev.t ? length(next.x - prev.x, next.y - prev.y) / (next.t - prev.t) : 0;
-    TrajectoryPoint p{q.t, q.x, q.y, heading_deg(q.ex, q.ey), sog, tr.path_length_m};
-    p.speed_through_water_mps = cost.top_speed();
-    p.energy_used_j = tried.used_j + cost.top_rate() * (q.t - tried.t);
-    tr.points.push_back(p);
+  for (std::size_t k = tried.points; k < tr.points.size(); ++k) {
+    tr.points[k].speed_through_water_mps = cost.top_speed();
+    tr.points[k].energy_used_j = tried.used_j + cost.top_rate() * (tr.points[k].time - tried.t);
   }
-  tr.arrival = flown.back().t;
-  tr.status = TrajectoryStatus::reached;
   out.energy_used_j = tr.points.back().energy_used_j;
   return out;
 }

@@ -87,8 +87,20 @@ struct ApproachStart {
 void fly_final_approach(const TargetApproach& approach, const ApproachStart& a, Trajectory& tr, bool record_points) {
   std::vector<ApproachPoint> flown;
   if (!approach.path_of(a.t, a.x, a.y, a.law, a.cost + 1, flown) || flown.size() < 2) return;
-  if (record_points) tr.points.resize(a.points);
-  tr.path_length_m = a.path_length_m;
+  replace_tail_by_approach(flown, a.points, a.path_length_m, tr, record_points);
+}
+
+Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                               UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
+                               ApproachStart& approach);
+
+}  // namespace
+
+void replace_tail_by_approach(const std::vector<ApproachPoint>& flown, std::size_t keep, double length_m,
+                              Trajectory& tr, bool record_points) {
+  if (flown.empty()) return;
+  if (record_points) tr.points.resize(keep);
+  tr.path_length_m = length_m;
   for (std::size_t k = 0; k < flown.size(); ++k) {
     const ApproachPoint& q = flown[k];
     if (k > 0) tr.path_length_m += length(q.x - flown[k - 1].x, q.y - flown[k - 1].y);
@@ -100,12 +112,6 @@ void fly_final_approach(const TargetApproach& approach, const ApproachStart& a, 
   tr.arrival = flown.back().t;
   tr.status = TrajectoryStatus::reached;
 }
-
-Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
-                               UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
-                               ApproachStart& approach);
-
-}  // namespace
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
                               const TargetDisc& target, UtcSeconds t0, double x0, double y0,

@@ -39,4 +39,10 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
                               const TargetDisc& target, UtcSeconds t0, double x0_m, double y0_m,
                               const TrajectoryOptions& options = {});
 
+// The tail of `tr` after its first `keep` points (`length_m` travelled there) replaced by a flown
+// approach (core/solver/target_approach.hpp), a point per step with its heading and speed over
+// ground; the path then reaches the disc at the approach's last point.
+void replace_tail_by_approach(const std::vector<ApproachPoint>& flown, std::size_t keep, double length_m,
+                              Trajectory& tr, bool record_points = true);
+
 }  // namespace tideplan
