@@ -6,8 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/solver/value_solver.hpp"
 #include "core/solver/target_approach.hpp"
+#include "core/solver/value_solver.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -52,7 +52,6 @@ std::optional<std::size_t> speed_from_gradient(const ValueSampler& energy, const
     if (cost.rates[k] - cost.speeds_mps[k] * slope < cost.rates[best] - cost.speeds_mps[best] * slope) best = k;
   return best;
 }
-
 
 // Where the final approach was tried: the path's state there and the best law from it.
 struct ApproachTry {
