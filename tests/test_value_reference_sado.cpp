@@ -17,7 +17,8 @@
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
 // arriving within 1 % of V, and of the paths V steers from every sample at least 90 % (both
-// speeds), none more than 15 % late. Next to the target V at most 2 % (1.0 m/s) and 8 % (0.7 m/s)
+// speeds), none more than 15 % late, and from every fifth node at every sixth departure 97 %
+// (1.0 m/s) and 95 % (0.7 m/s). Next to the target V at most 2 % (1.0 m/s) and 8 % (0.7 m/s)
 // above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
 // to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
@@ -435,6 +436,30 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     CHECK(within >= 0.90);
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
+
+    // And from everywhere: every fifth node that can arrive, at every sixth departure (the
+    // samples above sit where paths are hardest: next to the disc, along banks and flats).
+    std::vector<double> everywhere;
+    for (std::size_t k = 0; k < V->departures.size(); k += 6)
+      for (int j = 1; j < g.ny; j += 5)
+        for (int i = 2; i < g.nx; i += 5) {
+          const float v = V->at(k, i, j);
+          if (!V->reachable(v) || v <= 0) continue;
+          const Trajectory t = optimal_trajectory(value, current, target, V->departures[k], g.x(i), g.y(j), o);
+          everywhere.push_back(t.status == TrajectoryStatus::reached
+                                   ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
+                                   : INFINITY);
+        }
+    std::sort(everywhere.begin(), everywhere.end());
+    REQUIRE(everywhere.size() >= 2000);
+    const double within_everywhere =
+        double(std::count_if(everywhere.begin(), everywhere.end(), [](double e) { return std::fabs(e) <= 0.01; })) /
+        everywhere.size();
+    std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
+                "of V; 95th percentile %+.2f %%\n",
+                V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
+    // 99.1 % and 97.2 % on 2026-12-21 (94.9 % and 87.3 % with the fallback step judged one step ahead).
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.97 : 0.95));
   }
   std::fflush(stdout);
 
