@@ -269,8 +269,10 @@ TEST_CASE("sado-depth: V with the choice of depth against holding one and physic
                 gainers);
     CHECK(starts.size() > 150);
     CHECK(arrived >= 0.97 * starts.size());
-    CHECK(within >= 0.85 * arrived);
-    CHECK(p95 < 0.025);
+    // 94 % and +1.0 % on 2026-12-21 (90 % and +1.6 % before the fallback step of the paths judged
+    // its heading three steps ahead, planners/trajectory.hpp).
+    CHECK(within >= 0.90 * arrived);
+    CHECK(p95 < 0.02);
     CHECK(changed >= 0.75 * gainers);
   }
 
