@@ -15,10 +15,6 @@ namespace {
 
 inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 
-double heading_deg(double ex, double ey) {
-  double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
-  return d < 0 ? d + 360.0 : d;
-}
 
 // How long a path holds the speed it chose before choosing again. From 1282 sado-energy paths,
 // within 1 % of E: 92.7 % at 5 min, 92.0-92.3 % at 1, 2 and 10 min (with the speed of the DP step,
@@ -33,15 +29,14 @@ struct Choice {
 };
 
 // The speed to hold from (t, x): the one that minimises the Hamiltonian c(s) - s |grad E| (for the
-// optimal heading -grad E / |grad E| the HJB's other terms do not depend on s), |grad E| by a
-// central difference of half a cell along the descent; nullopt where E gives no descent there.
+// optimal heading -grad E / |grad E|, here (ex, ey), the HJB's other terms do not depend on s),
+// |grad E| by a central difference of half a cell along the descent; nullopt where E does not
+// fall along it.
 // From 1282 sado-energy paths, 93 % within 1 % of E with it, 87 % with the speed of the DP step
 // of two cells (whose foot lies a few metres away at the slow speeds along a bank, where E's
 // differences are the interpolation's: paths crept along the shore at 0.3 m/s).
 std::optional<std::size_t> speed_from_gradient(const ValueSampler& energy, const RunningCost& cost, UtcSeconds t,
-                                               double x, double y) {
-  double ex, ey;
-  if (!energy.descent(t, x, y, ex, ey)) return std::nullopt;
+                                               double x, double y, double ex, double ey) {
   const double h = 0.5 * std::min(energy.value_function().grid.dx_m, energy.value_function().grid.dy_m);
   const auto behind = energy.value_near_front(t, x - h * ex, y - h * ey);
   const auto ahead = energy.value_near_front(t, x + h * ex, y + h * ey);
@@ -53,13 +48,10 @@ std::optional<std::size_t> speed_from_gradient(const ValueSampler& energy, const
   return best;
 }
 
-// Where the final approach was tried: the path's state there and the best law from it.
+// Where the final approach was tried (its cost in J) and the energy used until there.
 struct ApproachTry {
-  bool found = false;
-  UtcSeconds t = 0;
-  double x = 0, y = 0, cost_j = 0, used_j = 0, path_length_m = 0;
-  std::size_t points = 0;
-  ApproachLaw law;
+  FinalApproachStart start;
+  double used_j = 0;
 };
 
 EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
@@ -72,7 +64,7 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
   Trajectory& tr = out.path;
   tr.departure = t0;
   auto record = [&](UtcSeconds t, double x, double y, double ex, double ey, double sog, double speed) {
-    TrajectoryPoint q{t, x, y, heading_deg(ex, ey), sog, tr.path_length_m};
+    TrajectoryPoint q{t, x, y, compass_heading_deg(ex, ey), sog, tr.path_length_m};
     q.speed_through_water_mps = speed;
     q.energy_used_j = out.energy_used_j;
     tr.points.push_back(q);
@@ -112,11 +104,9 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
     // speed's rate, to compare with the way in flown (least_energy_path).
     if (!approach_tried && target.distance_to_centre(x, y) - target.radius_m <= approach->reach_m()) {
       approach_tried = true;
-      ApproachLaw law;
-      const double budget = cost.top_rate() * (t_limit - t);
-      const double c = approach->best_cost(t, x, y, budget, budget, {}, true, &law);
-      if (law.known && c < budget)
-        tried = {true, t, x, y, c, out.energy_used_j, tr.path_length_m, tr.points.size(), law};
+      // This state is not recorded yet: the flown path starts with it.
+      tried = {try_final_approach(*approach, t, x, y, cost.top_rate() * (t_limit - t), tr.points.size(), tr.path_length_m),
+               out.energy_used_j};
     }
     const double dt = L / (s_top + length(u, v));
     Choice best;
@@ -145,7 +135,8 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
       }
     };
     double ex0, ey0;
-    if (energy.descent(t, x, y, ex0, ey0)) {
+    const bool descends = energy.descent(t, x, y, ex0, ey0);
+    if (descends) {
       for (double a : {0.0, 0.05, -0.05, 0.15, -0.15, 0.3, -0.3, 0.6, -0.6})
         try_heading(std::cos(a) * ex0 - std::sin(a) * ey0, std::sin(a) * ex0 + std::cos(a) * ey0);
     }
@@ -157,7 +148,8 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
     }
     if (!std::isfinite(best.cost)) return out;
     const double s = cost.speeds_mps[best.speed], sog = length(best.xf - x, best.yf - y) / best.dt;
-    const std::size_t hold_speed = speed_from_gradient(energy, cost, t, x, y).value_or(best.speed);
+    const std::size_t hold_speed =
+        (descends ? speed_from_gradient(energy, cost, t, x, y, ex0, ey0) : std::nullopt).value_or(best.speed);
     // Not arriving in this step: hold the chosen speed for a decision interval, flying E's
     // feedback law (the optimal heading at any speed, planners/trajectory.hpp), as the depth
     // paths hold a depth; where that cannot go on, the step itself.
@@ -168,23 +160,28 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
       const Trajectory piece = optimal_trajectory(energy, current, target, t, x, y, hold);
       if (piece.points.size() >= 2 && piece.points.back().time > t) {
         const double used0 = out.energy_used_j;
+        // The piece's points as they are, with this path's length, speed and energy so far.
+        auto keep = [&](const TrajectoryPoint& a) {
+          TrajectoryPoint q = a;
+          q.path_length_m = tr.path_length_m;
+          q.speed_through_water_mps = hold.speed_mps;
+          q.energy_used_j = out.energy_used_j = used0 + cost.rates[hold_speed] * (a.time - t);
+          tr.points.push_back(q);
+        };
         for (std::size_t q = 0; q + 1 < piece.points.size(); ++q) {
           const TrajectoryPoint& a = piece.points[q];
-          out.energy_used_j = used0 + cost.rates[hold_speed] * (a.time - t);
-          record(a.time, a.x_m, a.y_m, std::sin(a.heading_deg * std::numbers::pi / 180),
-                 std::cos(a.heading_deg * std::numbers::pi / 180), a.speed_over_ground_mps, hold.speed_mps);
+          keep(a);
           tr.path_length_m += length(piece.points[q + 1].x_m - a.x_m, piece.points[q + 1].y_m - a.y_m);
         }
         const TrajectoryPoint& last = piece.points.back();
         out.energy_used_j = used0 + cost.rates[hold_speed] * (last.time - t);
-        t = last.time, x = last.x_m, y = last.y_m;
         if (piece.status == TrajectoryStatus::reached) {
-          tr.arrival = t;
+          keep(last);
+          tr.arrival = last.time;
           tr.status = TrajectoryStatus::reached;
-          record(t, x, y, std::sin(last.heading_deg * std::numbers::pi / 180),
-                 std::cos(last.heading_deg * std::numbers::pi / 180), last.speed_over_ground_mps, hold.speed_mps);
           return out;
         }
+        t = last.time, x = last.x_m, y = last.y_m;
         continue;
       }
     }
@@ -216,17 +213,14 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   ApproachTry tried;
   EnergyPath out = feedback_energy_path(energy, current, target, t0, x0, y0, final_approach, tried);
   Trajectory& tr = out.path;
-  if (!tried.found || (tr.status == TrajectoryStatus::reached && out.energy_used_j - tried.used_j <= tried.cost_j))
-    return out;
-  std::vector<ApproachPoint> flown;
-  if (!final_approach->path_of(tried.t, tried.x, tried.y, tried.law, tried.cost_j + 1, flown) || flown.size() < 2)
-    return out;
-  // The tail from the approach's start replaced by the flown approach at the top speed.
-  replace_tail_by_approach(flown, tried.points, tried.path_length_m, tr);
+  const FinalApproachStart& a = tried.start;
+  if (!a.found || (tr.status == TrajectoryStatus::reached && out.energy_used_j - tried.used_j <= a.cost)) return out;
+  if (!fly_final_approach(*final_approach, a, tr)) return out;
+  // Flown at the top speed from there.
   const RunningCost& cost = energy.value_function().cost;
-  for (std::size_t k = tried.points; k < tr.points.size(); ++k) {
+  for (std::size_t k = a.points; k < tr.points.size(); ++k) {
     tr.points[k].speed_through_water_mps = cost.top_speed();
-    tr.points[k].energy_used_j = tried.used_j + cost.top_rate() * (tr.points[k].time - tried.t);
+    tr.points[k].energy_used_j = tried.used_j + cost.top_rate() * (tr.points[k].time - a.t);
   }
   out.energy_used_j = tr.points.back().energy_used_j;
   return out;

@@ -69,54 +69,43 @@ struct Integrator {
   }
 };
 
-double heading_deg(double ex, double ey) {
-  double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
-  return d < 0 ? d + 360.0 : d;
-}
-
-// Where the final approach was tried: the state at that point and the best law from it.
-struct ApproachStart {
-  bool found = false;
-  UtcSeconds t = 0;
-  double x = 0, y = 0, cost = 0, path_length_m = 0;
-  std::size_t points = 0;
-  ApproachLaw law;
-};
-
-// The tail of `tr` from the approach's start replaced by the flown approach.
-void fly_final_approach(const TargetApproach& approach, const ApproachStart& a, Trajectory& tr, bool record_points) {
-  std::vector<ApproachPoint> flown;
-  if (!approach.path_of(a.t, a.x, a.y, a.law, a.cost + 1, flown) || flown.size() < 2) return;
-  replace_tail_by_approach(flown, a.points, a.path_length_m, tr, record_points);
-}
-
 Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                                UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
-                               ApproachStart& approach);
+                               FinalApproachStart& approach);
 
 }  // namespace
 
-void replace_tail_by_approach(const std::vector<ApproachPoint>& flown, std::size_t keep, double length_m,
-                              Trajectory& tr, bool record_points) {
-  if (flown.empty()) return;
-  if (record_points) tr.points.resize(keep);
-  tr.path_length_m = length_m;
+FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
+                                      std::size_t points, double path_length_m) {
+  ApproachLaw law;
+  const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law);
+  if (!law.known || !(c < budget)) return {};
+  return {true, t, x, y, c, path_length_m, points, law};
+}
+
+bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& a, Trajectory& tr,
+                        bool record_points) {
+  std::vector<ApproachPoint> flown;
+  if (!approach.path_of(a.t, a.x, a.y, a.law, a.cost + 1, flown) || flown.size() < 2) return false;
+  if (record_points) tr.points.resize(a.points);
+  tr.path_length_m = a.path_length_m;
   for (std::size_t k = 0; k < flown.size(); ++k) {
     const ApproachPoint& q = flown[k];
     if (k > 0) tr.path_length_m += length(q.x - flown[k - 1].x, q.y - flown[k - 1].y);
     const ApproachPoint& next = flown[std::min(k + 1, flown.size() - 1)];
     const ApproachPoint& prev = k + 1 < flown.size() ? q : flown[k - 1];
     const double sog = next.t > prev.t ? length(next.x - prev.x, next.y - prev.y) / (next.t - prev.t) : 0;
-    if (record_points) tr.points.push_back({q.t, q.x, q.y, heading_deg(q.ex, q.ey), sog, tr.path_length_m});
+    if (record_points) tr.points.push_back({q.t, q.x, q.y, compass_heading_deg(q.ex, q.ey), sog, tr.path_length_m});
   }
   tr.arrival = flown.back().t;
   tr.status = TrajectoryStatus::reached;
+  return true;
 }
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
                               const TargetDisc& target, UtcSeconds t0, double x0, double y0,
                               const TrajectoryOptions& options) {
-  ApproachStart approach;
+  FinalApproachStart approach;
   Trajectory tr = feedback_trajectory(value, current, target, t0, x0, y0, options, approach);
   if (approach.found && (tr.status != TrajectoryStatus::reached || tr.arrival - approach.t > approach.cost))
     fly_final_approach(*options.final_approach, approach, tr, options.record_points);
@@ -127,7 +116,7 @@ namespace {
 
 Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                                UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
-                               ApproachStart& approach) {
+                               FinalApproachStart& approach) {
   Trajectory tr;
   tr.departure = t0;
   const ValueFunction& vf = value.value_function();
@@ -135,7 +124,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
   const double L = options.step_length_m > 0 ? options.step_length_m
                                              : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
   auto record = [&](UtcSeconds t, double x, double y, double ex, double ey, double sog) {
-    if (options.record_points) tr.points.push_back({t, x, y, heading_deg(ex, ey), sog, tr.path_length_m});
+    if (options.record_points) tr.points.push_back({t, x, y, compass_heading_deg(ex, ey), sog, tr.path_length_m});
   };
 
   if (target.contains(x0, y0)) {
@@ -169,11 +158,9 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
     // the feedback law's own way in when the path is done (optimal_trajectory).
     if (!approach_tried && length(dcx, dcy) - target.radius_m <= options.final_approach->reach_m()) {
       approach_tried = true;
-      ApproachLaw law;
-      const double c = options.final_approach->best_cost(t, x, y, t_limit - t, t_limit - t, {}, true, &law);
-      if (law.known && c < t_limit - t)
-        // The flown path starts with this state, the last point recorded (if any).
-        approach = {true, t, x, y, c, tr.path_length_m, tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, law};
+      // The flown path starts with this state, the last point recorded (if any).
+      approach = try_final_approach(*options.final_approach, t, x, y, t_limit - t,
+                                    tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, tr.path_length_m);
     }
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);

@@ -39,10 +39,23 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
                               const TargetDisc& target, UtcSeconds t0, double x0_m, double y0_m,
                               const TrajectoryOptions& options = {});
 
-// The tail of `tr` after its first `keep` points (`length_m` travelled there) replaced by a flown
-// approach (core/solver/target_approach.hpp), a point per step with its heading and speed over
-// ground; the path then reaches the disc at the approach's last point.
-void replace_tail_by_approach(const std::vector<ApproachPoint>& flown, std::size_t keep, double length_m,
-                              Trajectory& tr, bool record_points = true);
+// The final approach of a path (TrajectoryOptions::final_approach; the energy paths too): where
+// the path first comes within the approach's reach, the best flown law from that state, and the
+// path's state there (its first `points` points kept, `path_length_m` travelled).
+struct FinalApproachStart {
+  bool found = false;
+  UtcSeconds t = 0;
+  double x = 0, y = 0, cost = 0, path_length_m = 0;
+  std::size_t points = 0;
+  ApproachLaw law;
+};
+// The best law from (t, x, y) when it costs less than `budget` (not found otherwise).
+FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
+                                      std::size_t points, double path_length_m);
+// The tail of `tr` from the start replaced by the flown law, a point per step with its heading and
+// speed over ground, the path reaching the disc at its last; false (`tr` unchanged) when the law
+// does not arrive.
+bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& start, Trajectory& tr,
+                        bool record_points = true);
 
 }  // namespace tideplan

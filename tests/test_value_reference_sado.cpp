@@ -413,17 +413,22 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     TrajectoryOptions o;
     o.record_points = false;
     o.final_approach = &approach;
-    std::vector<double> late;  // (path - V) / V
-    for (const LeastTimeQuery& q : starts[V]) {
-      const Trajectory t = optimal_trajectory(value, current, target, q.t0, q.x, q.y, o);
-      if (t.status == TrajectoryStatus::unreachable) continue;
-      late.push_back(t.status == TrajectoryStatus::reached ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
-                                                           : INFINITY);
-    }
-    std::sort(late.begin(), late.end());
+    // (path - V) / V of the path from (t0, x, y), +inf when it is lost; none when V says unreachable.
+    auto add_path = [&](std::vector<double>& to, UtcSeconds t0, double x, double y) {
+      const Trajectory t = optimal_trajectory(value, current, target, t0, x, y, o);
+      if (t.status == TrajectoryStatus::unreachable) return;
+      to.push_back(t.status == TrajectoryStatus::reached ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
+                                                         : INFINITY);
+    };
+    // Sorted in place; the share within 1 %.
+    auto share_within_1pc = [](std::vector<double>& rel) {
+      std::sort(rel.begin(), rel.end());
+      return double(std::count_if(rel.begin(), rel.end(), [](double e) { return std::fabs(e) <= 0.01; })) / rel.size();
+    };
+    std::vector<double> late;
+    for (const LeastTimeQuery& q : starts[V]) add_path(late, q.t0, q.x, q.y);
     REQUIRE(late.size() >= 200);
-    const double within = double(std::count_if(late.begin(), late.end(), [](double e) { return std::fabs(e) <= 0.01; })) /
-                          late.size();
+    const double within = share_within_1pc(late);
     std::printf("r = %.1f m/s: paths steered from %zu samples: %.0f %% within 1 %% of V; 5th percentile %+.2f %%, "
                 "95th %+.2f %%, worst %+.0f %%\n",
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
@@ -442,19 +447,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::vector<double> everywhere;
     for (std::size_t k = 0; k < V->departures.size(); k += 6)
       for (int j = 1; j < g.ny; j += 5)
-        for (int i = 2; i < g.nx; i += 5) {
-          const float v = V->at(k, i, j);
-          if (!V->reachable(v) || v <= 0) continue;
-          const Trajectory t = optimal_trajectory(value, current, target, V->departures[k], g.x(i), g.y(j), o);
-          everywhere.push_back(t.status == TrajectoryStatus::reached
-                                   ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
-                                   : INFINITY);
-        }
-    std::sort(everywhere.begin(), everywhere.end());
+        for (int i = 2; i < g.nx; i += 5)
+          if (const float v = V->at(k, i, j); V->reachable(v) && v > 0)
+            add_path(everywhere, V->departures[k], g.x(i), g.y(j));
     REQUIRE(everywhere.size() >= 2000);
-    const double within_everywhere =
-        double(std::count_if(everywhere.begin(), everywhere.end(), [](double e) { return std::fabs(e) <= 0.01; })) /
-        everywhere.size();
+    const double within_everywhere = share_within_1pc(everywhere);
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);

@@ -2,6 +2,7 @@
 // Trajectories as products: the points of a vehicle's path with its outcome, as the
 // trajectory planner (planners/trajectory.hpp) makes them and the artefacts and exports write
 // them.
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,6 +23,13 @@ inline const char* to_string(TrajectoryStatus s) {
     case TrajectoryStatus::lost: return "lost";
   }
   return "?";
+}
+
+// The heading of direction (ex, ey) as TrajectoryPoint holds it: degrees clockwise from grid
+// north (+y), in [0, 360).
+inline double compass_heading_deg(double ex, double ey) {
+  const double d = std::atan2(ex, ey) * 180.0 / 3.14159265358979323846;
+  return d < 0 ? d + 360.0 : d;
 }
 
 struct TrajectoryPoint {
