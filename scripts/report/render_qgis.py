@@ -150,6 +150,9 @@ def check_project(work, project, expect_crs):
 
 
 def render(project, by, names, path, title):
+    """`names` top to bottom. The land layer (obstacles at the window start, low water) goes under
+    the maps, as in tideplan.qgs: on top it hid the drying flats' cells at departures when they are
+    flooded, the depth plan's best cell among them."""
     layers = [by[n] for n in names if n in by]
     settings = QgsMapSettings()
     settings.setDestinationCrs(project.crs())
@@ -185,7 +188,7 @@ def main():
     expect_crs = expect_crs or project.crs().authid()
     by = check_project(work, project, expect_crs)
     synthetic = " (SYNTHETIC forecast)" if "SYNTHETIC" in project.title() else ""
-    render(project, by, ["departure_points", "target", "trajectories", "isochrones", "land", "time_to_target.tif"],
+    render(project, by, ["departure_points", "target", "trajectories", "isochrones", "time_to_target.tif", "land"],
            os.path.join(work, "figures", "qgis_time_to_target.png"),
            "QGIS: time to target V(t*, x), optimal paths, isochrones, target" + synthetic)
     gpkg = os.path.join(work, "tideplan.gpkg")
@@ -195,18 +198,18 @@ def main():
                os.path.join(work, "figures", "qgis_rendezvous.png"),
                "QGIS: rendezvous bands and same-time lines, the plans' paths" + synthetic)
     if features(gpkg, "mission_stops"):
-        render(project, by, ["mission_stops", "mission_sites", "target", "trajectories", "land", "mission_time.tif"],
+        render(project, by, ["mission_stops", "mission_sites", "target", "trajectories", "mission_time.tif", "land"],
                os.path.join(work, "figures", "qgis_mission.png"),
                "QGIS: total mission time, the mission's legs, sites and stops" + synthetic)
     if "energy_to_target.tif" in by:
         check(by["energy_to_target.tif"].renderer().type() == "singlebandpseudocolor",
               "energy_to_target.tif styled as pseudocolour")
-        render(project, by, ["target", "trajectories", "land", "energy_to_target.tif"],
+        render(project, by, ["target", "trajectories", "energy_to_target.tif", "land"],
                os.path.join(work, "figures", "qgis_energy.png"),
                "QGIS: least energy to the target E(t*_E, x), the plans' paths" + synthetic)
     if "depth_saving.tif" in by:
         check(by["depth_saving.tif"].renderer().type() == "singlebandpseudocolor", "depth_saving.tif styled as pseudocolour")
-        render(project, by, ["target", "trajectories", "land", "depth_saving.tif"],
+        render(project, by, ["target", "trajectories", "depth_saving.tif", "land"],
                os.path.join(work, "figures", "qgis_depth.png"),
                "QGIS: time saved choosing the travel depth, the depth plans' paths" + synthetic)
     app.exitQgis()
