@@ -134,7 +134,8 @@ TEST_CASE("sado-mission: V of the whole mission equals the best choice of survey
     if (!L1) return std::nullopt;
     std::optional<double> best;
     const UtcSeconds a1 = t0 + *L1, last = values.mission_stages.back().departures.back();
-    for (UtcSeconds s = a1; s + north.survey_s <= last; s = (s == a1 ? std::ceil(a1 / 60) * 60 : s + 60)) {
+    // From the arrival, then every whole minute after it (an arrival on a whole minute included).
+    for (UtcSeconds s = a1; s + north.survey_s <= last; s = std::floor(s / 60) * 60 + 60) {
       const UtcSeconds d1 = s + north.survey_s;
       const auto L2 = to_south.value(d1, north.x_m, north.y_m);
       if (!L2) continue;

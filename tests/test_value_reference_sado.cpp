@@ -7,7 +7,7 @@
 // The references, both the times of feasible paths (upper bounds on the least time up to their
 // discretisation) and sharing no code with the solver: the graph search of
 // tests/support/reference_least_time.hpp on a graph three times as fine as the flow grid, in the
-// field as the solver reads flow.nc; and, within 500 m of the disc's edge, the steering-law
+// field as the solver reads flow.nc, each path it finds then polished off the graph's headings; and, within 500 m of the disc's edge, the steering-law
 // family of tests/support/reference_shooting.hpp, which finds the narrow way in where the
 // current nearly equals the vehicle's speed. The better of the two is the reference.
 //
@@ -239,12 +239,17 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   opt.refine = 3;
   opt.water_only_currents = false;    // the field as the solver reads flow.nc
   opt.max_time_s = fast->horizon_end - window_start;
+  // Each path found polished off the graph's headings (reference_least_time.hpp): in currents
+  // as strong as the vehicle the graph's paths were long, which hid V's errors above them and
+  // made V look low where it was not (2026-12-21: 391 of 456 paths shorter, by up to 4.9 %).
+  opt.polish_levels = 5;
   const auto t_ref = std::chrono::steady_clock::now();
   std::string tables;
   std::size_t total = 0, within_total = 0;
   int beyond_total = 0;
   long settled_total = 0;
-  int shot_better = 0;
+  int shot_better = 0, polished = 0;
+  double polish_most = 0;  // the largest share the polish took off a path's time
   std::FILE* csv = std::fopen((work / "reference_samples.csv").string().c_str(), "w");
   REQUIRE(csv != nullptr);
   std::fprintf(csv, "region,i,j,x_m,y_m,speed_mps,departure_offset_s,V_s,ref_s,rel,gap_to_disc_m,settled,"
@@ -265,6 +270,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
         what.push_back({s, k});
       }
     auto res = ref.solve_all(q);
+    for (const LeastTimeResult& r : res)
+      if (r.seconds < r.graph_seconds) ++polished, polish_most = std::max(polish_most, 1 - r.seconds / r.graph_seconds);
     starts[V] = q;
     // Next to the target the graph's straight edges miss the narrow cone of ground tracks a
     // current as strong as the vehicle leaves open: there the steering-law family too, and the
@@ -338,13 +345,14 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     INFO("speed " << V->speed_mps);
     CHECK(solver_unreachable == 0);
     CHECK(ref_unreachable == 0);
-    CHECK(away.in_band >= 0.90 * away.n);  // 98 % and 94 % on 2026-12-20
+    CHECK(away.in_band >= 0.90 * away.n);  // 98 % and 94 % on 2026-12-21
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
-    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +0.5 % and
-    // +6.0 % at worst (2026-12-21; +0.6 % and +8.5 % before their search ranked tries by the disc
-    // alone), against +15 % and +20 % by the march alone.
+    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +1.5 % and
+    // +6.0 % at worst (2026-12-21, against the polished reference; +0.6 % and +8.5 % against the
+    // graph's before their search ranked tries by the disc alone), against +15 % and +20 % by
+    // the march alone.
     CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.02 : 0.08));
   }
   std::fclose(csv);
@@ -391,9 +399,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   std::printf("\n== Sado: solver V vs reference (tests/test_value_reference_sado.cpp) ==\n"
               "%zu sample nodes, departures +0, +1h10, +2h10, +3h30, +6h, +9h from %s; flow %s clearance; max |v| %.2f m/s\n"
               "%s\nlower bound (distance to disc) / (r + max|v|):\n%s"
-              "chain %.1f s, reference %.1f s (%ld nodes settled), total %.1f s\n",
+              "chain %.1f s, reference %.1f s (%ld nodes settled; %d paths polished, by up to %.1f %%; %d shorter "
+              "by the steering laws), total %.1f s\n",
               samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
-              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, seconds_since(t_start));
+              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, shot_better,
+              seconds_since(t_start));
   for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);
   std::fflush(stdout);
   WARN(total << " comparisons: " << fmt("%.1f %%", total ? 100.0 * within_total / total : 0.0)
@@ -434,7 +444,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 94 % and 93 % on 2026-12-21, the worst +8 % and +6 % (91 % and 80 %, the worst +205 % and
+    // 95 % and 93 % on 2026-12-21, the worst +8 % and +6 % (91 % and 80 %, the worst +205 % and
     // +110 %, before the fallback step judged its heading three steps ahead; 85 % and 68 %
     // before value.nc kept the en-route layers and shore points; docs/solver.md); the rest next
     // to the target.
@@ -455,7 +465,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.1 % and 97.2 % on 2026-12-21 (94.9 % and 87.3 % with the fallback step judged one step ahead).
+    // 99.1 % and 97.3 % on 2026-12-21 (94.9 % and 87.3 % with the fallback step judged one step ahead).
     CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.97 : 0.95));
   }
   std::fflush(stdout);

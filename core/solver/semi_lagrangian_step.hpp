@@ -153,12 +153,25 @@ inline bool sample_current(const Step& s, double x, double y, double& u, double&
   return sample_pair(s, s.uh, s.vh, x, y, u, v);
 }
 
-// The time to reach the disc from (x, y) on the best straight course for a uniform current,
-// taken at the middle of the way rather than at its start (u, v: the current at the start):
-// next to the target the current may change by a third over the last cells, where a short
-// path spends most of its time, and the start's current alone made V up to 9 % short there.
-// Two passes: each places the way's middle with the previous estimate.
-inline double arrival_time_local(const Step& s, double x, double y, double u, double v) {
+// The current at (x, y), `after_s` seconds after the step's time t: linear through the step's
+// fields at t and t + dt/2, beyond them too (to t + dt and a few minutes on: a tidal current
+// bends little within a step or two, and the field at t + dt/2 alone was 100 to 300 s off).
+inline bool current_after(const Step& s, double x, double y, double after_s, double& u, double& v) {
+  if (!sample_pair(s, s.uh, s.vh, x, y, u, v)) return false;
+  double u0, v0;
+  if (!(s.dt > 0) || !sample_pair(s, s.u0, s.v0, x, y, u0, v0)) return true;
+  const double w = std::min(after_s / (0.5 * s.dt), 3.0);
+  u = u0 + w * (u - u0), v = v0 + w * (v - v0);
+  return true;
+}
+
+// The time to reach the disc from (x, y), leaving `after_s` seconds after the step's time, on
+// the best straight course for a uniform current, taken at the middle of the way in space and
+// time rather than at its start (u, v: the current at the start): next to the target the
+// current may change by a third over the last cells, where a short path spends most of its
+// time, and the start's current alone made V up to 9 % short there. Two passes: each places
+// the way's middle with the previous estimate.
+inline double arrival_time_local(const Step& s, double x, double y, double u, double v, double after_s) {
   const double tx = s.target.x_m - x, ty = s.target.y_m - y;
   double T = arrival_time_uniform(tx, ty, u, v, s.r, s.target.radius_m);
   for (int pass = 0; pass < 2 && std::isfinite(T) && T > 0; ++pass) {
@@ -168,7 +181,7 @@ inline double arrival_time_local(const Step& s, double x, double y, double u, do
     const double f = toward > 0 ? std::min(1.0, s.r * T / toward) : 0;
     const double ex = ax + f * (s.target.x_m - ax), ey = ay + f * (s.target.y_m - ay);
     double um, vm;
-    if (!sample_current(s, 0.5 * (x + ex), 0.5 * (y + ey), um, vm)) break;
+    if (!current_after(s, 0.5 * (x + ex), 0.5 * (y + ey), after_s + 0.5 * T, um, vm)) break;
     // A way whose middle the vehicle cannot cross straight is no straight way.
     T = arrival_time_uniform(tx, ty, um, vm, s.r, s.target.radius_m);
     u = um, v = vm;
@@ -228,7 +241,7 @@ inline float sample_later(const Step& s, double x, double y) {
   if (touches_disc || tx * tx + ty * ty <= s.disc_zone_m2) {
     double u, v;
     if (!(water_corners || in_water()) || !sample_current(s, x, y, u, v)) return kInvalid;
-    const double T = arrival_time_local(s, x, y, u, v);
+    const double T = arrival_time_local(s, x, y, u, v, s.dt);
     return static_cast<float>(s.target_value && std::isfinite(T) ? s.cost_rate * T + value_on_target(s, s.t + s.dt + T)
                                                                   : s.cost_rate * T);
   }
@@ -299,14 +312,35 @@ inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, 
   return true;
 }
 
+// For a step with heading h whose full midpoint move (mx, my) enters the disc at fraction f:
+// the entry timed again with the current at the middle of the way to it, at that time (the
+// current at t and t + dt/2, linear between), the full step's midpoint lying past the entry,
+// often in the disc, where the current differs: V on the Sado grid came out 0.5 to 0.8 % short
+// on direct paths of two or three minutes. Two passes; (mx, my) becomes the move at the
+// entry's velocity. A pass whose move no longer enters within the step is not taken.
+inline double timed_entry(const Step& s, const Node& nd, Heading h, double f, double& mx, double& my) {
+  for (int pass = 0; pass < 2 && f > 0; ++pass) {
+    const double half = 0.5 * f * s.dt;
+    const double xm = nd.x + half * (nd.u + s.r * h.ex), ym = nd.y + half * (nd.v + s.r * h.ey);
+    double u0, v0, uh, vh;
+    if (!sample_pair(s, s.u0, s.v0, xm, ym, u0, v0) || !sample_pair(s, s.uh, s.vh, xm, ym, uh, vh)) break;
+    const double gx = (1 - f) * u0 + f * uh + s.r * h.ex, gy = (1 - f) * v0 + f * vh + s.r * h.ey;
+    const double next = entry_fraction(s.target, nd.x, nd.y, s.dt * gx, s.dt * gy);
+    if (next > 1) break;
+    f = next, mx = s.dt * gx, my = s.dt * gy;
+  }
+  return f;
+}
+
 inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
   const double x = nd.x, y = nd.y;
   double xm, ym, mx, my;
   if (!midpoint_step(s, nd, h, xm, ym, mx, my)) return kInvalid;
   const double xf = x + mx, yf = y + my;
   if (nd.near_target) {
-    const double f = entry_fraction(s.target, x, y, mx, my);
+    double f = entry_fraction(s.target, x, y, mx, my);
     if (f <= 1) {
+      f = timed_entry(s, nd, h, f, mx, my);
       if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
       return static_cast<float>(s.cost_rate * ((f - 1) * s.dt) + value_on_target(s, s.t + f * s.dt));
     }
@@ -580,7 +614,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
   const double step_reach = (s.r + s.vmax) * s.dt + s.target.radius_m;  // with any current
   nd.near_target = dcx * dcx + dcy * dcy <= step_reach * step_reach;
   if (dcx * dcx + dcy * dcy <= reach * reach) {
-    const double T = arrival_time_local(s, nd.x, nd.y, wx, wy);
+    const double T = arrival_time_local(s, nd.x, nd.y, wx, wy, 0.0);
     if (T <= s.dt) {
       const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
       const double toward = std::hypot(dcx - wx * T, dcy - wy * T);

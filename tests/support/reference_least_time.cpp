@@ -697,9 +697,11 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
   }
   if (!std::isfinite(best)) return res;
   res.seconds = best - q.t0;
+  res.graph_seconds = res.seconds;
   res.max_current_ratio = best_ratio;
   res.waited = best_waited;
-  if (opt_.keep_path) {
+  const bool polishing = opt_.polish_levels > 0 && !best_waited;
+  if (opt_.keep_path || polishing) {
     // Backwards: the entry point, then each label (its departure, when it waited, and its arrival).
     res.path.push_back({best, target_x, target_y});
     double dep = target_depart;
@@ -713,7 +715,125 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
     if (res.path.back().x_m != q.x || res.path.back().y_m != q.y) res.path.push_back({q.t0, q.x, q.y});
     std::reverse(res.path.begin(), res.path.end());
   }
+  if (polishing) {
+    std::vector<PathPoint> polished = res.path;
+    const double arrival = polish(polished, q.t0);
+    if (arrival < best) {
+      res.seconds = arrival - q.t0;
+      res.path = std::move(polished);
+    }
+    if (!opt_.keep_path) res.path.clear();
+  }
   return res;
+}
+
+ReferenceLeastTime::EdgeOutcome ReferenceLeastTime::straight_edge(double fi0, double fj0, double fi1, double fj1,
+                                                                  double t, bool to_disc) const {
+  const PlaneGrid& g = flow_.grid;
+  const double ex = (fi1 - fi0) * g.dx_m, ey = (fj1 - fj0) * g.dy_m, L = std::hypot(ex, ey);
+  if (!(L > 0)) return {};
+  const double over = to_disc ? 1 + 1e-3 * target_.radius_m / L : 1.0;
+  const int legs = std::max(1, static_cast<int>(std::ceil(L / opt_.polish_leg_m - 1e-9)));
+  const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.polish_obstacle_step_m - 1e-9)));
+  return edge(fi0, fj0, fi0 + over * (fi1 - fi0), fj0 + over * (fj1 - fj0), ex / L, ey / L, over * L, legs, spl, t,
+              false);
+}
+
+double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const {
+  const PlaneGrid& g = flow_.grid;
+  if (path.size() < 2) return kInf;
+  // Vertices in node coordinates, one at least every polish_spacing_m; the last on the disc's edge.
+  std::vector<double> I, J;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const double L = std::hypot(path[k + 1].x_m - path[k].x_m, path[k + 1].y_m - path[k].y_m);
+    if (!(L > 0)) continue;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(L / opt_.polish_spacing_m - 1e-9)));
+    for (int m = 0; m < pieces; ++m) {
+      const double f = double(m) / pieces;
+      I.push_back(g.fi(path[k].x_m + f * (path[k + 1].x_m - path[k].x_m)));
+      J.push_back(g.fj(path[k].y_m + f * (path[k + 1].y_m - path[k].y_m)));
+    }
+  }
+  const std::size_t n = I.size();  // index of the entry point
+  if (n == 0) return kInf;
+  double entry_angle = std::atan2(path.back().y_m - target_.y_m, path.back().x_m - target_.x_m);
+  auto entry_i = [&](double a) { return g.fi(target_.x_m + target_.radius_m * std::cos(a)); };
+  auto entry_j = [&](double a) { return g.fj(target_.y_m + target_.radius_m * std::sin(a)); };
+  I.push_back(entry_i(entry_angle));
+  J.push_back(entry_j(entry_angle));
+  // Arrival at vertex k + 1 (the disc when k + 1 == n) from (fi, fj) at vertex k's place, leaving
+  // at t; +inf when infeasible (or when an edge before the last enters the disc).
+  auto reach = [&](std::size_t k, double fi, double fj, double fi1, double fj1, double t) {
+    const bool last = k + 1 == n;
+    const EdgeOutcome e = straight_edge(fi, fj, fi1, fj1, t, last);
+    if (!e.feasible || e.hits_target != last) return kInf;
+    return last ? e.target_arrival : e.arrival;
+  };
+  static constexpr int kMoves = 8;
+  static constexpr double kDi[kMoves] = {1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2};
+  static constexpr double kDj[kMoves] = {0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2};
+  // Timed in the finer legs, the search's path may graze land between its coarser samples: an
+  // edge that does so moves its end vertex the least way (up to a quarter of the spacing) that
+  // clears it.
+  std::vector<double> T(n + 1);
+  T[0] = t0;
+  for (std::size_t k = 0; k < n; ++k) {
+    T[k + 1] = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k]);
+    for (double h = 1; !std::isfinite(T[k + 1]) && k + 1 < n && h <= opt_.polish_spacing_m / 4; h *= 2)
+      for (int m = 0; m < kMoves; ++m) {
+        const double ci = I[k + 1] + kDi[m] * h / g.dx_m, cj = J[k + 1] + kDj[m] * h / g.dy_m;
+        const double tc = reach(k, I[k], J[k], ci, cj, T[k]);
+        if (tc < T[k + 1]) {
+          T[k + 1] = tc;
+          I[k + 1] = ci;
+          J[k + 1] = cj;
+        }
+      }
+    if (!std::isfinite(T[k + 1])) return kInf;
+  }
+  for (int level = 1; level <= opt_.polish_levels; ++level) {
+    const double h = opt_.polish_spacing_m / std::ldexp(1.0, level);
+    for (int sweep = 0; sweep < 8; ++sweep) {
+      const double before = T[n];
+      for (std::size_t k = 1; k < n; ++k) {
+        // T[k] is current (set by the move before); T[k + 1] as the path stands, from it.
+        double best_next = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k]);
+        double best_i = I[k], best_j = J[k], best_t = T[k];
+        for (int m = 0; m < kMoves; ++m) {
+          const double ci = I[k] + kDi[m] * h / g.dx_m, cj = J[k] + kDj[m] * h / g.dy_m;
+          const double tc = reach(k - 1, I[k - 1], J[k - 1], ci, cj, T[k - 1]);
+          if (!std::isfinite(tc)) continue;
+          const double tn = reach(k, ci, cj, I[k + 1], J[k + 1], tc);
+          if (tn < best_next - 1e-9) {
+            best_next = tn;
+            best_i = ci;
+            best_j = cj;
+            best_t = tc;
+          }
+        }
+        I[k] = best_i;
+        J[k] = best_j;
+        T[k] = best_t;
+        T[k + 1] = best_next;
+      }
+      // The entry point, along the disc's edge.
+      for (const double da : {h / target_.radius_m, -h / target_.radius_m}) {
+        const double a = entry_angle + da;
+        const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1]);
+        if (tn < T[n]) {
+          entry_angle = a;
+          I[n] = entry_i(a);
+          J[n] = entry_j(a);
+          T[n] = tn;
+        }
+      }
+      if (!std::isfinite(T[n])) return kInf;  // cannot happen: every kept move is feasible
+      if (before - T[n] < 1e-3) break;
+    }
+  }
+  path.clear();
+  for (std::size_t k = 0; k <= n; ++k) path.push_back({T[k], g.x0_m + I[k] * g.dx_m, g.y0_m + J[k] * g.dy_m});
+  return T[n];
 }
 
 std::vector<LeastTimeResult> ReferenceLeastTime::solve_all(const std::vector<LeastTimeQuery>& queries) const {

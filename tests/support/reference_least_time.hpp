@@ -112,6 +112,23 @@ struct ReferenceOptions {
   // stencil's, which in a cross current as strong as the vehicle cost up to 6 % on paths of
   // a few hundred metres. 0 = none.
   int disc_edge_points = 256;
+  // The path found, polished: its vertices (the nodes passed, one at least every
+  // polish_spacing_m, and the entry point on the disc's edge) moved by coordinate descent in
+  // steps of polish_spacing_m / 2, / 4, ... (polish_levels halvings), a move kept when the
+  // vehicle reaches the next vertex sooner, every edge timed and checked by edge() as the
+  // search's are but in legs of at most polish_leg_m sampled for obstacles every
+  // polish_obstacle_step_m. The graph's headings are a fixed set; where the current is
+  // comparable to r the ground track bends, and the straight edges between nodes came out 0.5
+  // to 3 % long on the Sado job (8 % once). The polished path is still a feasible path, so its
+  // time is still an upper bound; it replaces the search's when shorter. Its legs are finer
+  // because an optimiser finds the discretisation's errors: with the search's 50 m legs and
+  // 20 m samples the polished paths, re-timed in 5 m legs sampled every metre, came out up to
+  // 0.6 % longer or touched land; with 10 m and 2 m, within 0.04 %. Not for paths that wait.
+  // 0 = off.
+  int polish_levels = 0;
+  double polish_spacing_m = 50;
+  double polish_leg_m = 10;
+  double polish_obstacle_step_m = 2;
   bool keep_path = false;           // fill LeastTimeResult::path
 };
 
@@ -136,6 +153,7 @@ struct LeastTimeResult {
   // current the vehicle cannot stem, where the FIFO assumption may fail (see above).
   double max_current_ratio = 0;
   bool waited = false;  // the path waits somewhere
+  double graph_seconds = std::numeric_limits<double>::infinity();  // the search's time, before polishing
   // With ReferenceOptions::keep_path: source, the nodes passed, the entry point on the disc.
   std::vector<PathPoint> path;
 };
@@ -215,6 +233,13 @@ class ReferenceLeastTime {
   Bracket bracket(double t) const;
   double heuristic(double fi, double fj) const;
   bool segment_meets_disc(double fi0, double fj0, double fi1, double fj1) const;
+  // Straight edge between continuous node coordinates at full speed, in the polish's legs and
+  // obstacle samples; to_disc: aimed a little past (fi1, fj1), on the
+  // disc's edge, so that it enters the disc there.
+  EdgeOutcome straight_edge(double fi0, double fj0, double fi1, double fj1, double t, bool to_disc) const;
+  // Polishes `path` (source, vertices, entry point; times filled) leaving at t0; returns the
+  // arrival time of the best path met (+inf when the path as given is not feasible at full speed).
+  double polish(std::vector<PathPoint>& path, double t0) const;
 
   FlowField refined_;  // the graph's own field when refine > 1
   const FlowField& flow_;
