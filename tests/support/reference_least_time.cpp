@@ -754,7 +754,7 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
       J.push_back(g.fj(path[k].y_m + f * (path[k + 1].y_m - path[k].y_m)));
     }
   }
-  const std::size_t n = I.size();  // index of the entry point
+  std::size_t n = I.size();  // index of the entry point
   if (n == 0) return kInf;
   double entry_angle = std::atan2(path.back().y_m - target_.y_m, path.back().x_m - target_.x_m);
   auto entry_i = [&](double a) { return g.fi(target_.x_m + target_.radius_m * std::cos(a)); };
@@ -763,18 +763,22 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
   J.push_back(entry_j(entry_angle));
   // Arrival at vertex k + 1 (the disc when k + 1 == n) from (fi, fj) at vertex k's place, leaving
   // at t; +inf when infeasible (or when an edge before the last enters the disc).
-  auto reach = [&](std::size_t k, double fi, double fj, double fi1, double fj1, double t) {
-    const bool last = k + 1 == n;
+  auto leg = [&](double fi, double fj, double fi1, double fj1, double t, bool last) {
     const EdgeOutcome e = straight_edge(fi, fj, fi1, fj1, t, last);
     if (!e.feasible || e.hits_target != last) return kInf;
     return last ? e.target_arrival : e.arrival;
   };
+  auto reach = [&](std::size_t k, double fi, double fj, double fi1, double fj1, double t) {
+    return leg(fi, fj, fi1, fj1, t, k + 1 == n);
+  };
   static constexpr int kMoves = 8;
   static constexpr double kDi[kMoves] = {1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2};
   static constexpr double kDj[kMoves] = {0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2};
-  // Timed in the finer legs, the search's path may graze land between its coarser samples: an
-  // edge that does so moves its end vertex the least way (up to a quarter of the spacing) that
-  // clears it.
+  // Timed in the finer legs, the search's path may graze land between its coarser samples, or
+  // cross a current as strong as the vehicle in one leg that it cannot hold in several: such
+  // an edge moves its end vertex the least way (up to a quarter of the spacing) that clears it,
+  // or else bends at a vertex inserted beside its middle (up to half the spacing off); the last
+  // edge first moves its entry point along the disc's edge (up to the spacing).
   std::vector<double> T(n + 1);
   T[0] = t0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -789,7 +793,39 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
           J[k + 1] = cj;
         }
       }
-    if (!std::isfinite(T[k + 1])) return kInf;
+    // The last edge: its entry point moved along the disc's edge.
+    for (double d = 1; !std::isfinite(T[k + 1]) && k + 1 == n && d <= opt_.polish_spacing_m; d *= 2)
+      for (const double side : {1.0, -1.0}) {
+        const double a = entry_angle + side * d / target_.radius_m;
+        const double tc = reach(k, I[k], J[k], entry_i(a), entry_j(a), T[k]);
+        if (tc < T[k + 1]) {
+          T[k + 1] = tc;
+          entry_angle = a;
+          I[k + 1] = entry_i(a);
+          J[k + 1] = entry_j(a);
+        }
+      }
+    if (!std::isfinite(T[k + 1])) {
+      const double ex = (I[k + 1] - I[k]) * g.dx_m, ey = (J[k + 1] - J[k]) * g.dy_m, L = std::hypot(ex, ey);
+      if (!(L > 0)) return kInf;
+      const double mi = 0.5 * (I[k] + I[k + 1]), mj = 0.5 * (J[k] + J[k + 1]);
+      double best_t = kInf, best_mi = 0, best_mj = 0, best_tm = 0;
+      for (double d = 1; d <= opt_.polish_spacing_m / 2; d *= 2)
+        for (const double side : {1.0, -1.0}) {
+          const double ci = mi - side * d * ey / L / g.dx_m, cj = mj + side * d * ex / L / g.dy_m;
+          const double tm = leg(I[k], J[k], ci, cj, T[k], false);
+          if (!std::isfinite(tm)) continue;
+          const double te = leg(ci, cj, I[k + 1], J[k + 1], tm, k + 1 == n);
+          if (te < best_t) best_t = te, best_mi = ci, best_mj = cj, best_tm = tm;
+        }
+      if (!std::isfinite(best_t)) return kInf;
+      I.insert(I.begin() + static_cast<long>(k) + 1, best_mi);
+      J.insert(J.begin() + static_cast<long>(k) + 1, best_mj);
+      T.insert(T.begin() + static_cast<long>(k) + 1, best_tm);
+      ++n;
+      T[k + 2] = best_t;
+      ++k;  // the inserted vertex's edge is timed
+    }
   }
   for (int level = 1; level <= opt_.polish_levels; ++level) {
     const double h = opt_.polish_spacing_m / std::ldexp(1.0, level);
