@@ -4,6 +4,7 @@
 // them.
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,7 @@ inline const char* to_string(TrajectoryStatus s) {
 // The heading of direction (ex, ey) as TrajectoryPoint holds it: degrees clockwise from grid
 // north (+y), in [0, 360).
 inline double compass_heading_deg(double ex, double ey) {
-  const double d = std::atan2(ex, ey) * 180.0 / 3.14159265358979323846;
+  const double d = std::atan2(ex, ey) * 180.0 / std::numbers::pi;
   return d < 0 ? d + 360.0 : d;
 }
 

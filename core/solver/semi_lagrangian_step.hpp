@@ -313,8 +313,8 @@ inline bool midpoint_step(const Step& s, const Node& nd, Heading h, double& xm, 
 }
 
 // For a step with heading h whose full midpoint move (mx, my) enters the disc at fraction f:
-// the entry timed again with the current at the middle of the way to it, at that time (the
-// current at t and t + dt/2, linear between), the full step's midpoint lying past the entry,
+// the entry timed again with the current at the middle of the way to it, at that time
+// (current_after), the full step's midpoint lying past the entry,
 // often in the disc, where the current differs: V on the Sado grid came out 0.5 to 0.8 % short
 // on direct paths of two or three minutes. Two passes; (mx, my) becomes the move at the
 // entry's velocity. A pass whose move no longer enters within the step is not taken.
@@ -322,9 +322,9 @@ inline double timed_entry(const Step& s, const Node& nd, Heading h, double f, do
   for (int pass = 0; pass < 2 && f > 0; ++pass) {
     const double half = 0.5 * f * s.dt;
     const double xm = nd.x + half * (nd.u + s.r * h.ex), ym = nd.y + half * (nd.v + s.r * h.ey);
-    double u0, v0, uh, vh;
-    if (!sample_pair(s, s.u0, s.v0, xm, ym, u0, v0) || !sample_pair(s, s.uh, s.vh, xm, ym, uh, vh)) break;
-    const double gx = (1 - f) * u0 + f * uh + s.r * h.ex, gy = (1 - f) * v0 + f * vh + s.r * h.ey;
+    double um, vm;
+    if (!current_after(s, xm, ym, half, um, vm)) break;
+    const double gx = um + s.r * h.ex, gy = vm + s.r * h.ey;
     const double next = entry_fraction(s.target, nd.x, nd.y, s.dt * gx, s.dt * gy);
     if (next > 1) break;
     f = next, mx = s.dt * gx, my = s.dt * gy;

@@ -570,14 +570,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
       const double a = 2 * M_PI * m / opt_.disc_edge_points;
       const double bx = target_.x_m + target_.radius_m * std::cos(a), by = target_.y_m + target_.radius_m * std::sin(a);
       if ((bx - target_.x_m) * (x0 - target_.x_m) + (by - target_.y_m) * (y0 - target_.y_m) <= 0) continue;
-      const double ex = bx - x0, ey = by - y0, L = std::hypot(ex, ey);
-      if (!(L > 0)) continue;
-      // Aim a little past the edge point, so that the last leg enters the disc there.
-      const double over = 1 + 1e-3 * target_.radius_m / L;
-      const int legs = std::max(1, static_cast<int>(std::ceil(L / opt_.max_leg_m - 1e-9)));
-      const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.obstacle_step_m - 1e-9)));
-      const EdgeOutcome e = edge(fi0, fj0, g.fi(x0 + over * ex), g.fj(y0 + over * ey), ex / L, ey / L, over * L, legs, spl,
-                                 t_dep, false);
+      const EdgeOutcome e = straight_edge(fi0, fj0, g.fi(bx), g.fj(by), t_dep, true, opt_.max_leg_m, opt_.obstacle_step_m);
       ++res.edges;
       if (e.hits_target) offer(e, from, t_dep, 0);
     }
@@ -664,10 +657,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
     for (int j = cj - opt_.K + 1; j <= cj + opt_.K; ++j)
       for (int i = ci - opt_.K + 1; i <= ci + opt_.K; ++i) {
         if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
-        const double ex = (i - fi) * g.dx_m, ey = (j - fj) * g.dy_m, L = std::hypot(ex, ey);
-        const int legs = std::max(1, static_cast<int>(std::ceil(L / opt_.max_leg_m - 1e-9)));
-        const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.obstacle_step_m - 1e-9)));
-        offer(edge(fi, fj, i, j, ex / L, ey / L, L, legs, spl, q.t0, false), -1, q.t0, g.index(i, j));
+        offer(straight_edge(fi, fj, i, j, q.t0, false, opt_.max_leg_m, opt_.obstacle_step_m), -1, q.t0, g.index(i, j));
       }
     if (opt_.disc_edge_points > 0 &&
         std::hypot(q.x - target_.x_m, q.y - target_.y_m) <= target_.radius_m + opt_.K * std::max(g.dx_m, g.dy_m))
@@ -728,13 +718,14 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
 }
 
 ReferenceLeastTime::EdgeOutcome ReferenceLeastTime::straight_edge(double fi0, double fj0, double fi1, double fj1,
-                                                                  double t, bool to_disc) const {
+                                                                  double t, bool to_disc, double leg_m,
+                                                                  double obstacle_step_m) const {
   const PlaneGrid& g = flow_.grid;
   const double ex = (fi1 - fi0) * g.dx_m, ey = (fj1 - fj0) * g.dy_m, L = std::hypot(ex, ey);
   if (!(L > 0)) return {};
   const double over = to_disc ? 1 + 1e-3 * target_.radius_m / L : 1.0;
-  const int legs = std::max(1, static_cast<int>(std::ceil(L / opt_.polish_leg_m - 1e-9)));
-  const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / opt_.polish_obstacle_step_m - 1e-9)));
+  const int legs = std::max(1, static_cast<int>(std::ceil(L / leg_m - 1e-9)));
+  const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / obstacle_step_m - 1e-9)));
   return edge(fi0, fj0, fi0 + over * (fi1 - fi0), fj0 + over * (fj1 - fj0), ex / L, ey / L, over * L, legs, spl, t,
               false);
 }
@@ -764,7 +755,7 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
   // Arrival at vertex k + 1 (the disc when k + 1 == n) from (fi, fj) at vertex k's place, leaving
   // at t; +inf when infeasible (or when an edge before the last enters the disc).
   auto leg = [&](double fi, double fj, double fi1, double fj1, double t, bool last) {
-    const EdgeOutcome e = straight_edge(fi, fj, fi1, fj1, t, last);
+    const EdgeOutcome e = straight_edge(fi, fj, fi1, fj1, t, last, opt_.polish_leg_m, opt_.polish_obstacle_step_m);
     if (!e.feasible || e.hits_target != last) return kInf;
     return last ? e.target_arrival : e.arrival;
   };

@@ -233,10 +233,11 @@ class ReferenceLeastTime {
   Bracket bracket(double t) const;
   double heuristic(double fi, double fj) const;
   bool segment_meets_disc(double fi0, double fj0, double fi1, double fj1) const;
-  // Straight edge between continuous node coordinates at full speed, in the polish's legs and
-  // obstacle samples; to_disc: aimed a little past (fi1, fj1), on the
-  // disc's edge, so that it enters the disc there.
-  EdgeOutcome straight_edge(double fi0, double fj0, double fi1, double fj1, double t, bool to_disc) const;
+  // Straight edge between continuous node coordinates at full speed, in legs of at most leg_m
+  // sampled for obstacles every obstacle_step_m; to_disc: aimed a little past (fi1, fj1), on the
+  // disc's edge, so that its last leg enters the disc there.
+  EdgeOutcome straight_edge(double fi0, double fj0, double fi1, double fj1, double t, bool to_disc, double leg_m,
+                            double obstacle_step_m) const;
   // Polishes `path` (source, vertices, entry point; times filled) leaving at t0; returns the
   // arrival time of the best path met (+inf when the path as given is not feasible at full speed).
   double polish(std::vector<PathPoint>& path, double t0) const;
