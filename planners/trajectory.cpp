@@ -36,12 +36,13 @@ struct Integrator {
     return true;
   }
 
-  // A leg may not cross an obstacle node; but where the water under the vehicle has just
-  // become an obstacle (a flat drying as the tide falls while the path runs a little behind
-  // V's schedule), it may leave: then only its end must be clear.
-  bool clear(UtcSeconds t, double x, double y, double xf, double yf) const {
-    if (current.blocked(t, x, y)) return !current.blocked(t, xf, yf);
-    return current.leg_is_clear(t, x, y, xf, yf);
+  // A leg flown from t0 to t1 may not cross an obstacle at the times the vehicle passes; but
+  // where the water under the vehicle has just become an obstacle (a flat drying as the tide
+  // falls while the path runs a little behind V's schedule), it may leave: then only its end
+  // must be clear.
+  bool clear(UtcSeconds t0, UtcSeconds t1, double x, double y, double xf, double yf) const {
+    if (current.blocked(t0, x, y)) return !current.blocked(t1, xf, yf);
+    return current.leg_is_clear(t0, t1, x, y, xf, yf);
   }
 
   // The solver's step, where the feedback law's step would cross land: the heading whose clear
@@ -59,7 +60,7 @@ struct Integrator {
         const double hx = std::cos(a), hy = std::sin(a);
         const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
         const double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
-        if (!clear(t, x, y, xf, yf) || (ahead > dt && !clear(t, x, y, xa, ya))) continue;
+        if (!clear(t, t + dt, x, y, xf, yf) || (ahead > dt && !clear(t, t + ahead, x, y, xa, ya))) continue;
         const auto later = value.value_near_front(t + ahead, xa, ya);
         if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
       }
@@ -169,7 +170,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
       const double toward = std::hypot(target.x_m - ax, target.y_m - ay);
       double ex = toward > 0 ? (target.x_m - ax) / toward : 1, ey = toward > 0 ? (target.y_m - ay) / toward : 0;
       const double xf = ax + r * T * ex, yf = ay + r * T * ey;
-      if (current.leg_is_clear(t, x, y, xf, yf)) {
+      if (current.leg_is_clear(t, t + T, x, y, xf, yf)) {
         if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));
         tr.path_length_m += std::hypot(xf - x, yf - y);
         tr.arrival = t + T;
@@ -191,7 +192,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
       if (ok) next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
     }
     if (ok) {
-      ok = in.clear(t, x, y, next.x, next.y) && in.clear(t + dt, x, y, next.x, next.y);
+      ok = in.clear(t, t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
     if (first) record(t, x, y, ex, ey, length(u + r * ex, v + r * ey));

@@ -49,4 +49,10 @@ bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1,
   return leg_in_water(f_.grid, [&](double x, double y) { return clearance(t, x, y); }, x0, y0, x1, y1);
 }
 
+bool CurrentSampler::leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1) const {
+  if (t0 == t1) return leg_is_clear(t0, x0, y0, x1, y1);
+  return leg_in_water_along(
+      f_.grid, [&](double x, double y, double f) { return clearance(t0 + f * (t1 - t0), x, y); }, x0, y0, x1, y1);
+}
+
 }  // namespace tideplan

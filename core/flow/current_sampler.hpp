@@ -31,6 +31,9 @@ class CurrentSampler {
   bool blocked(UtcSeconds t, double x, double y) const { return !(clearance(t, x, y) > 0); }
   // A straight leg is clear when no point of it is blocked.
   bool leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const;
+  // The same for a leg flown from t0 to t1: each point checked at the time the vehicle passes
+  // it, as the solver checks its steps' legs (core/flow/water_clearance.hpp).
+  bool leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1) const;
 
  private:
   const FlowField& f_;

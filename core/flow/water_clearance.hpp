@@ -26,8 +26,10 @@ inline double clearance_at_point(const PlaneGrid& g, const float* c, double x, d
 // True when the straight leg (x0, y0) -> (x1, y1) stays in water (clearance(x, y) > 0):
 // marched with steps of the clearance itself (a distance cannot fall to zero sooner), at
 // least an eighth of a cell, so open water costs a few samples and shores are checked closely.
+// clearance(x, y, f): at the point a fraction f along the leg, so that a moving vehicle can
+// be checked against the clearance of the time it passes there (leg_in_water_in_time).
 template <class Clearance>
-bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
+bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
   const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
@@ -38,16 +40,40 @@ bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, dou
   double s = 0;
   while (true) {
     const double f = len > 0 ? std::min(s, len) / len : 0;
-    const double phi = clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+    const double phi = clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0), f);
     if (!(phi > 0)) return false;
     if (s >= len) return true;
     s += std::max(min_step, phi / 1.5);
   }
 }
 
+// The same for a clearance that does not change along the leg: clearance(x, y).
+template <class Clearance>
+bool leg_in_water(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
+  return leg_in_water_along(g, [&](double x, double y, double) { return clearance(x, y); }, x0, y0, x1, y1);
+}
+
 // The same over one layer of node clearances.
 inline bool leg_in_water(const PlaneGrid& g, const float* clearance, double x0, double y0, double x1, double y1) {
   return leg_in_water(g, [&](double x, double y) { return clearance_at_point(g, clearance, x, y); }, x0, y0, x1, y1);
+}
+
+// A leg a vehicle flies from (x0, y0) at tau0 to (x1, y1) at tau1, tau the time as a fraction
+// of the way between two layers of node clearances, c_a (tau = 0) and c_b (1): each point is
+// checked against the clearance of the time the vehicle passes it, linear in time as the
+// forecast's. A flat that floods meanwhile is open to the leg's later part (and one that
+// dries closed): checked at the leg's start alone, legs onto a flooding flat were refused
+// until it had flooded, and V along the Sado flats came out 1-4 % long (docs/solver.md).
+inline bool leg_in_water_in_time(const PlaneGrid& g, const float* c_a, const float* c_b, double x0, double y0,
+                                 double tau0, double x1, double y1, double tau1) {
+  if (c_a == c_b) return leg_in_water(g, c_a, x0, y0, x1, y1);
+  return leg_in_water_along(
+      g,
+      [&](double x, double y, double f) {
+        const double tau = tau0 + f * (tau1 - tau0);
+        return (1 - tau) * clearance_at_point(g, c_a, x, y) + tau * clearance_at_point(g, c_b, x, y);
+      },
+      x0, y0, x1, y1);
 }
 
 // The clearance of a level function that is > 0 in water and <= 0 in an obstacle (a water

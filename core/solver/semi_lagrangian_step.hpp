@@ -148,6 +148,12 @@ inline Sloped bilinear_sloped(const Step& s, const float* f, std::size_t p, doub
           ((1 - a) * (f[p + n] - f[p]) + a * (f[p + n + 1] - f[p + 1])) * s.inv_dy};
 }
 
+// Whether the leg from (x0, y0) at t + tau0 dt to (x1, y1) at t + tau1 dt stays in water at
+// the times the vehicle passes.
+inline bool leg_wet(const Step& s, double x0, double y0, double tau0, double x1, double y1, double tau1) {
+  return leg_in_water_in_time(s.g, s.clearance_now, s.clearance_later, x0, y0, tau0, x1, y1, tau1);
+}
+
 // The current at t + dt/2 (the midpoint's).
 inline bool sample_current(const Step& s, double x, double y, double& u, double& v) {
   return sample_pair(s, s.uh, s.vh, x, y, u, v);
@@ -341,12 +347,12 @@ inline float value_after_heading(const Step& s, const Node& nd, Heading h) {
     double f = entry_fraction(s.target, x, y, mx, my);
     if (f <= 1) {
       f = timed_entry(s, nd, h, f, mx, my);
-      if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, x, y, x + f * mx, y + f * my)) return kInvalid;
+      if (nd.check_legs && !leg_wet(s, x, y, 0, x + f * mx, y + f * my, f)) return kInvalid;
       return static_cast<float>(s.cost_rate * ((f - 1) * s.dt) + value_on_target(s, s.t + f * s.dt));
     }
   }
   if (nd.check_legs &&
-      !(leg_in_water(s.g, s.clearance_now, x, y, xm, ym) && leg_in_water(s.g, s.clearance_now, xm, ym, xf, yf)))
+      !(leg_wet(s, x, y, 0, xm, ym, 0.5) && leg_wet(s, xm, ym, 0.5, xf, yf, 1)))
     return kInvalid;
   return sample_later(s, xf, yf);
 }
@@ -399,20 +405,20 @@ inline float value_after_bend(const Step& s, const Node& nd, Heading h1, Heading
   if (nd.near_target) {
     double f = entry_fraction(s.target, nd.x, nd.y, m1x, m1y);
     if (f <= 1) {
-      if (nd.check_legs && !leg_in_water(s.g, s.clearance_now, nd.x, nd.y, nd.x + f * m1x, nd.y + f * m1y)) return kInvalid;
+      if (nd.check_legs && !leg_wet(s, nd.x, nd.y, 0, nd.x + f * m1x, nd.y + f * m1y, 0.5 * f)) return kInvalid;
       return static_cast<float>(s.cost_rate * ((0.5 * f - 1) * s.dt) + value_on_target(s, s.t + 0.5 * f * s.dt));
     }
     f = entry_fraction(s.target, x1, y1, m2x, m2y);
     if (f <= 1) {
-      if (nd.check_legs && !(leg_in_water(s.g, s.clearance_now, nd.x, nd.y, x1, y1) &&
-                             leg_in_water(s.g, s.clearance_now, x1, y1, x1 + f * m2x, y1 + f * m2y)))
+      if (nd.check_legs && !(leg_wet(s, nd.x, nd.y, 0, x1, y1, 0.5) &&
+                             leg_wet(s, x1, y1, 0.5, x1 + f * m2x, y1 + f * m2y, 0.5 + 0.5 * f)))
         return kInvalid;
       return static_cast<float>(s.cost_rate * ((0.5 + 0.5 * f - 1) * s.dt) +
                                 value_on_target(s, s.t + (0.5 + 0.5 * f) * s.dt));
     }
   }
   if (nd.check_legs &&
-      !(leg_in_water(s.g, s.clearance_now, nd.x, nd.y, x1, y1) && leg_in_water(s.g, s.clearance_now, x1, y1, xf, yf)))
+      !(leg_wet(s, nd.x, nd.y, 0, x1, y1, 0.5) && leg_wet(s, x1, y1, 0.5, xf, yf, 1)))
     return kInvalid;
   return sample_later(s, xf, yf);
 }
@@ -619,8 +625,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
       const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
       const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
       const double f = toward > 0 ? s.r * T / toward : 0;
-      if (!near_land || leg_in_water(s.g, s.clearance_now, nd.x, nd.y, ax + f * (s.target.x_m - ax),
-                                     ay + f * (s.target.y_m - ay)))
+      if (!near_land || leg_wet(s, nd.x, nd.y, 0, ax + f * (s.target.x_m - ax), ay + f * (s.target.y_m - ay), T / s.dt))
         best = std::min(best, s.cost_rate * T + value_on_target(s, s.t + T));
     }
   }
