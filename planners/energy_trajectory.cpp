@@ -86,14 +86,6 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
   const double L = 2 * std::min(vf.grid.dx_m, vf.grid.dy_m);
   const double s_top = cost.top_speed();
 
-  // As for the minimum-time paths: a leg flown from t0 to t1 may not cross an obstacle at the
-  // times the vehicle passes, but where the water under the vehicle has just become one (a flat
-  // drying as the tide falls while the path runs a little behind E's schedule; slow paths keep
-  // to the weak currents along the banks) it may leave, and only its end must be clear.
-  auto clear = [&](UtcSeconds t0, UtcSeconds t1, double xs, double ys, double xe, double ye) {
-    if (current.blocked(t0, xs, ys)) return !current.blocked(t1, xe, ye);
-    return current.leg_is_clear(t0, t1, xs, ys, xe, ye);
-  };
   double x = x0, y = y0;
   UtcSeconds t = t0;
   bool approach_tried = approach == nullptr;
@@ -119,7 +111,7 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
       const double ax = x + u * T, ay = y + v * T, toward = std::hypot(target.x_m - ax, target.y_m - ay);
       const double ex = toward > 0 ? (target.x_m - ax) / toward : 1, ey = toward > 0 ? (target.y_m - ay) / toward : 0;
       const double xf = ax + s * T * ex, yf = ay + s * T * ey;
-      if (clear(t, t + T, x, y, xf, yf)) best = {cost.rates[k] * T, ex, ey, xf, yf, T, k, true};
+      if (path_leg_clear(current, t, t + T, x, y, xf, yf)) best = {cost.rates[k] * T, ex, ey, xf, yf, T, k, true};
     }
     auto try_heading = [&](double ex, double ey) {
       for (std::size_t k = 0; k < cost.count(); ++k) {
@@ -131,7 +123,7 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
         const auto later = energy.value_near_front(t + dt, xf, yf);
         if (!later) continue;
         const double c = cost.rates[k] * dt + *later;
-        if (c < best.cost && clear(t, t + dt, x, y, xf, yf)) best = {c, ex, ey, xf, yf, dt, k, false};
+        if (c < best.cost && path_leg_clear(current, t, t + dt, x, y, xf, yf)) best = {c, ex, ey, xf, yf, dt, k, false};
       }
     };
     double ex0, ey0;

@@ -36,15 +36,6 @@ struct Integrator {
     return true;
   }
 
-  // A leg flown from t0 to t1 may not cross an obstacle at the times the vehicle passes; but
-  // where the water under the vehicle has just become an obstacle (a flat drying as the tide
-  // falls while the path runs a little behind V's schedule), it may leave: then only its end
-  // must be clear.
-  bool clear(UtcSeconds t0, UtcSeconds t1, double x, double y, double xf, double yf) const {
-    if (current.blocked(t0, x, y)) return !current.blocked(t1, xf, yf);
-    return current.leg_is_clear(t0, t1, x, y, xf, yf);
-  }
-
   // The solver's step, where the feedback law's step would cross land: the heading whose clear
   // leg leads to the least V, judged three steps ahead (its leg clear too) and flown for one.
   // Judged one step ahead, along a bank V's differences over half a cell were mostly the
@@ -60,7 +51,9 @@ struct Integrator {
         const double hx = std::cos(a), hy = std::sin(a);
         const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
         const double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
-        if (!clear(t, t + dt, x, y, xf, yf) || (ahead > dt && !clear(t, t + ahead, x, y, xa, ya))) continue;
+        if (!path_leg_clear(current, t, t + dt, x, y, xf, yf) ||
+            (ahead > dt && !path_leg_clear(current, t, t + ahead, x, y, xa, ya)))
+          continue;
         const auto later = value.value_near_front(t + ahead, xa, ya);
         if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
       }
@@ -75,6 +68,12 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
                                FinalApproachStart& approach);
 
 }  // namespace
+
+bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1, double x, double y, double xf,
+                    double yf) {
+  if (current.blocked(t0, x, y)) return !current.blocked(t1, xf, yf);
+  return current.leg_is_clear(t0, t1, x, y, xf, yf);
+}
 
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
                                       std::size_t points, double path_length_m) {
@@ -192,7 +191,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
       if (ok) next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
     }
     if (ok) {
-      ok = in.clear(t, t + dt, x, y, next.x, next.y);
+      ok = path_leg_clear(current, t, t + dt, x, y, next.x, next.y);
     }
     if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
     if (first) record(t, x, y, ex, ey, length(u + r * ex, v + r * ey));

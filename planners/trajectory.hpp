@@ -39,6 +39,13 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
                               const TargetDisc& target, UtcSeconds t0, double x0_m, double y0_m,
                               const TrajectoryOptions& options = {});
 
+// Whether a path (least-time or energy) may fly the leg from (x, y) at t0 to (xf, yf) at t1: no
+// point of it blocked at the time the vehicle passes; but where the water under the vehicle
+// has just become an obstacle (a flat drying as the tide falls while the path runs a little
+// behind its value function's schedule), it may leave: then only its end must be clear.
+bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1, double x, double y, double xf,
+                    double yf);
+
 // The final approach of a path (TrajectoryOptions::final_approach; the energy paths too): where
 // the path first comes within the approach's reach, the best flown law from that state, and the
 // path's state there (its first `points` points kept, `path_length_m` travelled).

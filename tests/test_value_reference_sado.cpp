@@ -7,8 +7,9 @@
 // The references, both the times of feasible paths (upper bounds on the least time up to their
 // discretisation) and sharing no code with the solver: the graph search of
 // tests/support/reference_least_time.hpp on a graph three times as fine as the flow grid, in the
-// field as the solver reads flow.nc, each path it finds then polished off the graph's headings; and, within 500 m of the disc's edge, the steering-law
-// family of tests/support/reference_shooting.hpp, which finds the narrow way in where the
+// field as the solver reads flow.nc, each path it finds then polished off the graph's headings;
+// and, within 500 m of the disc's edge, the steering-law family of
+// tests/support/reference_shooting.hpp, which finds the narrow way in where the
 // current nearly equals the vehicle's speed. The better of the two is the reference.
 //
 // CHECKed, away from the target (the six other regions, where every plan starts and runs along
@@ -448,9 +449,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // +110 %, before the fallback step judged its heading three steps ahead; 85 % and 68 %
     // before value.nc kept the en-route layers and shore points; docs/solver.md); the rest next
     // to the target. At 0.7 m/s 93 % until the solver timed its legs' clearance (docs/solver.md,
-    // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by 1-4 %, to within 0.5 % of the
-    // reference refined to 14 m at four of six samples, and the paths, crawling along the shore,
-    // did not follow; that gap is open (issue 10).
+    // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
+    // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
+    // paths, crawling along the shore, did not follow; that gap is open (issue 10).
     CHECK(within >= (V->speed_mps > 0.9 ? 0.90 : 0.87));
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide

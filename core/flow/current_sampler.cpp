@@ -40,9 +40,8 @@ bool CurrentSampler::current(const FlowField::Bracket& br, double x, double y, d
 
 double CurrentSampler::clearance(const FlowField::Bracket& br, double x, double y) const {
   const std::size_t n = f_.grid.size();
-  const double c0 = clearance_at_point(f_.grid, clearance_ + br.k0 * n, x, y);
-  if (!(br.w1 > 0)) return c0;
-  return (1 - br.w1) * c0 + br.w1 * clearance_at_point(f_.grid, clearance_ + br.k1 * n, x, y);
+  if (!(br.w1 > 0)) return clearance_at_point(f_.grid, clearance_ + br.k0 * n, x, y);
+  return clearance_between(f_.grid, clearance_ + br.k0 * n, clearance_ + br.k1 * n, br.w1, x, y);
 }
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const {
@@ -51,6 +50,13 @@ bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1,
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1) const {
   if (t0 == t1) return leg_is_clear(t0, x0, y0, x1, y1);
+  const FlowField::Bracket a = f_.bracket(t0), b = f_.bracket(t1);
+  if (a.k0 == b.k0 && a.k1 == b.k1) {  // within one forecast interval the weight is linear in time
+    return leg_in_water_along(
+        f_.grid,
+        [&](double x, double y, double f) { return clearance({a.k0, a.k1, a.w1 + f * (b.w1 - a.w1)}, x, y); }, x0,
+        y0, x1, y1);
+  }
   return leg_in_water_along(
       f_.grid, [&](double x, double y, double f) { return clearance(t0 + f * (t1 - t0), x, y); }, x0, y0, x1, y1);
 }

@@ -12,15 +12,28 @@
 
 namespace tideplan {
 
-// Bilinear clearance at (x, y); a point off the grid is in an obstacle (returns -1). Inline:
-// leg checks call it some 10^8 times a solve and 10^7 times a gain map.
-inline double clearance_at_point(const PlaneGrid& g, const float* c, double x, double y) {
+// Bilinear clearance at (x, y) of the node clearances node(p); a point off the grid is in an
+// obstacle (returns -1). Inline: leg checks call it some 10^8 times a solve and 10^7 times a
+// gain map.
+template <class NodeClearance>
+double bilinear_clearance(const PlaneGrid& g, const NodeClearance& node, double x, double y) {
   const double fi = g.fi(x), fj = g.fj(y);
   if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return -1;
   const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
   const double a = fi - i0, b = fj - j0;
   const std::size_t p = g.index(i0, j0), n = g.nx;
-  return (1 - b) * ((1 - a) * c[p] + a * c[p + 1]) + b * ((1 - a) * c[p + n] + a * c[p + n + 1]);
+  return (1 - b) * ((1 - a) * node(p) + a * node(p + 1)) + b * ((1 - a) * node(p + n) + a * node(p + n + 1));
+}
+
+// Of one layer of node clearances.
+inline double clearance_at_point(const PlaneGrid& g, const float* c, double x, double y) {
+  return bilinear_clearance(g, [c](std::size_t p) { return c[p]; }, x, y);
+}
+
+// Between two layers, c_a (w = 0) and c_b (w = 1), linear in time: one cell found for both.
+inline double clearance_between(const PlaneGrid& g, const float* c_a, const float* c_b, double w, double x,
+                                double y) {
+  return bilinear_clearance(g, [=](std::size_t p) { return (1 - w) * c_a[p] + w * c_b[p]; }, x, y);
 }
 
 // True when the straight leg (x0, y0) -> (x1, y1) stays in water (clearance(x, y) > 0):
@@ -69,10 +82,7 @@ inline bool leg_in_water_in_time(const PlaneGrid& g, const float* c_a, const flo
   if (c_a == c_b) return leg_in_water(g, c_a, x0, y0, x1, y1);
   return leg_in_water_along(
       g,
-      [&](double x, double y, double f) {
-        const double tau = tau0 + f * (tau1 - tau0);
-        return (1 - tau) * clearance_at_point(g, c_a, x, y) + tau * clearance_at_point(g, c_b, x, y);
-      },
+      [&](double x, double y, double f) { return clearance_between(g, c_a, c_b, tau0 + f * (tau1 - tau0), x, y); },
       x0, y0, x1, y1);
 }
 

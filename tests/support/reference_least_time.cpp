@@ -772,6 +772,15 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
   // edge first moves its entry point along the disc's edge (up to the spacing).
   std::vector<double> T(n + 1);
   T[0] = t0;
+  // The entry point moved to angle a on the disc's edge, kept when the last edge arrives sooner.
+  auto try_entry = [&](double a) {
+    const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1]);
+    if (!(tn < T[n])) return;
+    entry_angle = a;
+    I[n] = entry_i(a);
+    J[n] = entry_j(a);
+    T[n] = tn;
+  };
   for (std::size_t k = 0; k < n; ++k) {
     T[k + 1] = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k]);
     for (double h = 1; !std::isfinite(T[k + 1]) && k + 1 < n && h <= opt_.polish_spacing_m / 4; h *= 2)
@@ -786,16 +795,7 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
       }
     // The last edge: its entry point moved along the disc's edge.
     for (double d = 1; !std::isfinite(T[k + 1]) && k + 1 == n && d <= opt_.polish_spacing_m; d *= 2)
-      for (const double side : {1.0, -1.0}) {
-        const double a = entry_angle + side * d / target_.radius_m;
-        const double tc = reach(k, I[k], J[k], entry_i(a), entry_j(a), T[k]);
-        if (tc < T[k + 1]) {
-          T[k + 1] = tc;
-          entry_angle = a;
-          I[k + 1] = entry_i(a);
-          J[k + 1] = entry_j(a);
-        }
-      }
+      for (const double side : {1.0, -1.0}) try_entry(entry_angle + side * d / target_.radius_m);
     if (!std::isfinite(T[k + 1])) {
       const double ex = (I[k + 1] - I[k]) * g.dx_m, ey = (J[k + 1] - J[k]) * g.dy_m, L = std::hypot(ex, ey);
       if (!(L > 0)) return kInf;
@@ -844,16 +844,7 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
         T[k + 1] = best_next;
       }
       // The entry point, along the disc's edge.
-      for (const double da : {h / target_.radius_m, -h / target_.radius_m}) {
-        const double a = entry_angle + da;
-        const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1]);
-        if (tn < T[n]) {
-          entry_angle = a;
-          I[n] = entry_i(a);
-          J[n] = entry_j(a);
-          T[n] = tn;
-        }
-      }
+      for (const double da : {h / target_.radius_m, -h / target_.radius_m}) try_entry(entry_angle + da);
       if (!std::isfinite(T[n])) return kInf;  // cannot happen: every kept move is feasible
       if (before - T[n] < 1e-3) break;
     }
