@@ -19,25 +19,6 @@ CurrentSampler::CurrentSampler(const FlowField& flow) : f_(flow), clearance_(flo
   clearance_ = flag_clearance_.data();
 }
 
-bool CurrentSampler::current(const FlowField::Bracket& br, double x, double y, double& u, double& v) const {
-  const PlaneGrid& g = f_.grid;
-  const double fi = g.fi(x), fj = g.fj(y);
-  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return false;
-  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
-  const double a = fi - i0, b = fj - j0;
-  const std::size_t n = g.nx, p0 = f_.at(br.k0, i0, j0), p1 = f_.at(br.k1, i0, j0);
-  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-  const std::size_t off[4] = {0, 1, n, n + 1};
-  double su = 0, sv = 0;
-  for (int c = 0; c < 4; ++c) {
-    su += w[c] * ((1 - br.w1) * f_.u_mps[p0 + off[c]] + br.w1 * f_.u_mps[p1 + off[c]]);
-    sv += w[c] * ((1 - br.w1) * f_.v_mps[p0 + off[c]] + br.w1 * f_.v_mps[p1 + off[c]]);
-  }
-  u = su;
-  v = sv;
-  return true;
-}
-
 double CurrentSampler::clearance(const FlowField::Bracket& br, double x, double y) const {
   const std::size_t n = f_.grid.size();
   if (!(br.w1 > 0)) return clearance_at_point(f_.grid, clearance_ + br.k0 * n, x, y);

@@ -2,6 +2,7 @@
 // The forecast current and obstacles anywhere in space and time, read the way the solver
 // reads them: bilinear in space, linear in time; a point is blocked where the water
 // clearance (core/flow/water_clearance.hpp) is not positive.
+#include <algorithm>
 #include <vector>
 
 #include "core/flow/flow_field.hpp"
@@ -40,5 +41,25 @@ class CurrentSampler {
   std::vector<float> flag_clearance_;  // a flow of node flags only: the clearance they imply
   const float* clearance_;  // [time][y][x]
 };
+
+// Inline: the flown approaches call it twice per integration step (core/solver/target_approach.cpp).
+inline bool CurrentSampler::current(const FlowField::Bracket& br, double x, double y, double& u, double& v) const {
+  const PlaneGrid& g = f_.grid;
+  const double fi = g.fi(x), fj = g.fj(y);
+  if (!(fi >= 0 && fj >= 0 && fi <= g.nx - 1 && fj <= g.ny - 1)) return false;
+  const int i0 = std::min(static_cast<int>(fi), g.nx - 2), j0 = std::min(static_cast<int>(fj), g.ny - 2);
+  const double a = fi - i0, b = fj - j0;
+  const std::size_t n = g.nx, p0 = f_.at(br.k0, i0, j0), p1 = f_.at(br.k1, i0, j0);
+  const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+  const std::size_t off[4] = {0, 1, n, n + 1};
+  double su = 0, sv = 0;
+  for (int c = 0; c < 4; ++c) {
+    su += w[c] * ((1 - br.w1) * f_.u_mps[p0 + off[c]] + br.w1 * f_.u_mps[p1 + off[c]]);
+    sv += w[c] * ((1 - br.w1) * f_.v_mps[p0 + off[c]] + br.w1 * f_.v_mps[p1 + off[c]]);
+  }
+  u = su;
+  v = sv;
+  return true;
+}
 
 }  // namespace tideplan

@@ -511,7 +511,7 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   // a gradient from.
   constexpr double kDelta = 0.15;
   static const double kNearPrevious = std::cos(0.5 * kDelta);
-  Heading descent;
+  Heading descent{1, 0};
   const bool has_descent = !nd.shore_point && descent_heading(s, i, j, descent);
   const bool descent_new = has_descent && !(has_previous && descent.ex * previous.ex + descent.ey * previous.ey > kNearPrevious);
   // Open water, the heading known from the later step and the local descent agreeing with it:
@@ -539,7 +539,13 @@ inline HeadingSearch search_heading(const Step& s, int i, int j, const Node& nd,
   float g0 = kInvalid;
   Heading h0{1, 0};
   auto value = [&](Heading h) { return value_after_heading(s, nd, h); };
+  // A heading that matters only if it beats the best so far has its legs checked only if, clear,
+  // it would: a checked value is the clear one or invalid, so the outcome is the same, and a
+  // search with leg checks (a winner that crosses land) scans 16 headings mostly worse.
+  Node open = nd;
+  open.check_legs = false;
   auto consider = [&](Heading h) {
+    if (nd.check_legs && !(value_after_heading(s, open, h) < g0)) return;
     const float v = value(h);
     if (v < g0) g0 = v, h0 = h;
   };

@@ -1,6 +1,7 @@
 #include "core/solver/target_approach.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -11,21 +12,23 @@ namespace tideplan {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180;
+const std::vector<UtcSeconds> kNoTimes;
 
 // Time marching forward through the forecast layers: the bracket of each time without a search.
 class ForwardBracket {
  public:
-  explicit ForwardBracket(const std::vector<UtcSeconds>& times) : T_(times) {}
+  explicit ForwardBracket(const std::vector<UtcSeconds>& times) : times_(&times) {}
   FlowField::Bracket at(UtcSeconds t) {
-    if (T_.size() == 1 || t <= T_.front()) return {0, 0, 0.0};
-    if (t >= T_.back()) return {T_.size() - 1, T_.size() - 1, 0.0};
-    if (k1_ == 0 || T_[k1_ - 1] > t) k1_ = 1;  // first use, or a time behind the last
-    while (T_[k1_] <= t) ++k1_;
-    return {k1_ - 1, k1_, (t - T_[k1_ - 1]) / (T_[k1_] - T_[k1_ - 1])};
+    const std::vector<UtcSeconds>& T = *times_;
+    if (T.size() == 1 || t <= T.front()) return {0, 0, 0.0};
+    if (t >= T.back()) return {T.size() - 1, T.size() - 1, 0.0};
+    if (k1_ == 0 || T[k1_ - 1] > t) k1_ = 1;  // first use, or a time behind the last
+    while (T[k1_] <= t) ++k1_;
+    return {k1_ - 1, k1_, (t - T[k1_ - 1]) / (T[k1_] - T[k1_ - 1])};
   }
 
  private:
-  const std::vector<UtcSeconds>& T_;
+  const std::vector<UtcSeconds>* times_;
   std::size_t k1_ = 0;
 };
 
@@ -93,71 +96,129 @@ double TargetApproach::handover_value(const LaterLayer& layer, double x, double 
   return (1 - b) * ((1 - a) * c[0] + a * c[1]) + b * ((1 - a) * c[2] + a * c[3]);
 }
 
-// One try: cost of the path into the disc, or +inf when it runs aground, leaves the grid, or
-// cannot beat `limit` any more (its distance to the disc at the strongest current plus the
-// disc's least value). `miss`: the closest it came to the disc's edge; `handed`: the least
-// cost of handing over to a later layer on the way (+inf: none). A handover does not end the
-// try nor lower its limit: the search ranks tries by the disc alone (best_cost).
+// One try: its cost into the disc, or +inf when it runs aground, leaves the grid, or cannot
+// beat `limit` any more (its distance to the disc at the strongest current plus the disc's
+// least value). `miss`: the closest it came to the disc's edge; `handed`: the least cost of
+// handing over to a later layer on the way (+inf: none). A handover does not end the try nor
+// lower its limit: the search ranks tries by the disc alone (best_cost). Stepped from outside,
+// so that the search can fly several tries side by side (best_cost, scores_of).
+class TargetApproach::Flight {
+ public:
+  Flight() = default;
+  Flight(const TargetApproach& a, UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
+         const std::vector<LaterLayer>& later, std::vector<ApproachPoint>* path)
+      : a_(&a), later_(&later), path_(path), bracket_(a.sampler_.flow().times), t0_(t0), t_(t0), x_(x), y_(y),
+        limit_(limit), hx_(std::cos(theta0 * kDeg)), hy_(std::sin(theta0 * kDeg)),
+        turn_c_(std::cos(rate * a.step_s_ * kDeg)), turn_s_(std::sin(rate * a.step_s_ * kDeg)) {}
+  bool flying() const { return flying_; }
+  double cost() const { return cost_; }
+  double miss() const { return miss_; }
+  double handed() const { return handed_; }
+
+  // One integration step; false once the try has ended.
+  bool step() { return start_step() && to_midpoint() && end_step(); }
+  // The step in three parts, so that tries flown side by side can run each part for all of
+  // them in turn (best_cost, scores_of): the parts of different tries are independent.
+  bool start_step() {
+    const TargetApproach& a = *a_;
+    const ApproachOptions& opt = a.opt_;
+    const double R = a.target_.radius_m;
+    dx_ = x_ - a.target_.x_m, dy_ = y_ - a.target_.y_m, d2_ = dx_ * dx_ + dy_ * dy_;
+    least_d2_ = std::min(least_d2_, d2_);
+    const double elapsed = t_ - t0_;
+    if (elapsed > opt.max_flight_s) return give_up();
+    // The bound's test in squared distances, the square root only near it (within a part in
+    // 10^6): the test decides exactly as on the gap itself.
+    const double edge = ((limit_ - a.value_floor_) / opt.cost_rate - elapsed) * a.reach_speed_ + R;
+    if (!(edge > 0 && d2_ < edge * edge * (1 - 1e-6)) &&
+        opt.cost_rate * (elapsed + (std::sqrt(d2_) - R) / a.reach_speed_) + a.value_floor_ >= limit_)
+      return give_up();
+    double u, v;
+    if (!a.sampler_.current(bracket_.at(t_), x_, y_, u, v)) return give_up();
+    const double h = a.step_s_;
+    xm_ = x_ + 0.5 * h * (u + a.r_ * hx_), ym_ = y_ + 0.5 * h * (v + a.r_ * hy_);
+    return true;
+  }
+  bool to_midpoint() {
+    const TargetApproach& a = *a_;
+    const double h = a.step_s_;
+    mid_ = bracket_.at(t_ + 0.5 * h);
+    double um, vm;
+    if (!a.sampler_.current(mid_, xm_, ym_, um, vm)) return give_up();
+    mx_ = h * (um + a.r_ * hx_), my_ = h * (vm + a.r_ * hy_);
+    return true;
+  }
+  bool end_step() {
+    const TargetApproach& a = *a_;
+    const ApproachOptions& opt = a.opt_;
+    const double h = a.step_s_, R = a.target_.radius_m;
+    const double dx = dx_, dy = dy_, d2 = d2_, mx = mx_, my = my_, xm = xm_, ym = ym_, elapsed = t_ - t0_;
+    const FlowField::Bracket& mid = mid_;
+    const double ex = dx + mx, ey = dy + my, move = std::sqrt(mx * mx + my * my);
+    if (path_) path_->push_back({t_, x_, y_, hx_, hy_});
+    // The clearance is a distance to the shore: after a check, the vehicle may move half of it
+    // before the next (half, for the bilinear clearance and the tide moving the shore), and at
+    // least every minute, as a drying flat's edge moves.
+    free_m_ -= move, since_check_s_ += h;
+    if (free_m_ <= 0 || since_check_s_ > 60) {
+      const double c = a.sampler_.clearance(mid, xm, ym);
+      if (!(c > 0)) return give_up();
+      free_m_ = 0.5 * c - 0.5 * move, since_check_s_ = 0;
+    }
+    // A later layer's time within this step: hand over to it there.
+    const std::vector<LaterLayer>& later = *later_;
+    for (; next_layer_ < later.size() && later[next_layer_].t <= t_ + h; ++next_layer_) {
+      const double f = std::clamp((later[next_layer_].t - t_) / h, 0.0, 1.0);
+      const double cost =
+          opt.cost_rate * (later[next_layer_].t - t0_) + a.handover_value(later[next_layer_], x_ + f * mx, y_ + f * my);
+      handed_ = std::min(handed_, cost);
+    }
+    if (ex * ex + ey * ey <= R * R) {
+      // Into the disc within this step: the entry along the straight move.
+      const double A = mx * mx + my * my, B = dx * mx + dy * my, C = d2 - R * R;
+      const double f = A > 0 ? std::clamp((-B - std::sqrt(std::max(0.0, B * B - A * C))) / A, 0.0, 1.0) : 1.0;
+      const double tau = elapsed + f * h;
+      const double g = a.target_value_ && *a.target_value_ ? std::max(0.0, (*a.target_value_)(t0_ + tau)) : 0.0;
+      const double cost = opt.cost_rate * tau + g;
+      if (!(cost < limit_)) return give_up();
+      if (path_) path_->push_back({t0_ + tau, x_ + f * mx, y_ + f * my, hx_, hy_});
+      cost_ = cost, miss_ = 0, flying_ = false;
+      return false;
+    }
+    x_ += mx, y_ += my, t_ += h;
+    // The heading turns by the same angle every step: a fixed rotation, no trigonometry per step.
+    const double nx = turn_c_ * hx_ - turn_s_ * hy_;
+    hy_ = turn_s_ * hx_ + turn_c_ * hy_, hx_ = nx;
+    return true;
+  }
+
+ private:
+  bool give_up() {
+    miss_ = std::sqrt(least_d2_) - a_->target_.radius_m, flying_ = false;
+    return false;
+  }
+  const TargetApproach* a_ = nullptr;
+  const std::vector<LaterLayer>* later_ = nullptr;
+  std::vector<ApproachPoint>* path_ = nullptr;
+  ForwardBracket bracket_{kNoTimes};
+  UtcSeconds t0_ = 0, t_ = 0;
+  double x_ = 0, y_ = 0, limit_ = 0, hx_ = 1, hy_ = 0, turn_c_ = 1, turn_s_ = 0;
+  double free_m_ = 0, since_check_s_ = 0, least_d2_ = kInf;
+  double dx_ = 0, dy_ = 0, d2_ = 0, xm_ = 0, ym_ = 0, mx_ = 0, my_ = 0;  // within a step
+  FlowField::Bracket mid_{};
+  std::size_t next_layer_ = 0;
+  bool flying_ = true;
+  double cost_ = kInf, miss_ = kInf, handed_ = kInf;
+};
+
 double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
                            double& miss, const std::vector<LaterLayer>& later, double& handed,
                            std::vector<ApproachPoint>* path) const {
-  std::size_t next_layer = 0;
-  handed = kInf;
-  const double h = step_s_, R = target_.radius_m, R2 = R * R;
-  ForwardBracket bracket(sampler_.flow().times);
-  // The heading turns by the same angle every step: a fixed rotation, no trigonometry per step.
-  double hx = std::cos(theta0 * kDeg), hy = std::sin(theta0 * kDeg);
-  const double turn_c = std::cos(rate * h * kDeg), turn_s = std::sin(rate * h * kDeg);
-  // The clearance is a distance to the shore: after a check, the vehicle may move half of it
-  // before the next (half, for the bilinear clearance and the tide moving the shore), and at
-  // least every minute, as a drying flat's edge moves.
-  double free_m = 0, since_check_s = 0;
-  double t = t0;
-  miss = kInf;
-  for (;;) {
-    const double dx = x - target_.x_m, dy = y - target_.y_m, d2 = dx * dx + dy * dy;
-    const double gap = std::sqrt(d2) - R;
-    miss = std::min(miss, gap);
-    if (opt_.cost_rate * ((t - t0) + gap / reach_speed_) + value_floor_ >= limit || t - t0 > opt_.max_flight_s)
-      return kInf;
-    double u, v, um, vm;
-    if (!sampler_.current(bracket.at(t), x, y, u, v)) return kInf;
-    const double xm = x + 0.5 * h * (u + r_ * hx), ym = y + 0.5 * h * (v + r_ * hy);
-    const FlowField::Bracket mid = bracket.at(t + 0.5 * h);
-    if (!sampler_.current(mid, xm, ym, um, vm)) return kInf;
-    const double mx = h * (um + r_ * hx), my = h * (vm + r_ * hy);
-    const double ex = dx + mx, ey = dy + my, move = std::sqrt(mx * mx + my * my);
-    if (path) path->push_back({t, x, y, hx, hy});
-    free_m -= move, since_check_s += h;
-    if (free_m <= 0 || since_check_s > 60) {
-      const double c = sampler_.clearance(mid, xm, ym);
-      if (!(c > 0)) return kInf;
-      free_m = 0.5 * c - 0.5 * move, since_check_s = 0;
-    }
-    // A later layer's time within this step: hand over to it there.
-    for (; next_layer < later.size() && later[next_layer].t <= t + h; ++next_layer) {
-      const double f = std::clamp((later[next_layer].t - t) / h, 0.0, 1.0);
-      const double cost =
-          opt_.cost_rate * (later[next_layer].t - t0) + handover_value(later[next_layer], x + f * mx, y + f * my);
-      handed = std::min(handed, cost);
-    }
-    if (ex * ex + ey * ey <= R2) {
-      // Into the disc within this step: the entry along the straight move.
-      const double A = mx * mx + my * my, B = dx * mx + dy * my, C = d2 - R2;
-      const double f = A > 0 ? std::clamp((-B - std::sqrt(std::max(0.0, B * B - A * C))) / A, 0.0, 1.0) : 1.0;
-      const double tau = t - t0 + f * h;
-      const double g = target_value_ && *target_value_ ? std::max(0.0, (*target_value_)(t0 + tau)) : 0.0;
-      const double cost = opt_.cost_rate * tau + g;
-      if (cost < limit) {
-        miss = 0;
-        if (path) path->push_back({t0 + tau, x + f * mx, y + f * my, hx, hy});
-      }
-      return cost < limit ? cost : kInf;
-    }
-    x += mx, y += my, t += h;
-    const double nx = turn_c * hx - turn_s * hy;
-    hy = turn_s * hx + turn_c * hy, hx = nx;
+  Flight f(*this, t0, x, y, theta0, rate, limit, later, path);
+  while (f.step()) {
   }
+  miss = f.miss(), handed = f.handed();
+  return f.cost();
 }
 
 bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
@@ -185,35 +246,67 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
   const double limit0 = std::min(bound, cap);
   double best = kInf, b0 = 0, b1 = 0;
   double handover = kInf, h0 = 0, h1 = 0;
+  // The limit a try flies to: the best so far once one has arrived.
+  auto limit_now = [&] { return best < kMissed ? std::min(best, cap) : cap; };
   // The score of a try (cost, or kMissed + its closest approach), the best kept.
-  auto score_of = [&](double th, double rate) {
-    double miss, handed;
-    const double c = fly(t, x, y, th, rate, best < kMissed ? std::min(best, cap) : cap, miss, later, handed);
+  auto keep = [&](double th, double rate, double c, double miss, double handed) {
     if (handed < handover) handover = handed, h0 = th, h1 = rate;
     const double score = c < kInf ? c : kMissed + miss;
     if (score < best) best = score, b0 = th, b1 = rate;
     return score;
+  };
+  // The scores of tries (theta0, rate), as flying them one after another gives them: flown
+  // kLanes side by side, whose steps are independent, so the processor overlaps them (a step
+  // is a chain of dependent interpolations), all to the limit of the first. A try whose limit
+  // an earlier one lowered and that does not beat it is flown again alone to its own limit (a
+  // lower limit cuts a try that does not beat it shorter, and its closest approach with it).
+  std::array<Flight, kLanes> lanes;
+  auto scores_of = [&](const Try* tries, std::size_t count, double* scores) {
+    for (std::size_t s = 0; s < count; s += kLanes) {
+      const std::size_t m = std::min(kLanes, count - s);
+      const double limit = limit_now();
+      for (std::size_t k = 0; k < m; ++k)
+        lanes[k] = Flight(*this, t, x, y, tries[s + k].theta0, tries[s + k].rate, limit, later, nullptr);
+      for (bool any = true; any;) {
+        any = false;
+        for (std::size_t k = 0; k < m; ++k)
+          if (lanes[k].flying()) lanes[k].start_step();
+        for (std::size_t k = 0; k < m; ++k)
+          if (lanes[k].flying()) lanes[k].to_midpoint();
+        for (std::size_t k = 0; k < m; ++k)
+          if (lanes[k].flying()) any |= lanes[k].end_step();
+      }
+      for (std::size_t k = 0; k < m; ++k) {
+        const Try& a = tries[s + k];
+        double c = lanes[k].cost(), miss = lanes[k].miss(), handed = lanes[k].handed();
+        const double own = limit_now();
+        if (own != limit && !(c < own * (1 - 1e-9))) c = fly(t, x, y, a.theta0, a.rate, own, miss, later, handed);
+        scores[s + k] = keep(a.theta0, a.rate, c, miss, handed);
+      }
+    }
   };
   // A pattern search on (theta0, rate) from a start, halving its steps.
   auto pattern_search = [&](double s0, double s1, double score, double d0, double d1, int levels) {
     for (int level = 0; level < levels; ++level, d0 *= 0.5, d1 *= 0.5)
       for (bool moved = true; moved;) {
         moved = false;
-        const double c0 = s0, c1 = s1;
-        for (const auto& [a0, a1] : {std::pair{c0 + d0, c1}, {c0 - d0, c1}, {c0, c1 + d1}, {c0, c1 - d1}}) {
-          const double sc = score_of(a0, a1);
-          if (sc < score) score = sc, s0 = a0, s1 = a1, moved = true;
-        }
+        const Try around[4] = {{s0 + d0, s1}, {s0 - d0, s1}, {s0, s1 + d1}, {s0, s1 - d1}};
+        double sc[4];
+        scores_of(around, 4, sc);
+        for (int k = 0; k < 4; ++k)
+          if (sc[k] < score) score = sc[k], s0 = around[k].theta0, s1 = around[k].rate, moved = true;
       }
   };
   // Seeds first: the node's best law at the previous time is usually still near the best
   // (the current changes little in 10 min), and then a short pattern search from it, led by
   // near misses where the seed no longer arrives (the cone moves with the tide). The wide
   // pass runs only when asked (every few times).
-  bool any_seed = false;
+  std::vector<Try> tries;
   for (const ApproachLaw& law : seeds)
-    if (law.known) score_of(law.theta0_deg, law.rate_deg_s), any_seed = true;
-  if (!wide && !any_seed) return bound;
+    if (law.known) tries.push_back({law.theta0_deg, law.rate_deg_s});
+  if (!wide && tries.empty()) return bound;
+  std::vector<double> scores(std::max<std::size_t>(tries.size(), opt_.headings));
+  scores_of(tries.data(), tries.size(), scores.data());
   if (!wide) {
     if (best < kInf) pattern_search(b0, b1, best, 2.0, 0.02, 4);
   } else {
@@ -224,10 +317,11 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
     std::vector<Start> starts;
     for (double rate : rates) {
       Start s{kInf, 0, rate};
-      for (int k = 0; k < opt_.headings; ++k) {
-        const double th = 360.0 * k / opt_.headings, sc = score_of(th, rate);
-        if (sc < s.score) s.score = sc, s.th = th;
-      }
+      tries.clear();
+      for (int k = 0; k < opt_.headings; ++k) tries.push_back({360.0 * k / opt_.headings, rate});
+      scores_of(tries.data(), tries.size(), scores.data());
+      for (int k = 0; k < opt_.headings; ++k)
+        if (scores[k] < s.score) s.score = scores[k], s.th = tries[k].theta0;
       if (s.score < kInf) starts.push_back(s);
     }
     std::sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) { return a.score < b.score; });

@@ -86,6 +86,11 @@ class TargetApproach {
                    const std::vector<LaterLayer>& later = {}) const;
 
  private:
+  class Flight;
+  struct Try {
+    double theta0, rate;
+  };
+  static constexpr std::size_t kLanes = 4;  // tries flown side by side (best_cost)
   double fly(UtcSeconds t, double x, double y, double theta0, double rate, double limit, double& miss,
              const std::vector<LaterLayer>& later, double& handed, std::vector<ApproachPoint>* path = nullptr) const;
   double handover_value(const LaterLayer& layer, double x, double y) const;
