@@ -56,6 +56,11 @@ void FlowField::flags_from_clearance() {
   for (std::size_t p = 0; p < clearance_m.size(); ++p) obstacle[p] = clearance_m[p] <= 0;
 }
 
+bool FlowField::has_obstacles() const {
+  if (std::any_of(obstacle.begin(), obstacle.end(), [](std::uint8_t o) { return o != 0; })) return true;
+  return std::any_of(clearance_m.begin(), clearance_m.end(), [](float c) { return !(c > 0); });
+}
+
 double FlowField::max_speed_mps() const {
   double best = 0;
   for (std::size_t p = 0; p < u_mps.size(); ++p)

@@ -49,6 +49,8 @@ struct FlowField {
   void flags_from_clearance();
   // Largest current speed over the whole field (m/s), water cells only.
   double max_speed_mps() const;
+  // Whether any node is an obstacle at any time (land, a flat, an exclusion zone).
+  bool has_obstacles() const;
 };
 
 }  // namespace tideplan

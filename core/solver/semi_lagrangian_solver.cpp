@@ -9,7 +9,8 @@
 
 namespace tideplan {
 
-double step_length_m(const SolverSettings& s, const PlaneGrid& g) {
+double step_length_m(const SolverSettings& s, const PlaneGrid& g, bool has_obstacles) {
+  if (!has_obstacles) return s.max_step_length_m;
   return std::min(s.max_step_length_m, s.max_step_cells * std::min(g.dx_m, g.dy_m));
 }
 
@@ -21,7 +22,8 @@ double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) 
 double internal_step_s(const FlowField& flow, double speed_mps, const DepartureWindow& window,
                        const SolverSettings& settings) {
   const double target = settings.internal_step_s > 0 ? settings.internal_step_s
-                                                     : step_length_m(settings, flow.grid) / (speed_mps + flow.max_speed_mps());
+                                                     : step_length_m(settings, flow.grid, flow.has_obstacles()) /
+                                                           (speed_mps + flow.max_speed_mps());
   return window.count > 1 ? window.step_s / std::max(1.0, std::ceil(window.step_s / target - 1e-9)) : target;
 }
 
@@ -40,7 +42,8 @@ MarchPlan march_plan(const FlowField& flow, const TargetDisc& target, const Runn
   // The cost of a second at the top speed prices the time left: the cap, and M (1 for time).
   plan.unreachable = unreachable_value_for(window, settings) * cost.top_rate();
   const double dt_target = settings.internal_step_s > 0 ? settings.internal_step_s
-                                                        : step_length_m(settings, flow.grid) / (cost.top_speed() + vmax_mps);
+                                                        : step_length_m(settings, flow.grid, flow.has_obstacles()) /
+                                                              (cost.top_speed() + vmax_mps);
   plan.times = internal_times(window, dt_target);
   return plan;
 }

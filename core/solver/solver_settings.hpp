@@ -15,8 +15,10 @@ struct SolverSettings {
   // divides the departure step and moves the vehicle at most max_step_length_m per step.
   double internal_step_s = 0;
   double max_step_length_m = 500;
-  // and at most this many cells: a straight step cannot follow a shore curving within it
-  // (a 500 m chord of a 1 km island passes 31 m outside it), which shows on fine grids.
+  // and, where the flow has obstacles, at most this many cells: a straight step cannot follow
+  // a shore curving within it (a 500 m chord of a 1 km island passes 31 m outside it), which
+  // shows on fine grids. In open water the cap only adds steps, and error: exact case 2 at
+  // 201 points 0.0261 % with it (200 s steps), 0.0187 % without (300 s), docs/solver.md.
   double max_step_cells = 7;
   // Next to the target, V is also bounded by flown approaches (core/solver/target_approach.hpp)
   // from the nodes within this of the disc's edge (0: none), every this many seconds of the

@@ -126,7 +126,8 @@ std::vector<float> solve_steady_value(const PlaneGrid& g, const float* u, const 
     clearance_from_flags(g, obstacle, FlowField::kFlagClearanceCells, from_flags);
     clearance = from_flags.data();
   }
-  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, clearance, target, r, step_length_m(settings, g),
+  const bool has_obstacles = std::any_of(obstacle, obstacle + n, [](std::uint8_t o) { return o != 0; });
+  rep.sweeps += refine_steady_semi_lagrangian(g, u, v, clearance, target, r, step_length_m(settings, g, has_obstacles),
                                               std::max(settings.steady_tolerance_s, 0.05),
                                               settings.steady_max_sweeps, out);
   for (std::size_t p = 0; p < n; ++p) {

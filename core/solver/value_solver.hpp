@@ -66,8 +66,9 @@ int refine_steady_semi_lagrangian(const PlaneGrid& g, const float* u, const floa
                                   const TargetDisc& target, double r, double step_length_m, double tolerance_s,
                                   int max_sweeps, std::vector<float>& V);
 
-// Longest move of one internal step: max_step_length_m, at most max_step_cells cells.
-double step_length_m(const SolverSettings& settings, const PlaneGrid& grid);
+// Longest move of one internal step: max_step_length_m, and where the flow has obstacles at
+// most max_step_cells cells (a cap for following shores, which in open water only adds steps).
+double step_length_m(const SolverSettings& settings, const PlaneGrid& grid, bool has_obstacles);
 
 // The internal step solve_value_function takes over `window`'s departures: settings'
 // internal_step_s, or the step that moves the vehicle at most step_length_m, dividing the
