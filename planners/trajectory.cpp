@@ -29,7 +29,11 @@ struct Integrator {
   // Velocity over ground and the heading used; false where V gives no direction.
   bool velocity(UtcSeconds t, double x, double y, double& vx, double& vy, double& ex, double& ey) const {
     double u, v;
-    if (!current.current(t, x, y, u, v)) return false;
+    return current.current(t, x, y, u, v) && velocity(t, x, y, u, v, vx, vy, ex, ey);
+  }
+  // The same where the current (u, v) there is known.
+  bool velocity(UtcSeconds t, double x, double y, double u, double v, double& vx, double& vy, double& ex,
+                double& ey) const {
     if (!value.descent(t, x, y, ex, ey)) return false;
     vx = u + r * ex;
     vy = v + r * ey;
@@ -71,8 +75,9 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
 
 bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1, double x, double y, double xf,
                     double yf) {
-  if (current.blocked(t0, x, y)) return !current.blocked(t1, xf, yf);
-  return current.leg_is_clear(t0, t1, x, y, xf, yf);
+  const double start = current.clearance(t0, x, y);
+  if (!(start > 0)) return !current.blocked(t1, xf, yf);
+  return current.leg_is_clear(t0, t1, x, y, xf, yf, start);  // the start not sampled twice
 }
 
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
@@ -181,7 +186,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
 
     double k1x, k1y, k2x, k2y, k3x, k3y, k4x, k4y, ex, ey, ux, uy;
     State next{};
-    bool ok = in.velocity(t, x, y, k1x, k1y, ex, ey) &&
+    bool ok = in.velocity(t, x, y, u, v, k1x, k1y, ex, ey) &&
               in.velocity(t + 0.5 * dt, x + 0.5 * dt * k1x, y + 0.5 * dt * k1y, k2x, k2y, ux, uy);
     if (ok && options.midpoint) {
       next = {x + dt * k2x, y + dt * k2y};

@@ -3,6 +3,7 @@
 // reads them: bilinear in space, linear in time; a point is blocked where the water
 // clearance (core/flow/water_clearance.hpp) is not positive.
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/flow/flow_field.hpp"
@@ -34,7 +35,9 @@ class CurrentSampler {
   bool leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const;
   // The same for a leg flown from t0 to t1: each point checked at the time the vehicle passes
   // it, as the solver checks its steps' legs (core/flow/water_clearance.hpp).
-  bool leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1) const;
+  // start_clearance: clearance(t0, x0, y0) when the caller has it (NaN: not known).
+  bool leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1,
+                    double start_clearance = std::numeric_limits<double>::quiet_NaN()) const;
 
  private:
   const FlowField& f_;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/grid/plane_grid.hpp"
@@ -41,8 +42,10 @@ inline double clearance_between(const PlaneGrid& g, const float* c_a, const floa
 // least an eighth of a cell, so open water costs a few samples and shores are checked closely.
 // clearance(x, y, f): at the point a fraction f along the leg, so that a moving vehicle can
 // be checked against the clearance of the time it passes there (leg_in_water_in_time).
+// start_clearance: clearance(x0, y0, 0) when the caller has it already (NaN: not known).
 template <class Clearance>
-bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1) {
+bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1,
+                        double start_clearance = std::numeric_limits<double>::quiet_NaN()) {
   const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
@@ -53,7 +56,8 @@ bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x
   double s = 0;
   while (true) {
     const double f = len > 0 ? std::min(s, len) / len : 0;
-    const double phi = clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0), f);
+    const double phi = s == 0 && !std::isnan(start_clearance) ? start_clearance
+                                                              : clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0), f);
     if (!(phi > 0)) return false;
     if (s >= len) return true;
     s += std::max(min_step, phi / 1.5);
