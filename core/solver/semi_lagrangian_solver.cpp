@@ -19,11 +19,18 @@ double unreachable_value_for(const DepartureWindow& w, const SolverSettings& s) 
   return std::max(86400.0, 10.0 * (w.horizon_end - w.start));
 }
 
+namespace {
+// The step asked for: settings' internal_step_s, or the time of one longest move at the top
+// speed plus the strongest current vmax_mps.
+double step_target_s(const FlowField& flow, const SolverSettings& settings, double speed_mps, double vmax_mps) {
+  if (settings.internal_step_s > 0) return settings.internal_step_s;
+  return step_length_m(settings, flow.grid, flow.has_obstacles()) / (speed_mps + vmax_mps);
+}
+}  // namespace
+
 double internal_step_s(const FlowField& flow, double speed_mps, const DepartureWindow& window,
                        const SolverSettings& settings) {
-  const double target = settings.internal_step_s > 0 ? settings.internal_step_s
-                                                     : step_length_m(settings, flow.grid, flow.has_obstacles()) /
-                                                           (speed_mps + flow.max_speed_mps());
+  const double target = step_target_s(flow, settings, speed_mps, flow.max_speed_mps());
   return window.count > 1 ? window.step_s / std::max(1.0, std::ceil(window.step_s / target - 1e-9)) : target;
 }
 
@@ -41,10 +48,7 @@ MarchPlan march_plan(const FlowField& flow, const TargetDisc& target, const Runn
   check_march_inputs(flow, plan);
   // The cost of a second at the top speed prices the time left: the cap, and M (1 for time).
   plan.unreachable = unreachable_value_for(window, settings) * cost.top_rate();
-  const double dt_target = settings.internal_step_s > 0 ? settings.internal_step_s
-                                                        : step_length_m(settings, flow.grid, flow.has_obstacles()) /
-                                                              (cost.top_speed() + vmax_mps);
-  plan.times = internal_times(window, dt_target);
+  plan.times = internal_times(window, step_target_s(flow, settings, cost.top_speed(), vmax_mps));
   return plan;
 }
 
