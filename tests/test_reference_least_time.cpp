@@ -274,6 +274,17 @@ TEST_CASE("reference: waits where it can hold station, for a gate that opens at 
   CHECK(c.seconds >= 4750 - opt.obstacle_step_m);
   CHECK(c.seconds <= 4800 + 0.5);
   CHECK(c.waited);
+  // Polished, the path keeps a wait (a hold at one of its vertices) and is no shorter than the
+  // gate allows, no longer than the search's.
+  ReferenceOptions polished_opt = opt;
+  polished_opt.polish_levels = 5;
+  const LeastTimeResult p = ReferenceLeastTime(corridor, kTarget, 1.0, polished_opt).solve({0, 4000, 5000});
+  CHECK(p.seconds <= c.seconds + 1e-9);
+  CHECK(p.seconds >= 4750 - polished_opt.polish_obstacle_step_m);
+  bool holds = false;
+  for (std::size_t k = 0; k + 1 < p.path.size(); ++k)
+    holds = holds || (p.path[k + 1].t > p.path[k].t && p.path[k + 1].x_m == p.path[k].x_m && p.path[k + 1].y_m == p.path[k].y_m);
+  CHECK(holds);
   opt.wait_step_s = 0;
   const ReferenceLeastTime no_wait(corridor, kTarget, 1.0, opt);
   CHECK(std::isinf(no_wait.least_time(0, 4000, 5000)));
@@ -308,11 +319,12 @@ TEST_CASE("reference: case 2 with a tide stronger than the vehicle (1.5 m/s, r =
         q.push_back({t, x, y});
         exact.push_back(e);
       }
-  auto run = [&](double drift_step_s, int& unreachable, double& within_1pc) {
+  auto run = [&](double drift_step_s, int& unreachable, double& within_1pc, int polish_levels = 0) {
     ReferenceOptions opt;
     opt.max_leg_m = 100;
     opt.max_time_s = 43200;
     opt.drift_step_s = drift_step_s;
+    opt.polish_levels = polish_levels;
     const std::vector<double> v = ReferenceLeastTime(flow, kTarget, 1.0, opt).least_times(q);
     unreachable = 0;
     int within = 0;
@@ -327,14 +339,24 @@ TEST_CASE("reference: case 2 with a tide stronger than the vehicle (1.5 m/s, r =
   double within_drift = 0, within_plain = 0;
   const RelStats with_drift = run(600, unreachable_drift, within_drift);
   const RelStats plain = run(0, unreachable_plain, within_plain);
+  // Polished, each piece the way the search took it (drifting or not), the paths come shorter
+  // and stay real paths, never much shorter than exact.
+  int unreachable_polished = 0;
+  double within_polished = 0;
+  const RelStats polished = run(600, unreachable_polished, within_polished, 5);
   WARN("case 2, w0 = 1.5 m/s > r, 200 m grid, K = 5:\n  drifting: " << with_drift.str() << "; " << 100 * within_drift
        << " % within 1 %, " << unreachable_drift << " unreachable\n  no drifting: median "
        << 100 * plain.median << " %, " << 100 * within_plain
-       << " % within 1 %, " << unreachable_plain << " unreachable of " << q.size());
+       << " % within 1 %, " << unreachable_plain << " unreachable of " << q.size() << "\n  drifting, polished: "
+       << polished.str() << "; " << 100 * within_polished << " % within 1 %");
   CHECK(q.size() >= 40);
   CHECK(unreachable_drift == 0);
   CHECK(with_drift.median < 0.005);
   CHECK(within_drift >= 0.75);
   CHECK(with_drift.min_signed > -0.002);
   CHECK(unreachable_plain > 0);  // what drifting is for
+  CHECK(unreachable_polished == 0);
+  CHECK(polished.mean <= with_drift.mean);
+  CHECK(within_polished >= within_drift);
+  CHECK(polished.min_signed > -0.002);
 }

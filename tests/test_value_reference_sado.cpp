@@ -242,7 +242,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   opt.max_time_s = fast->horizon_end - window_start;
   // Each path found polished off the graph's headings (reference_least_time.hpp): in currents
   // as strong as the vehicle the graph's paths were long, which hid V's errors above them and
-  // made V look low where it was not (2026-12-21: 427 of 456 paths shorter, by up to 9.5 %).
+  // made V look low where it was not (2026-12-21: 427 of 456 paths shorter, by up to 9.5 %; 432
+  // once the polish kept waits and drifting pieces and got round a blocked last edge).
   opt.polish_levels = 5;
   const auto t_ref = std::chrono::steady_clock::now();
   std::string tables;
@@ -346,7 +347,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     INFO("speed " << V->speed_mps);
     CHECK(solver_unreachable == 0);
     CHECK(ref_unreachable == 0);
-    CHECK(away.in_band >= 0.90 * away.n);  // 98 % and 94 % on 2026-12-21
+    CHECK(away.in_band >= 0.90 * away.n);  // 99 % and 95 % on 2026-12-21
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);

@@ -283,7 +283,10 @@ bool ReferenceLeastTime::leg_time(double fi, double fj, double t, double ux, dou
 
 bool ReferenceLeastTime::can_hold(std::size_t p, double t0, double t1) const {
   const PlaneGrid& g = flow_.grid;
-  const double fi = static_cast<double>(p % g.nx), fj = static_cast<double>(p / g.nx);
+  return can_hold_at(static_cast<double>(p % g.nx), static_cast<double>(p / g.nx), t0, t1);
+}
+
+bool ReferenceLeastTime::can_hold_at(double fi, double fj, double t0, double t1) const {
   auto holds = [&](double t) {
     double vx, vy;
     current(fi, fj, t, vx, vy);
@@ -512,6 +515,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
     std::size_t node;
     float ratio;  // largest |v| / r along the way
     bool waited;
+    bool drifted;  // came the slow way (drifting) from its parent
   };
   std::vector<Label> labels;
   labels.reserve(4096);
@@ -529,15 +533,15 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
   double best = kInf, target_x = 0, target_y = 0, target_depart = 0;
   float best_ratio = 0;
   long target_label = -2;
-  bool best_waited = false;
+  bool best_waited = false, target_drifted = false;
 
-  auto push_label = [&](double t, double t_dep, long from, std::size_t p, float ratio, bool waited) {
-    labels.push_back({t, t_dep, from, p, ratio, waited});
+  auto push_label = [&](double t, double t_dep, long from, std::size_t p, float ratio, bool waited, bool drifted) {
+    labels.push_back({t, t_dep, from, p, ratio, waited, drifted});
     arrival[p] = std::min(arrival[p], t);
     heap.push({t + heuristic(static_cast<double>(p % g.nx), static_cast<double>(p / g.nx)), t, labels.size() - 1, false});
   };
   // Edge outcome `e` from label `from` (-1: the source) left at t_dep, towards node p.
-  auto offer = [&](const EdgeOutcome& e, long from, double t_dep, std::size_t p) {
+  auto offer = [&](const EdgeOutcome& e, long from, double t_dep, std::size_t p, bool drifted = false) {
     if (!e.feasible) return;
     const float ratio = static_cast<float>(std::max(e.max_ratio, from >= 0 ? double(labels[from].ratio) : 0.0));
     const bool waited = from >= 0 && (labels[from].waited || t_dep > labels[from].t);
@@ -548,6 +552,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
         best_waited = waited;
         target_label = from;
         target_depart = t_dep;
+        target_drifted = drifted;
         target_x = e.entry_x;
         target_y = e.entry_y;
       }
@@ -557,7 +562,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
     // An earlier arrival is a new label; so is, with drift, one at least drift_step_s later
     // at a node where the current may be too strong to wait.
     const bool later = drift && strong_[p] && e.arrival >= (settled[p] ? last_settled[p] : arrival[p]) + opt_.drift_step_s;
-    if ((!settled[p] && e.arrival < arrival[p]) || later) push_label(e.arrival, t_dep, from, p, ratio, waited);
+    if ((!settled[p] && e.arrival < arrival[p]) || later) push_label(e.arrival, t_dep, from, p, ratio, waited, drifted);
   };
   // Per node, the edges on which leaving later may still pay (a bit per direction): a wait
   // re-evaluates only those.
@@ -618,7 +623,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
       offer(e, static_cast<long>(li), t_dep, p2);
       if (slow_too && (may_drift || to_disc))
         offer(edge(i, j, i2, j2, d.ux, d.uy, d.length_m, d.legs, d.samples_per_leg, t_dep, true), static_cast<long>(li),
-              t_dep, p2);
+              t_dep, p2, true);
       // Could leaving later still pay on this edge? When it is blocked by the current, or
       // slower than a wait step plus the quickest possible crossing (then: a wait step later),
       // or blocked by a flat that floods later (then: when it may have flooded); and its end
@@ -650,7 +655,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
 
   const int si = static_cast<int>(std::lround(fi)), sj = static_cast<int>(std::lround(fj));
   if (std::fabs(fi - si) < 1e-6 && std::fabs(fj - sj) < 1e-6) {
-    push_label(q.t0, q.t0, -1, g.index(si, sj), 0.0f, false);
+    push_label(q.t0, q.t0, -1, g.index(si, sj), 0.0f, false, false);
   } else {
     // A source off the nodes: straight edges to every node of the box around it.
     const int ci = static_cast<int>(std::floor(fi)), cj = static_cast<int>(std::floor(fj));
@@ -690,17 +695,19 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
   res.graph_seconds = res.seconds;
   res.max_current_ratio = best_ratio;
   res.waited = best_waited;
-  const bool polishing = opt_.polish_levels > 0 && !best_waited;
+  const bool polishing = opt_.polish_levels > 0;
   if (opt_.keep_path || polishing) {
     // Backwards: the entry point, then each label (its departure, when it waited, and its arrival).
     res.path.push_back({best, target_x, target_y});
     double dep = target_depart;
+    bool drifts_on = target_drifted;  // how the way on from the label below is taken
     for (long li = target_label; li >= 0; li = labels[li].parent) {
       const Label& L = labels[li];
       const double x = g.x(static_cast<int>(L.node % g.nx)), y = g.y(static_cast<int>(L.node / g.nx));
-      if (dep > L.t) res.path.push_back({dep, x, y});
-      res.path.push_back({L.t, x, y});
+      if (dep > L.t) res.path.push_back({dep, x, y, drifts_on}), drifts_on = false;
+      res.path.push_back({L.t, x, y, drifts_on});
       dep = L.depart;
+      drifts_on = L.drifted;
     }
     if (res.path.back().x_m != q.x || res.path.back().y_m != q.y) res.path.push_back({q.t0, q.x, q.y});
     std::reverse(res.path.begin(), res.path.end());
@@ -719,7 +726,7 @@ LeastTimeResult ReferenceLeastTime::solve(const LeastTimeQuery& q) const {
 
 ReferenceLeastTime::EdgeOutcome ReferenceLeastTime::straight_edge(double fi0, double fj0, double fi1, double fj1,
                                                                   double t, bool to_disc, double leg_m,
-                                                                  double obstacle_step_m) const {
+                                                                  double obstacle_step_m, bool slow) const {
   const PlaneGrid& g = flow_.grid;
   const double ex = (fi1 - fi0) * g.dx_m, ey = (fj1 - fj0) * g.dy_m, L = std::hypot(ex, ey);
   if (!(L > 0)) return {};
@@ -727,23 +734,32 @@ ReferenceLeastTime::EdgeOutcome ReferenceLeastTime::straight_edge(double fi0, do
   const int legs = std::max(1, static_cast<int>(std::ceil(L / leg_m - 1e-9)));
   const int spl = std::max(1, static_cast<int>(std::ceil(L / legs / obstacle_step_m - 1e-9)));
   return edge(fi0, fj0, fi0 + over * (fi1 - fi0), fj0 + over * (fj1 - fj0), ex / L, ey / L, over * L, legs, spl, t,
-              false);
+              slow);
 }
 
 double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const {
   const PlaneGrid& g = flow_.grid;
   if (path.size() < 2) return kInf;
-  // Vertices in node coordinates, one at least every polish_spacing_m; the last on the disc's edge.
-  std::vector<double> I, J;
+  // Vertices in node coordinates, one at least every polish_spacing_m; the last on the disc's
+  // edge. A wait of the path (two points at one place) becomes a hold at its vertex.
+  std::vector<double> I, J, H;  // H: the hold at a vertex before leaving it, s
+  std::vector<std::uint8_t> D;  // the edge from vertex k drifts
+  double pending_hold = 0;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const double L = std::hypot(path[k + 1].x_m - path[k].x_m, path[k + 1].y_m - path[k].y_m);
-    if (!(L > 0)) continue;
+    if (!(L > 0)) {
+      pending_hold += std::max(0.0, path[k + 1].t - path[k].t);
+      continue;
+    }
     const int pieces = std::max(1, static_cast<int>(std::ceil(L / opt_.polish_spacing_m - 1e-9)));
     for (int m = 0; m < pieces; ++m) {
       const double f = double(m) / pieces;
       I.push_back(g.fi(path[k].x_m + f * (path[k + 1].x_m - path[k].x_m)));
       J.push_back(g.fj(path[k].y_m + f * (path[k + 1].y_m - path[k].y_m)));
+      D.push_back(path[k].drifts);
+      H.push_back(m == 0 ? pending_hold : 0.0);
     }
+    pending_hold = 0;
   }
   std::size_t n = I.size();  // index of the entry point
   if (n == 0) return kInf;
@@ -752,41 +768,60 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
   auto entry_j = [&](double a) { return g.fj(target_.y_m + target_.radius_m * std::sin(a)); };
   I.push_back(entry_i(entry_angle));
   J.push_back(entry_j(entry_angle));
+  H.push_back(0);
   // Arrival at vertex k + 1 (the disc when k + 1 == n) from (fi, fj) at vertex k's place, leaving
   // at t; +inf when infeasible (or when an edge before the last enters the disc).
-  auto leg = [&](double fi, double fj, double fi1, double fj1, double t, bool last) {
-    const EdgeOutcome e = straight_edge(fi, fj, fi1, fj1, t, last, opt_.polish_leg_m, opt_.polish_obstacle_step_m);
+  auto leg = [&](double fi, double fj, double fi1, double fj1, double t, bool last, bool slow) {
+    const EdgeOutcome e =
+        straight_edge(fi, fj, fi1, fj1, t, last, opt_.polish_leg_m, opt_.polish_obstacle_step_m, slow);
     if (!e.feasible || e.hits_target != last) return kInf;
     return last ? e.target_arrival : e.arrival;
   };
   auto reach = [&](std::size_t k, double fi, double fj, double fi1, double fj1, double t) {
-    return leg(fi, fj, fi1, fj1, t, k + 1 == n);
+    return leg(fi, fj, fi1, fj1, t, k + 1 == n, D[k]);
+  };
+  std::vector<double> T(n + 1);  // arrival at each vertex
+  T[0] = t0;
+  // Whether the vehicle, at vertex k's place (fi, fj) at t, can leave hold seconds later: by
+  // holding station there, or, where the current is too strong for that, by coming along the
+  // edge before more slowly (any time up to its drifting way's, the slower heading that keeps
+  // the track: the arrival moves continuously between the two as the heading turns).
+  auto can_delay = [&](std::size_t k, double fi, double fj, double t, double hold) {
+    if (can_hold_at(fi, fj, t, t + hold)) return true;
+    if (k == 0 || D[k - 1]) return false;
+    return leg(I[k - 1], J[k - 1], fi, fj, T[k - 1] + H[k - 1], false, true) >= t + hold;
+  };
+  // Arrival at vertex k's place (fi, fj) at t, then its hold: the departure, or +inf.
+  auto depart = [&](std::size_t k, double fi, double fj, double t) {
+    if (!std::isfinite(t)) return kInf;
+    return H[k] > 0 && !can_delay(k, fi, fj, t, H[k]) ? kInf : t + H[k];
   };
   static constexpr int kMoves = 8;
   static constexpr double kDi[kMoves] = {1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2};
   static constexpr double kDj[kMoves] = {0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2};
   // Timed in the finer legs, the search's path may graze land between its coarser samples, or
-  // cross a current as strong as the vehicle in one leg that it cannot hold in several: such
-  // an edge moves its end vertex the least way (up to a quarter of the spacing) that clears it,
-  // or else bends at a vertex inserted beside its middle (up to half the spacing off); the last
-  // edge first moves its entry point along the disc's edge (up to the spacing).
-  std::vector<double> T(n + 1);
-  T[0] = t0;
+  // cross a current as strong as the vehicle in one leg that it cannot hold in several, or come
+  // a little sooner to an edge that the current then blocks: such an edge moves its end vertex
+  // the least way (up to a quarter of the spacing) that clears it, or else (the last edge)
+  // moves its entry point along the disc's edge (up to the spacing), or else holds station
+  // before it (up to a wait step, where the current allows), or else bends at a vertex inserted
+  // beside its middle (up to half the spacing off).
   // The entry point moved to angle a on the disc's edge, kept when the last edge arrives sooner.
   auto try_entry = [&](double a) {
-    const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1]);
+    const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1] + H[n - 1]);
     if (!(tn < T[n])) return;
     entry_angle = a;
     I[n] = entry_i(a);
     J[n] = entry_j(a);
     T[n] = tn;
   };
+  if (H[0] > 0 && !can_delay(0, I[0], J[0], t0, H[0])) return kInf;
   for (std::size_t k = 0; k < n; ++k) {
-    T[k + 1] = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k]);
+    T[k + 1] = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k] + H[k]);
     for (double h = 1; !std::isfinite(T[k + 1]) && k + 1 < n && h <= opt_.polish_spacing_m / 4; h *= 2)
       for (int m = 0; m < kMoves; ++m) {
         const double ci = I[k + 1] + kDi[m] * h / g.dx_m, cj = J[k + 1] + kDj[m] * h / g.dy_m;
-        const double tc = reach(k, I[k], J[k], ci, cj, T[k]);
+        const double tc = reach(k, I[k], J[k], ci, cj, T[k] + H[k]);
         if (tc < T[k + 1]) {
           T[k + 1] = tc;
           I[k + 1] = ci;
@@ -796,6 +831,34 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
     // The last edge: its entry point moved along the disc's edge.
     for (double d = 1; !std::isfinite(T[k + 1]) && k + 1 == n && d <= opt_.polish_spacing_m; d *= 2)
       for (const double side : {1.0, -1.0}) try_entry(entry_angle + side * d / target_.radius_m);
+    // Or straight to the disc, anywhere on its facing side, from this vertex or one of the
+    // three before it (a vertex the repairs above moved may face a current across the last edge).
+    for (std::size_t back = 0; !std::isfinite(T[k + 1]) && k + 1 == n && back <= std::min<std::size_t>(3, k); ++back) {
+      const std::size_t v = k - back;
+      const double x0 = g.x0_m + I[v] * g.dx_m, y0 = g.y0_m + J[v] * g.dy_m;
+      const int points = std::max(opt_.disc_edge_points, 64);
+      double best_a = 0, best_tn = kInf;
+      for (int m = 0; m < points; ++m) {
+        const double a = 2 * M_PI * m / points;
+        if (std::cos(a) * (x0 - target_.x_m) + std::sin(a) * (y0 - target_.y_m) <= 0) continue;
+        const double tn = leg(I[v], J[v], entry_i(a), entry_j(a), T[v] + H[v], true, D[v]);
+        if (tn < best_tn) best_tn = tn, best_a = a;
+      }
+      if (!std::isfinite(best_tn)) continue;
+      n = v + 1;
+      k = v;
+      I.resize(n + 1), J.resize(n + 1), H.resize(n + 1), T.resize(n + 1), D.resize(n);
+      entry_angle = best_a;
+      I[n] = entry_i(best_a);
+      J[n] = entry_j(best_a);
+      H[n] = 0;
+      T[n] = best_tn;
+    }
+    for (double w = 1; !std::isfinite(T[k + 1]) && w <= std::max(opt_.wait_step_s, 1.0); w *= 2) {
+      if (!can_delay(k, I[k], J[k], T[k], H[k] + w)) break;
+      const double tw = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k] + H[k] + w);
+      if (std::isfinite(tw)) H[k] += w, T[k + 1] = tw;
+    }
     if (!std::isfinite(T[k + 1])) {
       const double ex = (I[k + 1] - I[k]) * g.dx_m, ey = (J[k + 1] - J[k]) * g.dy_m, L = std::hypot(ex, ey);
       if (!(L > 0)) return kInf;
@@ -804,53 +867,74 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
       for (double d = 1; d <= opt_.polish_spacing_m / 2; d *= 2)
         for (const double side : {1.0, -1.0}) {
           const double ci = mi - side * d * ey / L / g.dx_m, cj = mj + side * d * ex / L / g.dy_m;
-          const double tm = leg(I[k], J[k], ci, cj, T[k], false);
+          const double tm = leg(I[k], J[k], ci, cj, T[k] + H[k], false, D[k]);
           if (!std::isfinite(tm)) continue;
-          const double te = leg(ci, cj, I[k + 1], J[k + 1], tm, k + 1 == n);
+          const double te = leg(ci, cj, I[k + 1], J[k + 1], tm, k + 1 == n, D[k]);
           if (te < best_t) best_t = te, best_mi = ci, best_mj = cj, best_tm = tm;
         }
       if (!std::isfinite(best_t)) return kInf;
       I.insert(I.begin() + static_cast<long>(k) + 1, best_mi);
       J.insert(J.begin() + static_cast<long>(k) + 1, best_mj);
       T.insert(T.begin() + static_cast<long>(k) + 1, best_tm);
+      D.insert(D.begin() + static_cast<long>(k) + 1, D[k]);
+      H.insert(H.begin() + static_cast<long>(k) + 1, 0.0);
       ++n;
       T[k + 2] = best_t;
       ++k;  // the inserted vertex's edge is timed
     }
   }
+  // Coordinate descent: each vertex in turn moved to where the vehicle reaches the next one
+  // soonest, a hold shortened where that is sooner. Where the current is as strong as the
+  // vehicle, reaching a vertex sooner may block an edge further on (the FIFO assumption fails):
+  // a sweep that leaves the path infeasible is undone.
+  struct State {
+    std::vector<double> I, J, H, T;
+    double entry_angle;
+  };
+  State kept{I, J, H, T, entry_angle};
   for (int level = 1; level <= opt_.polish_levels; ++level) {
     const double h = opt_.polish_spacing_m / std::ldexp(1.0, level);
     for (int sweep = 0; sweep < 8; ++sweep) {
       const double before = T[n];
       for (std::size_t k = 1; k < n; ++k) {
         // T[k] is current (set by the move before); T[k + 1] as the path stands, from it.
-        double best_next = reach(k, I[k], J[k], I[k + 1], J[k + 1], T[k]);
-        double best_i = I[k], best_j = J[k], best_t = T[k];
+        double best_next = reach(k, I[k], J[k], I[k + 1], J[k + 1], depart(k, I[k], J[k], T[k]));
+        double best_i = I[k], best_j = J[k], best_t = T[k], best_h = H[k];
         for (int m = 0; m < kMoves; ++m) {
           const double ci = I[k] + kDi[m] * h / g.dx_m, cj = J[k] + kDj[m] * h / g.dy_m;
-          const double tc = reach(k - 1, I[k - 1], J[k - 1], ci, cj, T[k - 1]);
-          if (!std::isfinite(tc)) continue;
-          const double tn = reach(k, ci, cj, I[k + 1], J[k + 1], tc);
-          if (tn < best_next - 1e-9) {
-            best_next = tn;
-            best_i = ci;
-            best_j = cj;
-            best_t = tc;
-          }
+          const double tc = reach(k - 1, I[k - 1], J[k - 1], ci, cj, T[k - 1] + H[k - 1]);
+          const double tn = reach(k, ci, cj, I[k + 1], J[k + 1], depart(k, ci, cj, tc));
+          if (tn < best_next - 1e-9) best_next = tn, best_i = ci, best_j = cj, best_t = tc;
         }
+        const double hold = H[k];
         I[k] = best_i;
         J[k] = best_j;
         T[k] = best_t;
+        for (const double shorter : {0.0, 0.5 * hold}) {
+          if (!(hold > 0)) break;
+          H[k] = shorter;
+          const double tn = reach(k, I[k], J[k], I[k + 1], J[k + 1], depart(k, I[k], J[k], T[k]));
+          if (tn < best_next - 1e-9) best_next = tn, best_h = shorter;
+        }
+        H[k] = best_h;
         T[k + 1] = best_next;
       }
       // The entry point, along the disc's edge.
       for (const double da : {h / target_.radius_m, -h / target_.radius_m}) try_entry(entry_angle + da);
-      if (!std::isfinite(T[n])) return kInf;  // cannot happen: every kept move is feasible
+      if (!std::isfinite(T[n])) {
+        I = kept.I, J = kept.J, H = kept.H, T = kept.T, entry_angle = kept.entry_angle;
+        break;
+      }
+      kept = {I, J, H, T, entry_angle};
       if (before - T[n] < 1e-3) break;
     }
   }
   path.clear();
-  for (std::size_t k = 0; k <= n; ++k) path.push_back({T[k], g.x0_m + I[k] * g.dx_m, g.y0_m + J[k] * g.dy_m});
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double x = g.x0_m + I[k] * g.dx_m, y = g.y0_m + J[k] * g.dy_m;
+    if (H[k] > 0) path.push_back({T[k], x, y});
+    path.push_back({T[k] + H[k], x, y, k < n && D[k]});
+  }
   return T[n];
 }
 

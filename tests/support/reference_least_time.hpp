@@ -123,8 +123,13 @@ struct ReferenceOptions {
   // time is still an upper bound; it replaces the search's when shorter. Its legs are finer
   // because an optimiser finds the discretisation's errors: with the search's 50 m legs and
   // 20 m samples the polished paths, re-timed in 5 m legs sampled every metre, came out up to
-  // 0.6 % longer or touched land; with 10 m and 2 m, within 0.04 %. Not for paths that wait.
-  // 0 = off.
+  // 0.6 % longer or touched land; with 10 m and 2 m, within 0.04 %. A path that waits keeps
+  // its waits as holds at their vertices (checked, shortened where that is sooner); a piece the
+  // search drifted along is timed drifting. Re-timed, a path may come a little sooner to an
+  // edge that the current then blocks: the vehicle may then leave later (holding station, or
+  // coming along the edge before more slowly), go straight to the disc's facing side from one
+  // of the last vertices, or bend the edge; a sweep that leaves the path infeasible (where the
+  // current is as strong as the vehicle, sooner is not always better) is undone. 0 = off.
   int polish_levels = 0;
   double polish_spacing_m = 50;
   double polish_leg_m = 10;
@@ -142,6 +147,7 @@ struct LeastTimeQuery {
 
 struct PathPoint {
   double t, x_m, y_m;  // a wait shows as two points at one place
+  bool drifts = false;  // the way on to the next point is the slow one (drifting, see above)
 };
 
 struct LeastTimeResult {
@@ -223,6 +229,7 @@ class ReferenceLeastTime {
   bool in_water(double fi, double fj, double t) const;
   // The vehicle can hold station at node p (|v| < r, in water) throughout [t0, t1].
   bool can_hold(std::size_t p, double t0, double t1) const;
+  bool can_hold_at(double fi, double fj, double t0, double t1) const;  // anywhere, node coordinates
   // True when the node box [i0, i1] x [j0, j1] holds no obstacle in any layer that times in
   // [t_from, t_to] bracket.
   bool box_clear(int i0, int j0, int i1, int j1, double t_from, double t_to) const;
@@ -233,13 +240,14 @@ class ReferenceLeastTime {
   Bracket bracket(double t) const;
   double heuristic(double fi, double fj) const;
   bool segment_meets_disc(double fi0, double fj0, double fi1, double fj1) const;
-  // Straight edge between continuous node coordinates at full speed, in legs of at most leg_m
-  // sampled for obstacles every obstacle_step_m; to_disc: aimed a little past (fi1, fj1), on the
-  // disc's edge, so that its last leg enters the disc there.
+  // Straight edge between continuous node coordinates at full speed (slow: the slower way of
+  // drifting), in legs of at most leg_m sampled for obstacles every obstacle_step_m; to_disc:
+  // aimed a little past (fi1, fj1), on the disc's edge, so that its last leg enters the disc there.
   EdgeOutcome straight_edge(double fi0, double fj0, double fi1, double fj1, double t, bool to_disc, double leg_m,
-                            double obstacle_step_m) const;
-  // Polishes `path` (source, vertices, entry point; times filled) leaving at t0; returns the
-  // arrival time of the best path met (+inf when the path as given is not feasible at full speed).
+                            double obstacle_step_m, bool slow = false) const;
+  // Polishes `path` (source, vertices, entry point; times filled) leaving at t0, each piece the
+  // way (full speed or drifting) the search took it; returns the arrival time of the best path
+  // met (+inf when the path as given is not feasible).
   double polish(std::vector<PathPoint>& path, double t0) const;
 
   FlowField refined_;  // the graph's own field when refine > 1
