@@ -7,19 +7,20 @@
 // The references, both the times of feasible paths (upper bounds on the least time up to their
 // discretisation) and sharing no code with the solver: the graph search of
 // tests/support/reference_least_time.hpp on a graph three times as fine as the flow grid, in the
-// field as the solver reads flow.nc, each path it finds then polished off the graph's headings;
+// field as the solver reads flow.nc, each path it finds then polished off the graph's headings
+// (and the short ones searched again with a finer stencil);
 // and, within 500 m of the disc's edge, the steering-law family of
 // tests/support/reference_shooting.hpp, which finds the narrow way in where the
 // current nearly equals the vehicle's speed. The better of the two is the reference.
 //
 // CHECKed, away from the target (the six other regions, where every plan starts and runs along
 // banks and flats): at least 90 % of the samples within -0.5 % .. +1.0 % at each speed, none
-// beyond +-3.5 %. Everywhere: V at most 3 % below the reference where its path never met a
+// beyond +-3.5 %; of all the samples, 95 % within it. Everywhere: V at most 3 % below the reference where its path never met a
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
-// arriving within 1 % of V, and of the paths V steers from every sample at least 90 % (both
-// speeds), none more than 15 % late, and from every fifth node at every sixth departure 97 %
-// (1.0 m/s) and 95 % (0.7 m/s). Next to the target V at most 2 % (1.0 m/s) and 8 % (0.7 m/s)
+// arriving within 1 % of V, and of the paths V steers from every sample at least 90 % (1.0 m/s)
+// and 87 % (0.7 m/s), none more than 15 % late, and from every fifth node at every sixth departure 97 %
+// (1.0 m/s) and 95 % (0.7 m/s). Next to the target V at most 3 % (1.0 m/s) and 9 % (0.7 m/s)
 // above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
 // to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
@@ -250,7 +251,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   std::size_t total = 0, within_total = 0;
   int beyond_total = 0;
   long settled_total = 0;
-  int shot_better = 0, polished = 0;
+  int shot_better = 0, polished = 0, finer_tried = 0, finer_better = 0;
   double polish_most = 0;  // the largest share the polish took off a path's time
   std::FILE* csv = std::fopen((work / "reference_samples.csv").string().c_str(), "w");
   REQUIRE(csv != nullptr);
@@ -274,6 +275,30 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     auto res = ref.solve_all(q);
     for (const LeastTimeResult& r : res)
       if (r.seconds < r.graph_seconds) ++polished, polish_most = std::max(polish_most, 1 - r.seconds / r.graph_seconds);
+    // Where the search is cheap (short paths, fewer than 5000 nodes settled: about 30 % of the
+    // samples and 1 % of the search's work), once more with the finer stencil (K = 8, 176
+    // headings), and the better of the two (both feasible paths). With K = 8 for every sample
+    // the reference took another 0.4 to 0.7 % off at some long paths east of the target at
+    // 0.7 m/s, but the search costs 3.4 times as much (2026-12-21).
+    ReferenceOptions fine_opt = opt;
+    fine_opt.K = 8;
+    const ReferenceLeastTime fine(flow, target, V->speed_mps, fine_opt);
+    std::vector<LeastTimeQuery> cheap_q;
+    std::vector<std::size_t> cheap_m;
+    for (std::size_t m = 0; m < q.size(); ++m)
+      if (res[m].settled < 5000) cheap_q.push_back(q[m]), cheap_m.push_back(m);
+    const std::vector<LeastTimeResult> finer = fine.solve_all(cheap_q);
+    for (std::size_t z = 0; z < cheap_m.size(); ++z) {
+      LeastTimeResult& r = res[cheap_m[z]];
+      r.settled += finer[z].settled;
+      if (finer[z].seconds < r.seconds) {
+        r.seconds = finer[z].seconds;
+        r.max_current_ratio = finer[z].max_current_ratio;
+        r.waited = finer[z].waited;
+        ++finer_better;
+      }
+    }
+    finer_tried += static_cast<int>(cheap_m.size());
     starts[V] = q;
     // Next to the target the graph's straight edges miss the narrow cone of ground tracks a
     // current as strong as the vehicle leaves open: there the steering-law family too, and the
@@ -401,10 +426,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   std::printf("\n== Sado: solver V vs reference (tests/test_value_reference_sado.cpp) ==\n"
               "%zu sample nodes, departures +0, +1h10, +2h10, +3h30, +6h, +9h from %s; flow %s clearance; max |v| %.2f m/s\n"
               "%s\nlower bound (distance to disc) / (r + max|v|):\n%s"
-              "chain %.1f s, reference %.1f s (%ld nodes settled; %d paths polished, by up to %.1f %%; %d shorter "
-              "by the steering laws), total %.1f s\n",
+              "chain %.1f s, reference %.1f s (%ld nodes settled; %d paths polished, by up to %.1f %%; %d of %d "
+              "shorter with K = 8; %d shorter by the steering laws), total %.1f s\n",
               samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
-              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, shot_better,
+              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
+              finer_tried, shot_better,
               seconds_since(t_start));
   for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);
   std::fflush(stdout);
@@ -414,6 +440,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   CHECK(samples.size() >= 30);
   CHECK(total >= 300);
+  // The boundary-accuracy issue's share: 95 % within the band (435 of 456 on 2026-12-21). Its
+  // "none beyond +-2.5 %" is not met: four next to the target (docs/solver.md).
+  CHECK(within_total >= 0.95 * total);
   CHECK(violations_total == 0);
 
   // The paths V steers from every sample (planners/trajectory.hpp, with the final approach, as
