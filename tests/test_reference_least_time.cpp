@@ -1,7 +1,8 @@
 // The test-only reference for least times (tests/support/reference_least_time.hpp: a
 // time-dependent label-setting search on the flow grid) against exact cases 1, 2 and 4 of
 // ../reference/exact-solutions.md on a 10 km square at 100 m, and its convergence as the
-// number of headings grows (K = 2, 5, 7: 16, 80, 144 headings).
+// number of headings grows (K = 2, 5, 7: 16, 80, 144 headings); its waits, drifting and polished
+// paths at gates that open later, in still water and in a current stronger than the vehicle.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -288,6 +289,32 @@ TEST_CASE("reference: waits where it can hold station, for a gate that opens at 
   opt.wait_step_s = 0;
   const ReferenceLeastTime no_wait(corridor, kTarget, 1.0, opt);
   CHECK(std::isinf(no_wait.least_time(0, 4000, 5000)));
+}
+
+TEST_CASE("reference: a gate in a current stronger than the vehicle: drifting slowly up to it, polished") {
+  // A current of 1.5 m/s east (r = 1: over ground 0.5 to 2.5 m/s downstream, no holding station)
+  // and a wall across the grid at x = 5000 m (node column 50, the band 4950 <= x <= 5050 by the
+  // nearest node) until t = 1800 s. From (2000, 5000) at full speed the vehicle would meet the
+  // wall at 1180 s; the quickest way comes to it no sooner than 1800 s, slowed down (heading
+  // against the current), then 2950 m at 2.5 m/s to the disc at x = 7900: 2980 s.
+  FlowField flow = uniform_flow(kN, kN, kH, {0.0, 1790.0, 1800.0, 86400.0}, [](double) { return std::pair{1.5, 0.0}; });
+  const std::size_t n = flow.grid.size();
+  for (std::size_t k = 0; k < 2; ++k)
+    for (int j = 0; j < kN; ++j) flow.obstacle[k * n + flow.grid.index(50, j)] = 1;
+  ReferenceOptions opt;
+  opt.keep_path = true;
+  const LeastTimeResult graph = ReferenceLeastTime(flow, kTarget, 1.0, opt).solve({0, 2000, 5000});
+  opt.polish_levels = 5;
+  const LeastTimeResult polished = ReferenceLeastTime(flow, kTarget, 1.0, opt).solve({0, 2000, 5000});
+  INFO("graph " << graph.seconds << " s, polished " << polished.seconds << " s, exact 2980 s");
+  // The graph's way drifts (its slower speed) along some edges up to the wall: 2982 s.
+  CHECK(graph.seconds >= 2980 - opt.obstacle_step_m / 2.5);
+  CHECK(graph.seconds <= 2980 + 30);
+  CHECK(graph.max_current_ratio >= 1.5 - 1e-6);
+  CHECK(std::any_of(graph.path.begin(), graph.path.end(), [](const PathPoint& p) { return p.drifts; }));
+  // Polished, every piece checked in the finer legs: still a real path, and no longer.
+  CHECK(polished.seconds >= 2980 - opt.polish_obstacle_step_m / 2.5);
+  CHECK(polished.seconds <= graph.seconds + 1e-9);
 }
 
 TEST_CASE("reference: case 2 with a tide stronger than the vehicle (1.5 m/s, r = 1), drifting on and off") {
