@@ -803,9 +803,10 @@ double ReferenceLeastTime::polish(std::vector<PathPoint>& path, double t0) const
   // cross a current as strong as the vehicle in one leg that it cannot hold in several, or come
   // a little sooner to an edge that the current then blocks: such an edge moves its end vertex
   // the least way (up to a quarter of the spacing) that clears it, or else (the last edge)
-  // moves its entry point along the disc's edge (up to the spacing), or else holds station
-  // before it (up to a wait step, where the current allows), or else bends at a vertex inserted
-  // beside its middle (up to half the spacing off).
+  // moves its entry point along the disc's edge (up to the spacing) or goes straight to the
+  // disc from a vertex before, or else leaves later (up to a wait step, holding station or
+  // coming along the edge before more slowly), or else bends at a vertex inserted beside its
+  // middle (up to half the spacing off).
   // The entry point moved to angle a on the disc's edge, kept when the last edge arrives sooner.
   auto try_entry = [&](double a) {
     const double tn = reach(n - 1, I[n - 1], J[n - 1], entry_i(a), entry_j(a), T[n - 1] + H[n - 1]);
