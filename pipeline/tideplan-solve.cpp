@@ -141,6 +141,18 @@ void run(const StageContext& ctx) {
                   speed, rep.internal_steps, rep.internal_step_s,
                   100.0 * reachable / out.by_speed.back().seconds.size());
     Log::info(buf);
+    // A shorter step is not a safer one: next to the disc each step blends V across the cliff
+    // there, and more steps spread it (Sado at 60 s: a node 50 % short; docs/solver.md).
+    SolverSettings automatic = s.solver;
+    automatic.internal_step_s = 0;
+    if (const double auto_s = internal_step_s(flow, speed, window, automatic);
+        s.solver.internal_step_s > 0 && rep.internal_step_s < 0.75 * auto_s) {
+      std::snprintf(buf, sizeof buf,
+                    "%s: solver.internal_step %.0f s is shorter than the automatic %.0f s at %.2f m/s: next to "
+                    "the target V may come out short (docs/solver.md, \"Internal step\")",
+                    s.file.string().c_str(), rep.internal_step_s, auto_s, speed);
+      Log::warn(buf);
+    }
   }
   if (s.vehicle.energy) {
     const RunningCost cost = s.vehicle.energy_cost();

@@ -94,6 +94,23 @@ TEST_CASE("tideplan-solve writes value.nc that matches the in-process solver") {
   CHECK(nc.text_att("value_function", "units").value() == "s");
 }
 
+TEST_CASE("an internal step shorter than the automatic one is warned of, naming the file and both steps") {
+  // The island makes the automatic step 300 s here (500 m at 1.32 m/s, dividing 10 min).
+  const Case short_step = make_case("short-step", "solver: {internal_step: 60s}\n");
+  const StageRun r = run_stage_exe("tideplan-solve", "--scenario " + short_step.scenario.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains(short_step.scenario.string() + ": solver.internal_step 60 s is shorter than "
+                                                                       "the automatic 300 s at 1.00 m/s"));
+  for (const std::string step : {"300s", "auto"}) {
+    const Case ok = make_case("step-" + step, "solver: {internal_step: " + step + "}\n");
+    const StageRun q = run_stage_exe("tideplan-solve", "--scenario " + ok.scenario.string());
+    INFO(q.output);
+    REQUIRE(q.status == 0);
+    CHECK_THAT(q.output, !Catch::Contains("shorter than the automatic"));
+  }
+}
+
 TEST_CASE("--help and --version exit 0, unknown flags exit 2") {
   CHECK(run_stage_exe("tideplan-solve", "--help").status == 0);
   const StageRun v = run_stage_exe("tideplan-solve", "--version");
