@@ -13,6 +13,7 @@
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/log.hpp"
 #include "io/scenario/scenario_window.hpp"
+#include "io/stages/internal_step_check.hpp"
 #include "io/stages/mission_in_water.hpp"
 #include "io/stages/target_in_water.hpp"
 #include "io/stages/travel_depth_stages.hpp"
@@ -122,6 +123,8 @@ void run(const StageContext& ctx) {
             ", grid " + std::to_string(flow.grid.nx) + " x " + std::to_string(flow.grid.ny) + " at " +
             std::to_string(static_cast<int>(flow.grid.dx_m)) + " m");
 
+  warn_of_short_internal_step(s, flow, window);
+
   ValueArtefact out;
   out.target = target;
   out.crs_wkt = flow.crs_wkt;
@@ -141,18 +144,6 @@ void run(const StageContext& ctx) {
                   speed, rep.internal_steps, rep.internal_step_s,
                   100.0 * reachable / out.by_speed.back().seconds.size());
     Log::info(buf);
-    // A shorter step is not a safer one: next to the disc each step blends V across the cliff
-    // there, and more steps spread it (Sado at 60 s: a node 50 % short; docs/solver.md).
-    SolverSettings automatic = s.solver;
-    automatic.internal_step_s = 0;
-    if (const double auto_s = internal_step_s(flow, speed, window, automatic);
-        s.solver.internal_step_s > 0 && rep.internal_step_s < 0.75 * auto_s) {
-      std::snprintf(buf, sizeof buf,
-                    "%s: solver.internal_step %.0f s is shorter than the automatic %.0f s at %.2f m/s: next to "
-                    "the target V may come out short (docs/solver.md, \"Internal step\")",
-                    s.file.string().c_str(), rep.internal_step_s, auto_s, speed);
-      Log::warn(buf);
-    }
   }
   if (s.vehicle.energy) {
     const RunningCost cost = s.vehicle.energy_cost();

@@ -93,6 +93,16 @@ bool tide_path_on_grid(double t, double x, double y, double T) {
   return true;
 }
 
+// A uniform current (u, 0) and a wall across the whole grid at x = 5000 m (node column 50) in
+// the layers before t = 1800 s.
+FlowField gated_flow(double u) {
+  FlowField flow = uniform_flow(kN, kN, kH, {0.0, 1790.0, 1800.0, 86400.0}, [=](double) { return std::pair{u, 0.0}; });
+  const std::size_t n = flow.grid.size();
+  for (std::size_t k = 0; k < 2; ++k)
+    for (int j = 0; j < kN; ++j) flow.obstacle[k * n + flow.grid.index(50, j)] = 1;
+  return flow;
+}
+
 struct TideQueries {
   std::vector<LeastTimeQuery> q;
   std::vector<double> exact;
@@ -244,10 +254,8 @@ TEST_CASE("reference: sources inside the disc, off the nodes, in an obstacle, an
 
 TEST_CASE("reference: waits where it can hold station, for a gate that opens at t = 1800 s") {
   // Still water; a wall across the whole grid at x = 5000 m (node column 50) until t = 1800 s.
-  FlowField flow = uniform_flow(kN, kN, kH, {0.0, 1790.0, 1800.0, 86400.0}, [](double) { return std::pair{0.0, 0.0}; });
+  const FlowField flow = gated_flow(0.0);
   const std::size_t n = flow.grid.size();
-  for (std::size_t k = 0; k < 2; ++k)
-    for (int j = 0; j < kN; ++j) flow.obstacle[k * n + flow.grid.index(50, j)] = 1;
   ReferenceOptions opt;
   opt.keep_path = true;
   opt.wait_step_s = 300;
@@ -282,10 +290,9 @@ TEST_CASE("reference: waits where it can hold station, for a gate that opens at 
   const LeastTimeResult p = ReferenceLeastTime(corridor, kTarget, 1.0, polished_opt).solve({0, 4000, 5000});
   CHECK(p.seconds <= c.seconds + 1e-9);
   CHECK(p.seconds >= 4750 - polished_opt.polish_obstacle_step_m);
-  bool holds = false;
-  for (std::size_t k = 0; k + 1 < p.path.size(); ++k)
-    holds = holds || (p.path[k + 1].t > p.path[k].t && p.path[k + 1].x_m == p.path[k].x_m && p.path[k + 1].y_m == p.path[k].y_m);
-  CHECK(holds);
+  CHECK(std::adjacent_find(p.path.begin(), p.path.end(), [](const PathPoint& a, const PathPoint& b) {
+          return b.t > a.t && b.x_m == a.x_m && b.y_m == a.y_m;
+        }) != p.path.end());
   opt.wait_step_s = 0;
   const ReferenceLeastTime no_wait(corridor, kTarget, 1.0, opt);
   CHECK(std::isinf(no_wait.least_time(0, 4000, 5000)));
@@ -297,10 +304,7 @@ TEST_CASE("reference: a gate in a current stronger than the vehicle: drifting sl
   // nearest node) until t = 1800 s. From (2000, 5000) at full speed the vehicle would meet the
   // wall at 1180 s; the quickest way comes to it no sooner than 1800 s, slowed down (heading
   // against the current), then 2950 m at 2.5 m/s to the disc at x = 7900: 2980 s.
-  FlowField flow = uniform_flow(kN, kN, kH, {0.0, 1790.0, 1800.0, 86400.0}, [](double) { return std::pair{1.5, 0.0}; });
-  const std::size_t n = flow.grid.size();
-  for (std::size_t k = 0; k < 2; ++k)
-    for (int j = 0; j < kN; ++j) flow.obstacle[k * n + flow.grid.index(50, j)] = 1;
+  const FlowField flow = gated_flow(1.5);
   ReferenceOptions opt;
   opt.keep_path = true;
   const LeastTimeResult graph = ReferenceLeastTime(flow, kTarget, 1.0, opt).solve({0, 2000, 5000});
