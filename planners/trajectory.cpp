@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/solver/value_solver.hpp"
@@ -46,8 +47,10 @@ struct Integrator {
   // interpolation's, and slow paths crept along the shore (Sado, 0.7 m/s: 89 % of paths within
   // 1 % of V, 96 % judged three steps ahead; docs/planners.md). Where no heading clears three
   // steps, one.
-  bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v,
+  // here: the clearance at (t, x, y) (NaN: not known).
+  bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v, double here,
                                 State& next, double& ex, double& ey) const {
+    if (std::isnan(here)) here = current.clearance(t, x, y);
     for (const double ahead : {kFallbackLookahead * dt, dt}) {
       double best = INFINITY;
       for (int k = 0; k < kFallbackHeadings; ++k) {
@@ -55,8 +58,8 @@ struct Integrator {
         const double hx = std::cos(a), hy = std::sin(a);
         const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
         const double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
-        if (!path_leg_clear(current, t, t + dt, x, y, xf, yf) ||
-            (ahead > dt && !path_leg_clear(current, t, t + ahead, x, y, xa, ya)))
+        if (!path_leg_clear(current, t, t + dt, x, y, xf, yf, here) ||
+            (ahead > dt && !path_leg_clear(current, t, t + ahead, x, y, xa, ya, here)))
           continue;
         const auto later = value.value_near_front(t + ahead, xa, ya);
         if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
@@ -74,10 +77,14 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
 }  // namespace
 
 bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1, double x, double y, double xf,
-                    double yf) {
-  const double start = current.clearance(t0, x, y);
-  if (!(start > 0)) return !current.blocked(t1, xf, yf);
-  return current.leg_is_clear(t0, t1, x, y, xf, yf, start);  // the start not sampled twice
+                    double yf, double start, double* end) {
+  if (std::isnan(start)) start = current.clearance(t0, x, y);
+  if (!(start > 0)) {
+    const double c = current.clearance(t1, xf, yf);
+    if (end) *end = c;
+    return c > 0;
+  }
+  return current.leg_is_clear(t0, t1, x, y, xf, yf, start, end);  // the start not sampled twice
 }
 
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
@@ -151,6 +158,9 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
   const Integrator in{value, current, target, r};
   double x = x0, y = y0;
   UtcSeconds t = t0;
+  // The clearance at (t, x, y): the end of the last step's leg check, so that each step samples
+  // its start once (NaN: not known).
+  double here = std::numeric_limits<double>::quiet_NaN();
   bool first = true;
   bool approach_tried = !options.final_approach;
   while (t < t_limit) {
@@ -171,15 +181,15 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);
     if (T <= dt) {
       const double ax = x + u * T, ay = y + v * T;
-      const double toward = std::hypot(target.x_m - ax, target.y_m - ay);
+      const double toward = length(target.x_m - ax, target.y_m - ay);
       double ex = toward > 0 ? (target.x_m - ax) / toward : 1, ey = toward > 0 ? (target.y_m - ay) / toward : 0;
       const double xf = ax + r * T * ex, yf = ay + r * T * ey;
-      if (current.leg_is_clear(t, t + T, x, y, xf, yf)) {
-        if (first) record(t, x, y, ex, ey, std::hypot(u + r * ex, v + r * ey));
-        tr.path_length_m += std::hypot(xf - x, yf - y);
+      if (current.leg_is_clear(t, t + T, x, y, xf, yf, here)) {
+        if (first) record(t, x, y, ex, ey, length(u + r * ex, v + r * ey));
+        tr.path_length_m += length(xf - x, yf - y);
         tr.arrival = t + T;
         tr.status = TrajectoryStatus::reached;
-        record(t + T, xf, yf, ex, ey, std::hypot(u + r * ex, v + r * ey));
+        record(t + T, xf, yf, ex, ey, length(u + r * ex, v + r * ey));
         return tr;
       }
     }
@@ -195,10 +205,9 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
            in.velocity(t + dt, x + dt * k3x, y + dt * k3y, k4x, k4y, ux, uy);
       if (ok) next = {x + dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), y + dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y)};
     }
-    if (ok) {
-      ok = path_leg_clear(current, t, t + dt, x, y, next.x, next.y);
-    }
-    if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, next, ex, ey)) return tr;
+    double there = std::numeric_limits<double>::quiet_NaN();
+    if (ok) ok = path_leg_clear(current, t, t + dt, x, y, next.x, next.y, here, &there);
+    if (!ok && !in.dynamic_programming_step(t, dt, x, y, u, v, here, next, ex, ey)) return tr;
     if (first) record(t, x, y, ex, ey, length(u + r * ex, v + r * ey));
     first = false;
 
@@ -219,6 +228,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
     t += dt;
     x = next.x;
     y = next.y;
+    here = ok ? there : std::numeric_limits<double>::quiet_NaN();
     if (options.record_points) {
       double u1, v1, e1x, e1y;
       if (current.current(t, x, y, u1, v1) && value.descent(t, x, y, e1x, e1y))

@@ -4,6 +4,7 @@
 // Near land a step whose leg would cross an obstacle node is replaced by the solver's own
 // dynamic-programming step (the best heading whose leg is clear), so a path never cuts a
 // corner through land (docs/planners.md).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,10 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
 // point of it blocked at the time the vehicle passes; but where the water under the vehicle
 // has just become an obstacle (a flat drying as the tide falls while the path runs a little
 // behind its value function's schedule), it may leave: then only its end must be clear.
+// start: the clearance at (t0, x, y) when the caller has it (NaN: not known); end, where given,
+// receives the clearance at (t1, xf, yf) of a leg that may be flown: a path's next start.
 bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1, double x, double y, double xf,
-                    double yf);
+                    double yf, double start = std::numeric_limits<double>::quiet_NaN(), double* end = nullptr);
 
 // The final approach of a path (TrajectoryOptions::final_approach; the energy paths too): where
 // the path first comes within the approach's reach, the best flown law from that state, and the

@@ -30,18 +30,21 @@ bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1,
 }
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1,
-                                  double start_clearance) const {
-  if (t0 == t1) return leg_is_clear(t0, x0, y0, x1, y1);
+                                  double start_clearance, double* end_clearance) const {
+  if (t0 == t1)
+    return leg_in_water_along(
+        f_.grid, [&](double x, double y, double) { return clearance(t0, x, y); }, x0, y0, x1, y1, start_clearance,
+        end_clearance);
   const FlowField::Bracket a = f_.bracket(t0), b = f_.bracket(t1);
   if (a.k0 == b.k0 && a.k1 == b.k1) {  // within one forecast interval the weight is linear in time
     return leg_in_water_along(
         f_.grid,
         [&](double x, double y, double f) { return clearance({a.k0, a.k1, a.w1 + f * (b.w1 - a.w1)}, x, y); }, x0,
-        y0, x1, y1, start_clearance);
+        y0, x1, y1, start_clearance, end_clearance);
   }
   return leg_in_water_along(
       f_.grid, [&](double x, double y, double f) { return clearance(t0 + f * (t1 - t0), x, y); }, x0, y0, x1, y1,
-      start_clearance);
+      start_clearance, end_clearance);
 }
 
 }  // namespace tideplan

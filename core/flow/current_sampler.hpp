@@ -35,9 +35,11 @@ class CurrentSampler {
   bool leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const;
   // The same for a leg flown from t0 to t1: each point checked at the time the vehicle passes
   // it, as the solver checks its steps' legs (core/flow/water_clearance.hpp).
-  // start_clearance: clearance(t0, x0, y0) when the caller has it (NaN: not known).
+  // start_clearance: clearance(t0, x0, y0) when the caller has it (NaN: not known);
+  // end_clearance, where given, receives clearance(t1, x1, y1) of a clear leg.
   bool leg_is_clear(UtcSeconds t0, UtcSeconds t1, double x0, double y0, double x1, double y1,
-                    double start_clearance = std::numeric_limits<double>::quiet_NaN()) const;
+                    double start_clearance = std::numeric_limits<double>::quiet_NaN(),
+                    double* end_clearance = nullptr) const;
 
  private:
   const FlowField& f_;

@@ -43,9 +43,12 @@ inline double clearance_between(const PlaneGrid& g, const float* c_a, const floa
 // clearance(x, y, f): at the point a fraction f along the leg, so that a moving vehicle can
 // be checked against the clearance of the time it passes there (leg_in_water_in_time).
 // start_clearance: clearance(x0, y0, 0) when the caller has it already (NaN: not known).
+// end_clearance: where given, receives clearance(x1, y1, 1) of a clear leg, the next leg's
+// start for a caller marching leg after leg (a path's steps).
 template <class Clearance>
 bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1,
-                        double start_clearance = std::numeric_limits<double>::quiet_NaN()) {
+                        double start_clearance = std::numeric_limits<double>::quiet_NaN(),
+                        double* end_clearance = nullptr) {
   const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
@@ -59,7 +62,10 @@ bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x
     const double phi = s == 0 && !std::isnan(start_clearance) ? start_clearance
                                                               : clearance(x0 + f * (x1 - x0), y0 + f * (y1 - y0), f);
     if (!(phi > 0)) return false;
-    if (s >= len) return true;
+    if (s >= len) {
+      if (end_clearance) *end_clearance = phi;
+      return true;
+    }
     s += std::max(min_step, phi / 1.5);
   }
 }

@@ -75,6 +75,9 @@ struct Step {
   double later_cap = std::numeric_limits<double>::infinity();
 };
 
+// |(x, y)|: a square root, not std::hypot, whose care for overflow costs and buys nothing here.
+inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // The value on the disc when arriving at time `arrival`. V is a time to go and never negative
 // (the negative mark kInTarget tells the disc's nodes apart), so a negative g counts as 0.
 inline double value_on_target(const Step& s, UtcSeconds arrival) {
@@ -183,7 +186,7 @@ inline double arrival_time_local(const Step& s, double x, double y, double u, do
   for (int pass = 0; pass < 2 && std::isfinite(T) && T > 0; ++pass) {
     // The entry point: the disc is within r T of the drift point (x, y) + w T.
     const double ax = x + u * T, ay = y + v * T;
-    const double toward = std::hypot(s.target.x_m - ax, s.target.y_m - ay);
+    const double toward = length(s.target.x_m - ax, s.target.y_m - ay);
     const double f = toward > 0 ? std::min(1.0, s.r * T / toward) : 0;
     const double ex = ax + f * (s.target.x_m - ax), ey = ay + f * (s.target.y_m - ay);
     double um, vm;
@@ -629,7 +632,7 @@ inline float update_point(const Step& s, int i, int j, Node nd, bool near_land, 
     const double T = arrival_time_local(s, nd.x, nd.y, wx, wy, 0.0);
     if (T <= s.dt) {
       const double ax = nd.x + wx * T, ay = nd.y + wy * T;  // drift point; the disc is within r T of it
-      const double toward = std::hypot(dcx - wx * T, dcy - wy * T);
+      const double toward = length(dcx - wx * T, dcy - wy * T);
       const double f = toward > 0 ? s.r * T / toward : 0;
       if (!near_land || leg_wet(s, nd.x, nd.y, 0, ax + f * (s.target.x_m - ax), ay + f * (s.target.y_m - ay), T / s.dt))
         best = std::min(best, s.cost_rate * T + value_on_target(s, s.t + T));
@@ -804,7 +807,7 @@ inline float update_shore_point(const Step& s, std::size_t e) {
   if (!edge_crossing(s.g, s.clearance_now, e, x, y)) return kInvalid;
   const std::size_t p = water_end(s.g, s.clearance_now, e);
   const double px = s.g.x(static_cast<int>(p % s.g.nx)), py = s.g.y(static_cast<int>(p / s.g.nx));
-  const double len = std::hypot(px - x, py - y), nudge = 1e-3 * std::min(s.g.dx_m, s.g.dy_m);
+  const double len = length(px - x, py - y), nudge = 1e-3 * std::min(s.g.dx_m, s.g.dy_m);
   if (len > nudge) x += nudge * (px - x) / len, y += nudge * (py - y) / len;
   if (!(clearance_at_point(s.g, s.clearance_now, x, y) > 0)) return kInvalid;
   if (!s.may_reach[p]) return static_cast<float>(s.cap);
