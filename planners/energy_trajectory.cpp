@@ -20,6 +20,10 @@ inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 // within 1 % of E: 92.7 % at 5 min, 92.0-92.3 % at 1, 2 and 10 min (with the speed of the DP step,
 // before the Hamiltonian's: 84-87 % at 5 min, 81 % at 1-2 min, 73 % choosing at every two-cell step).
 constexpr double kDecisionS = 300;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A piece whose energy and E at its end exceed E at its start by more than this share was flown
+// at the wrong speed: every candidate speed is flown and the cheapest piece kept.
+constexpr double kPieceTolerance = 1e-3;
 
 struct Choice {
   double cost = std::numeric_limits<double>::infinity();  // c dt + E at the foot, or c T on arriving
@@ -113,6 +117,21 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
       const double xf = ax + s * T * ex, yf = ay + s * T * ey;
       if (path_leg_clear(current, t, t + T, x, y, xf, yf)) best = {cost.rates[k] * T, ex, ey, xf, yf, T, k, true};
     }
+    // A decision interval at speed k flown by E's feedback law, and what it costs with E at its end.
+    auto fly_piece = [&](UtcSeconds t0, double x0, double y0, std::size_t k) {
+      TrajectoryOptions hold;
+      hold.max_duration_s = kDecisionS;
+      hold.speed_mps = cost.speeds_mps[k];
+      return optimal_trajectory(energy, current, target, t0, x0, y0, hold);
+    };
+    auto piece_score = [&](const Trajectory& piece, UtcSeconds t0, std::size_t k) {
+      if (piece.points.size() < 2 || !(piece.points.back().time > t0)) return kInfinity;
+      const TrajectoryPoint& last = piece.points.back();
+      const double used = cost.rates[k] * (last.time - t0);
+      if (piece.status == TrajectoryStatus::reached) return used;
+      const auto e = energy.value_near_front(last.time, last.x_m, last.y_m);
+      return e ? used + *e : kInfinity;
+    };
     auto try_heading = [&](double ex, double ey) {
       for (std::size_t k = 0; k < cost.count(); ++k) {
         const double s = cost.speeds_mps[k];
@@ -146,18 +165,30 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
     // feedback law (the optimal heading at any speed, planners/trajectory.hpp), as the depth
     // paths hold a depth; where that cannot go on, the step itself.
     if (!best.arrives) {
-      TrajectoryOptions hold;
-      hold.max_duration_s = kDecisionS;
-      hold.speed_mps = cost.speeds_mps[hold_speed];
-      const Trajectory piece = optimal_trajectory(energy, current, target, t, x, y, hold);
-      if (piece.points.size() >= 2 && piece.points.back().time > t) {
+      std::size_t held = hold_speed;
+      Trajectory piece = fly_piece(t, x, y, held);
+      double score = piece_score(piece, t, held);
+      const auto here = energy.value_near_front(t, x, y);
+      const bool as_predicted = !here || score <= *here * (1 + kPieceTolerance);
+      if (!as_predicted) {
+        for (std::size_t k = 0; k < cost.count(); ++k) {
+          if (k == hold_speed) continue;
+          Trajectory other = fly_piece(t, x, y, k);
+          const double c = piece_score(other, t, k);
+          if (c < score) score = c, held = k, piece = std::move(other);
+        }
+      }
+      // Not even the cheapest piece as E predicts: the update's own step, where that is cheaper.
+      if ((as_predicted || score <= best.cost) && piece.points.size() >= 2 && piece.points.back().time > t) {
+        TrajectoryOptions hold;
+        hold.speed_mps = cost.speeds_mps[held];
         const double used0 = out.energy_used_j;
         // The piece's points as they are, with this path's length, speed and energy so far.
         auto keep = [&](const TrajectoryPoint& a) {
           TrajectoryPoint q = a;
           q.path_length_m = tr.path_length_m;
           q.speed_through_water_mps = hold.speed_mps;
-          q.energy_used_j = out.energy_used_j = used0 + cost.rates[hold_speed] * (a.time - t);
+          q.energy_used_j = out.energy_used_j = used0 + cost.rates[held] * (a.time - t);
           tr.points.push_back(q);
         };
         for (std::size_t q = 0; q + 1 < piece.points.size(); ++q) {
@@ -166,7 +197,7 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
           tr.path_length_m += length(piece.points[q + 1].x_m - a.x_m, piece.points[q + 1].y_m - a.y_m);
         }
         const TrajectoryPoint& last = piece.points.back();
-        out.energy_used_j = used0 + cost.rates[hold_speed] * (last.time - t);
+        out.energy_used_j = used0 + cost.rates[held] * (last.time - t);
         if (piece.status == TrajectoryStatus::reached) {
           keep(last);
           tr.arrival = last.time;

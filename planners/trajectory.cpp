@@ -12,7 +12,7 @@ namespace tideplan {
 namespace {
 
 constexpr int kFallbackHeadings = 48;
-constexpr double kFallbackLookahead = 3;  // steps
+constexpr double kFallbackLookahead = 4;  // steps
 
 // |(x, y)|: a square root, not std::hypot, whose care for overflow made it 15 % of a gain map.
 inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
@@ -42,11 +42,13 @@ struct Integrator {
   }
 
   // The solver's step, where the feedback law's step would cross land: the heading whose clear
-  // leg leads to the least V, judged three steps ahead (its leg clear too) and flown for one.
-  // Judged one step ahead, along a bank V's differences over half a cell were mostly the
-  // interpolation's, and slow paths crept along the shore (Sado, 0.7 m/s: 89 % of paths within
-  // 1 % of V, 96 % judged three steps ahead; docs/planners.md). Where no heading clears three
-  // steps, one.
+  // leg leads to the least V, judged four steps ahead (that leg clear too, its end placed by a
+  // midpoint step in the current) and flown for one. Judged one step ahead, along a bank V's
+  // differences over half a cell were mostly the interpolation's, and slow paths crept along
+  // the shore. Sado, 0.7 m/s, paths from every fifth node within 1 % of V: 87 % one step ahead,
+  // 96.2 % three (straight in the start's current), 97.1 % four, 97.7 % six, 97.9 % eight; but
+  // the depth paths, whose deeper layers have more land, fell from 93 % (three) to 91 % (six)
+  // and 88 % (eight): docs/planners.md. Where no heading clears four steps, one.
   // here: the clearance at (t, x, y) (NaN: not known).
   bool dynamic_programming_step(UtcSeconds t, double dt, double x, double y, double u, double v, double here,
                                 State& next, double& ex, double& ey) const {
@@ -57,7 +59,12 @@ struct Integrator {
         const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
         const double hx = std::cos(a), hy = std::sin(a);
         const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
-        const double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
+        double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
+        if (ahead > dt) {  // by a midpoint step (straight in the start's current: 96.8 % above, not 97.1 %)
+          double um, vm;
+          if (!current.current(t + 0.5 * ahead, 0.5 * (x + xa), 0.5 * (y + ya), um, vm)) continue;
+          xa = x + ahead * (um + r * hx), ya = y + ahead * (vm + r * hy);
+        }
         if (!path_leg_clear(current, t, t + dt, x, y, xf, yf, here) ||
             (ahead > dt && !path_leg_clear(current, t, t + ahead, x, y, xa, ya, here)))
           continue;

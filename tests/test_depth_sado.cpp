@@ -269,8 +269,10 @@ TEST_CASE("sado-depth: V with the choice of depth against holding one and physic
                 gainers);
     CHECK(starts.size() > 150);
     CHECK(arrived >= 0.97 * starts.size());
-    // 94 % and +1.0 % on 2026-12-21 (90 % and +1.6 % before the fallback step of the paths judged
-    // its heading three steps ahead, planners/trajectory.hpp).
+    // 92.7 % (1002 of 1081) and +1.24 % on the evening of 2026-12-21, the paths' fallback step
+    // judging its heading four steps ahead by a midpoint step (93.2 % and +1.13 % three steps
+    // straight ahead, 90.9 % six, 87.7 % eight; 90 % and +1.6 % one step ahead;
+    // planners/trajectory.cpp, docs/planners.md).
     CHECK(within >= 0.90 * arrived);
     CHECK(p95 < 0.02);
     CHECK(changed >= 0.75 * gainers);

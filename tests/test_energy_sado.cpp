@@ -103,14 +103,16 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 92 % within 1 %, 95th percentile +1.4 %, worst +4.9 % on 2026-12-21 with the speed from the
-    // Hamiltonian and the final approach (docs/energy.md; 84 %, +2.3 % and +16 % with the DP step's
-    // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices):
-    // the rest paths of hours along banks, and next to the disc where E is above the flown
-    // approach. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.88);
-    CHECK(off[off.size() * 19 / 20] <= 0.025);
-    CHECK(off.back() <= 0.08);
+    // 94.6 % (316 of 334) within 1 %, 95th percentile +1.01 %, worst +2.7 % on 2026-12-21 (evening), each
+    // five-minute piece checked against E (flown at every speed where it comes out over E) and the
+    // feedback law's fallback judged four steps ahead (docs/energy.md, docs/planners.md); 92 %,
+    // +1.4 % and +4.9 % before; 84 %, +2.3 % and +16 % with the DP step's speed and no approach,
+    // 73 % and +2.6 % before the feedback law flew between speed choices. The rest: paths of
+    // hours along banks, and next to the disc where E is above the flown approach. Not yet the
+    // 1 % of issue 18; guarded here.
+    CHECK(within >= 0.92);
+    CHECK(off[off.size() * 19 / 20] <= 0.02);
+    CHECK(off.back() <= 0.05);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate
 
     const MapsArtefact maps = read_maps(out / "maps.nc");

@@ -475,8 +475,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 95 % and 89 % on 2026-12-21, the worst +8 % and +6 % (91 % and 80 %, the worst +205 % and
-    // +110 %, before the fallback step judged its heading three steps ahead; 85 % and 68 %
+    // 95.2 % and 89.9 % on 2026-12-21 (evening), the fallback step judging its heading four steps
+    // ahead by a midpoint step (95 % and 89 %, the worst +8 % and +6 %, three steps straight
+    // ahead; 91 % and 80 %, the worst +205 % and +110 %, one step ahead; 85 % and 68 %
     // before value.nc kept the en-route layers and shore points; docs/solver.md); the rest next
     // to the target. At 0.7 m/s 93 % until the solver timed its legs' clearance (docs/solver.md,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
@@ -499,8 +500,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.1 % and 97.3 % on 2026-12-21 (94.9 % and 87.3 % with the fallback step judged one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.97 : 0.95));
+    // 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and 96.15 % with the fallback step judged
+    // three steps straight ahead, 94.9 % and 87.3 % one step ahead).
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.97 : 0.96));
   }
   std::fflush(stdout);
 
