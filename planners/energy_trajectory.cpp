@@ -22,8 +22,10 @@ inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 constexpr double kDecisionS = 300;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A piece whose energy and E at its end exceed E at its start by more than this share was flown
-// at the wrong speed: every candidate speed is flown and the cheapest piece kept.
-constexpr double kPieceTolerance = 1e-3;
+// at the wrong speed: every candidate speed is flown and the cheapest piece kept. Of 1050
+// sado-energy paths, within 1 % of E: 95.0 % at 1e-3, 95.9 % at 5e-4 and 2e-4, 95.5 % at 0.
+// (docs/energy.md)
+constexpr double kPieceTolerance = 5e-4;
 
 struct Choice {
   double cost = std::numeric_limits<double>::infinity();  // c dt + E at the foot, or c T on arriving

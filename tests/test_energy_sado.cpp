@@ -103,7 +103,7 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 94.6 % (316 of 334) within 1 %, 95th percentile +1.01 %, worst +2.7 % on 2026-12-21 (evening), each
+    // 95.5 % (319 of 334) within 1 %, 95th percentile +0.98 %, worst +2.7 % on 2026-12-21 (evening), each
     // five-minute piece checked against E (flown at every speed where it comes out over E) and the
     // feedback law's fallback judged four steps ahead (docs/energy.md, docs/planners.md); 92 %,
     // +1.4 % and +4.9 % before; 84 %, +2.3 % and +16 % with the DP step's speed and no approach,
