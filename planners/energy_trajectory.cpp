@@ -165,7 +165,8 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
         (descends ? speed_from_gradient(energy, cost, t, x, y, ex0, ey0) : std::nullopt).value_or(best.speed);
     // Not arriving in this step: hold the chosen speed for a decision interval, flying E's
     // feedback law (the optimal heading at any speed, planners/trajectory.hpp), as the depth
-    // paths hold a depth; where that cannot go on, the step itself.
+    // paths hold a depth; a piece that comes out over E is flown again at every speed
+    // (kPieceTolerance); where none will do, the step itself.
     if (!best.arrives) {
       std::size_t held = hold_speed;
       Trajectory piece = fly_piece(t, x, y, held);
@@ -182,14 +183,13 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
       }
       // Not even the cheapest piece as E predicts: the update's own step, where that is cheaper.
       if ((as_predicted || score <= best.cost) && piece.points.size() >= 2 && piece.points.back().time > t) {
-        TrajectoryOptions hold;
-        hold.speed_mps = cost.speeds_mps[held];
+        const double held_speed = cost.speeds_mps[held];
         const double used0 = out.energy_used_j;
         // The piece's points as they are, with this path's length, speed and energy so far.
         auto keep = [&](const TrajectoryPoint& a) {
           TrajectoryPoint q = a;
           q.path_length_m = tr.path_length_m;
-          q.speed_through_water_mps = hold.speed_mps;
+          q.speed_through_water_mps = held_speed;
           q.energy_used_j = out.energy_used_j = used0 + cost.rates[held] * (a.time - t);
           tr.points.push_back(q);
         };
