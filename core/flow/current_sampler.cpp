@@ -8,21 +8,31 @@
 namespace tideplan {
 
 CurrentSampler::CurrentSampler(const FlowField& flow) : f_(flow), clearance_(flow.clearance_m.data()) {
-  if (!flow.clearance_m.empty()) return;
   const std::size_t n = flow.grid.size();
-  flag_clearance_.resize(n * flow.times.size());
+  layer_start_.resize(flow.times.size());
+  for (std::size_t k = 0; k < flow.times.size(); ++k) layer_start_[k] = k * n;
+  if (!flow.clearance_m.empty()) return;
+  // Flags only: a layer whose flags are those of the time before shares its clearance, so that
+  // a flow without obstacles (or with land that never changes) holds one layer, not one per
+  // forecast time (exact case 2 at 801 points: 372 MiB and 145 distance transforms).
   std::vector<float> layer;
   for (std::size_t k = 0; k < flow.times.size(); ++k) {
-    clearance_from_flags(flow.grid, &flow.obstacle[k * n], FlowField::kFlagClearanceCells, layer);
-    std::copy(layer.begin(), layer.end(), flag_clearance_.begin() + k * n);
+    const std::uint8_t* flags = &flow.obstacle[k * n];
+    if (k > 0 && std::equal(flags, flags + n, flags - n)) {
+      layer_start_[k] = layer_start_[k - 1];
+      continue;
+    }
+    clearance_from_flags(flow.grid, flags, FlowField::kFlagClearanceCells, layer);
+    layer_start_[k] = flag_clearance_.size();
+    flag_clearance_.insert(flag_clearance_.end(), layer.begin(), layer.end());
   }
   clearance_ = flag_clearance_.data();
 }
 
 double CurrentSampler::clearance(const FlowField::Bracket& br, double x, double y) const {
-  const std::size_t n = f_.grid.size();
-  if (!(br.w1 > 0)) return clearance_at_point(f_.grid, clearance_ + br.k0 * n, x, y);
-  return clearance_between(f_.grid, clearance_ + br.k0 * n, clearance_ + br.k1 * n, br.w1, x, y);
+  const float *c0 = clearance_ + layer_start_[br.k0], *c1 = clearance_ + layer_start_[br.k1];
+  if (!(br.w1 > 0) || c0 == c1) return clearance_at_point(f_.grid, c0, x, y);
+  return clearance_between(f_.grid, c0, c1, br.w1, x, y);
 }
 
 bool CurrentSampler::leg_is_clear(UtcSeconds t, double x0, double y0, double x1, double y1) const {

@@ -26,9 +26,8 @@ class CurrentSampler {
   double clearance(const FlowField::Bracket& br, double x, double y) const;
   // At node p, in float as FlowField::clearances_at gives the solver its layers.
   float node_clearance(const FlowField::Bracket& br, std::size_t p) const {
-    const std::size_t n = f_.grid.size();
     const float w1 = static_cast<float>(br.w1), w0 = 1.0f - w1;
-    return w0 * clearance_[br.k0 * n + p] + w1 * clearance_[br.k1 * n + p];
+    return w0 * clearance_[layer_start_[br.k0] + p] + w1 * clearance_[layer_start_[br.k1] + p];
   }
   bool blocked(UtcSeconds t, double x, double y) const { return !(clearance(t, x, y) > 0); }
   // A straight leg is clear when no point of it is blocked.
@@ -44,7 +43,8 @@ class CurrentSampler {
  private:
   const FlowField& f_;
   std::vector<float> flag_clearance_;  // a flow of node flags only: the clearance they imply
-  const float* clearance_;  // [time][y][x]
+  const float* clearance_;  // layers of [y][x]
+  std::vector<std::size_t> layer_start_;  // per forecast time, where its layer starts in clearance_
 };
 
 // Inline: the flown approaches call it twice per integration step (core/solver/target_approach.cpp).
