@@ -6,7 +6,6 @@
 // not part of the chain.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <regex>
 #include <string>
 #include <vector>
