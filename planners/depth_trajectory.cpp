@@ -2,12 +2,11 @@
 
 #include <cmath>
 
+#include "core/plane_length.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
 namespace {
-
-inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 
 // A change of depth must gain this much (s) over holding it: V's own noise must not make the
 // vehicle bob up and down.

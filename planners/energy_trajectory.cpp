@@ -6,15 +6,13 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/plane_length.hpp"
 #include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
 namespace {
-
-inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
-
 
 // How long a path holds the speed it chose before choosing again. From 1282 sado-energy paths,
 // within 1 % of E: 92.7 % at 5 min, 92.0-92.3 % at 1, 2 and 10 min (with the speed of the DP step,

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/plane_length.hpp"
 #include "core/solver/value_solver.hpp"
 
 namespace tideplan {
@@ -13,9 +14,6 @@ namespace {
 
 constexpr int kFallbackHeadings = 48;
 constexpr double kFallbackLookahead = 4;  // steps
-
-// |(x, y)|: a square root, not std::hypot, whose care for overflow made it 15 % of a gain map.
-inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 
 struct State {
   double x, y;
@@ -59,15 +57,15 @@ struct Integrator {
         const double a = 2 * std::numbers::pi * k / kFallbackHeadings;
         const double hx = std::cos(a), hy = std::sin(a);
         const double xf = x + dt * (u + r * hx), yf = y + dt * (v + r * hy);
-        double xa = x + ahead * (u + r * hx), ya = y + ahead * (v + r * hy);
+        if (!path_leg_clear(current, t, t + dt, x, y, xf, yf, here)) continue;
+        double xa = xf, ya = yf;
         if (ahead > dt) {  // by a midpoint step (straight in the start's current: 96.8 % above, not 97.1 %)
           double um, vm;
-          if (!current.current(t + 0.5 * ahead, 0.5 * (x + xa), 0.5 * (y + ya), um, vm)) continue;
+          const double xs = x + ahead * (u + r * hx), ys = y + ahead * (v + r * hy);
+          if (!current.current(t + 0.5 * ahead, 0.5 * (x + xs), 0.5 * (y + ys), um, vm)) continue;
           xa = x + ahead * (um + r * hx), ya = y + ahead * (vm + r * hy);
+          if (!path_leg_clear(current, t, t + ahead, x, y, xa, ya, here)) continue;
         }
-        if (!path_leg_clear(current, t, t + dt, x, y, xf, yf, here) ||
-            (ahead > dt && !path_leg_clear(current, t, t + ahead, x, y, xa, ya, here)))
-          continue;
         const auto later = value.value_near_front(t + ahead, xa, ya);
         if (later && *later < best) best = *later, next = {xf, yf}, ex = hx, ey = hy;
       }

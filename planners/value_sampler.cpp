@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/plane_length.hpp"
 #include "core/solver/shore_fit.hpp"
 #include "core/solver/shore_points.hpp"
 
@@ -194,7 +195,7 @@ bool ValueSampler::descent(UtcSeconds t, double x, double y, double& ex, double&
   }
   }
   if (wsum <= 0) return false;
-  const double norm = std::sqrt(sx * sx + sy * sy);  // not hypot: it was 15 % of a gain map
+  const double norm = length(sx, sy);
   if (!(norm > 0)) return false;
   ex = -sx / norm;
   ey = -sy / norm;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/grid/plane_grid.hpp"
+#include "core/plane_length.hpp"
 
 namespace tideplan {
 
@@ -49,7 +50,7 @@ template <class Clearance>
 bool leg_in_water_along(const PlaneGrid& g, const Clearance& clearance, double x0, double y0, double x1, double y1,
                         double start_clearance = std::numeric_limits<double>::quiet_NaN(),
                         double* end_clearance = nullptr) {
-  const double len = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));  // not hypot: 15 % of a gain map
+  const double len = length(x1 - x0, y1 - y0);
   const double min_step = 0.125 * std::min(g.dx_m, g.dy_m);
   // The bilinear interpolant of a distance changes by up to sqrt(2) per metre along a
   // diagonal: steps of clearance / 1.5 cannot pass over its zero. The leg's end is sampled

@@ -24,6 +24,7 @@
 
 #include "core/flow/water_clearance.hpp"
 #include "core/grid/plane_grid.hpp"
+#include "core/plane_length.hpp"
 #include "core/solver/shore_fit.hpp"
 #include "core/solver/shore_points.hpp"
 #include "core/solver/value_solver.hpp"
@@ -74,9 +75,6 @@ struct Step {
   double cost_rate = 1, top_rate = 1;
   double later_cap = std::numeric_limits<double>::infinity();
 };
-
-// |(x, y)|: a square root, not std::hypot, whose care for overflow costs and buys nothing here.
-inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
 
 // The value on the disc when arriving at time `arrival`. V is a time to go and never negative
 // (the negative mark kInTarget tells the disc's nodes apart), so a negative g counts as 0.
