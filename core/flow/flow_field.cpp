@@ -62,9 +62,23 @@ bool FlowField::has_obstacles() const {
 }
 
 double FlowField::max_speed_mps() const {
+  // The largest u^2 + v^2 first (the squares of floats are exact in double, the sum rounded once),
+  // then std::hypot only where the sum comes within rounding of it: the same result as hypot at
+  // every node, without its cost at every node (0.1 s of a 0.5 s solve of exact case 2 at 201
+  // points, which asks three times).
+  const std::size_t n = u_mps.size();
+  double most = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    const double u = u_mps[p], v = v_mps[p], s2 = u * u + v * v;
+    if (!obstacle[p] && s2 > most) most = s2;  // NaN never counts, as in std::max(best, NaN)
+  }
+  if (!(most > 0)) return 0;
+  const double near = most * (1 - 1e-12);
   double best = 0;
-  for (std::size_t p = 0; p < u_mps.size(); ++p)
-    if (!obstacle[p]) best = std::max(best, std::hypot(double(u_mps[p]), double(v_mps[p])));
+  for (std::size_t p = 0; p < n; ++p) {
+    const double u = u_mps[p], v = v_mps[p];
+    if (!obstacle[p] && u * u + v * v >= near) best = std::max(best, std::hypot(u, v));
+  }
   return best;
 }
 

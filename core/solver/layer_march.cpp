@@ -133,7 +133,7 @@ LayerMarch::LayerMarch(const FlowField& flow, const MarchPlan& plan)
       vmax_(flow.max_speed_mps()),
       threads_(plan.settings.threads > 0 ? plan.settings.threads : omp_get_max_threads()),
       approach_(flow, plan.target, plan.cost.top_speed(), plan.target_value ? &plan.target_value : nullptr,
-                approach_options(plan), flow.max_speed_mps()) {
+                approach_options(plan), vmax_) {
   const DepartureWindow& window = plan.window;
   const double M = plan.unreachable;
   out_.grid = g_;
