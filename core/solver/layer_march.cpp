@@ -279,13 +279,14 @@ void LayerMarch::step(int k) {
   const int reach_cells = 2 + static_cast<int>(std::ceil((r_ + vmax_) * dt / cell));
   // Nodes whose step may touch an obstacle: within a step of a node that is in one or
   // whose cell the shoreline may cross.
+#pragma omp parallel for num_threads(threads_)
   for (std::size_t p = 0; p < n_; ++p) shore_[p] = clearance_now_[p] < cell;
-  dilate_mask(g_, shore_.data(), reach_cells, near_obstacle_);
+  dilate_mask(g_, shore_.data(), reach_cells, near_obstacle_, threads_);
   const double later_cap = cap_at(t1);
   const double tolerance = kTolerance;
 #pragma omp parallel for num_threads(threads_)
   for (std::size_t p = 0; p < n_; ++p) reachable_[p] = later_[p] < later_cap - tolerance;
-  dilate_mask(g_, reachable_.data(), reach_cells, may_reach_);
+  dilate_mask(g_, reachable_.data(), reach_cells, may_reach_, threads_);
   // The disc itself may hold no node (a target smaller than a cell): nodes that can
   // arrive within one step are within reach however coarse the grid.
   const double arrival_reach = (r_ + vmax_) * dt + target.radius_m + std::max(g_.dx_m, g_.dy_m);
@@ -298,7 +299,7 @@ void LayerMarch::step(int k) {
       if (target.distance_to_centre(g_.x(i), g_.y(j)) <= arrival_reach) may_reach_[g_.index(i, j)] = 1;
   if (capped_)
     extend_beyond_reach(g_, later_, reachable_, static_cast<float>(later_cap), static_cast<float>(c_top_ / (r_ + vmax_)),
-                        2);
+                        2, threads_);
 
   Step s{g_, later_.data(), u0_.data(), v0_.data(), uh_.data(), vh_.data(), clearance_now_.data(),
          clearance_later_.data(), near_obstacle_.data(), may_reach_.data(), dt, r_, vmax_, target,

@@ -13,8 +13,8 @@ namespace tideplan {
 
 // V: values at one time (+inf on obstacles); reachable: 1 where V < time left. `rings`
 // layers of nodes beyond the edge are extended; `min_slope` (s/m) is used where only one
-// reachable node lies on a line.
+// reachable node lies on a line. On `threads` OpenMP threads.
 void extend_beyond_reach(const PlaneGrid& g, std::vector<float>& V, const std::vector<std::uint8_t>& reachable,
-                         float cap, float min_slope, int rings);
+                         float cap, float min_slope, int rings, int threads = 1);
 
 }  // namespace tideplan
