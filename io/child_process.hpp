@@ -13,7 +13,31 @@ namespace tideplan {
 // blocks (pipeline/stage/stage_guard.hpp), so that SIGTERM ends it.
 int run_program(const std::vector<std::string>& argv);
 
-// Ends the children run_program is waiting for: SIGTERM, then SIGKILL to those still running
+// A child started now and told to go on later: its stdin is a socket this process writes one
+// line to (`tell`), so that a child with a slow start (Python importing matplotlib and GDAL,
+// 0.4-0.6 s) can make it while the caller is still writing what the child reads. The child
+// starts as in run_program. Not told, it is ended when the handle goes (SIGTERM, reaped): a
+// caller that failed half-way leaves no child behind.
+class StartedProgram {
+ public:
+  // Throws std::runtime_error when it cannot be started.
+  explicit StartedProgram(const std::vector<std::string>& argv);
+  ~StartedProgram();
+  StartedProgram(const StartedProgram&) = delete;
+  StartedProgram& operator=(const StartedProgram&) = delete;
+  // Writes `line` and a newline to the child's stdin and closes it (a child that has already
+  // ended is not an error here: wait() tells its status).
+  void tell(const std::string& line);
+  // Waits for the child; its exit status, or 128 + the signal that ended it.
+  int wait();
+
+ private:
+  std::string program_;
+  int pid_ = -1;
+  int socket_ = -1;
+};
+
+// Ends the children run_program and StartedProgram are waiting for: SIGTERM, then SIGKILL to those still running
 // after `grace_s`. For a stage ended by a signal or its time limit, so that no child (export's
 // make_figures.py) keeps running after it.
 void end_child_processes(double grace_s = 2);

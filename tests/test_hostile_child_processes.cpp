@@ -3,11 +3,18 @@
 // a plain word and run their child processes (export's figures) from an argument vector.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <filesystem>
+#include <signal.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "io/child_process.hpp"
 #include "tests/support/background_run.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/process_table.hpp"
 #include "tests/support/tiny_scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -85,4 +92,42 @@ TEST_CASE("a work folder whose path holds a quote and a semicolon still gets its
   CHECK(fs::exists(s.work / "figures" / "time_to_target.png"));
   CHECK_FALSE(fs::exists(dir / "PWN"));
   CHECK_FALSE(fs::exists(dir / "out" / "PWN"));
+}
+
+// The export starts make_figures.py before it writes the products and tells it to draw when
+// they are complete (io/child_process.hpp, StartedProgram).
+TEST_CASE("a program started early runs when told, and is ended when never told") {
+  const std::string python = "/usr/bin/python3";
+  // Told: the child reads the line and ends with the status that line gives it.
+  const std::vector<std::string> echo{python, "-c",
+                                      "import sys; sys.exit(0 if sys.stdin.readline() == 'draw\\n' else 7)"};
+  {
+    StartedProgram p(echo);
+    p.tell("draw");
+    CHECK(p.wait() == 0);
+  }
+  {
+    StartedProgram p(echo);
+    p.tell("stop");
+    CHECK(p.wait() == 7);
+  }
+  // Never told (the caller failed half-way): the handle's end ends a child that would wait for
+  // ever, promptly, and reaps it.
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t waiting = -1;
+  {
+    StartedProgram p({python, "-c", "import os, time; print(os.getpid(), flush=True); time.sleep(600)"});
+    (void)p;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (pid_t c : children_of(getpid(), true)) waiting = c;
+    REQUIRE(waiting > 0);
+  }
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+  CHECK(kill(waiting, 0) != 0);  // gone, and not a zombie of ours either
+  CHECK(children_of(getpid(), true).empty());
+  // A child that has ended before it is told: telling it raises no SIGPIPE, its status stands.
+  StartedProgram gone({python, "-c", "import sys; sys.exit(3)"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  gone.tell(std::string(1 << 20, 'x'));  // more than a socket buffer holds
+  CHECK(gone.wait() == 3);
 }

@@ -15,6 +15,7 @@
 
 #include "tests/support/hostile_paths.hpp"
 #include "tests/support/model_fixtures.hpp"
+#include "tests/support/process_table.hpp"
 #include "tests/support/scenario_text.hpp"
 #include "tests/support/tiny_scenario.hpp"
 
@@ -49,25 +50,6 @@ std::string small_forecast_scenario(const fs::path& dir, const std::string& fore
   ScenarioText st = scenario_around_middle(f, forecast, "delft3d", (dir / "out" / "fc").string());
   st.extra = "name: fc\nexport:\n  figures: false\n  report: false\n" + extra;
   return st.yaml();
-}
-
-// The children of `parent` (from /proc), e.g. export's make_figures.py.
-std::vector<pid_t> children_of(pid_t parent) {
-  std::vector<pid_t> out;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string line;
-    std::getline(stat, line);
-    const auto close = line.rfind(')');
-    if (close == std::string::npos) continue;
-    char state = 0;
-    int ppid = 0;
-    if (std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent && state != 'Z')
-      out.push_back(std::stoi(name));
-  }
-  return out;
 }
 
 bool running(pid_t pid) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <cstdlib>
+#include <exception>
 #include <optional>
 
 #include "core/errors.hpp"
@@ -56,23 +58,41 @@ WrittenRaster write_raster(const fs::path& dir, ProductRaster p, const RasterMet
   return {p.file, p.raster.bands.front().description, p.style, departures};
 }
 
+// Every raster, written two at a time (they are independent files; GDAL's error handler and
+// the log are thread-safe): the three value rasters of 73 bands took 0.2-0.3 s each of the
+// export's 0.75 s of GeoTIFFs one after another. In the listed order in the result.
 std::vector<WrittenRaster> write_rasters(const Scenario& s, const ValueArtefact& values, const MapsArtefact& maps,
                                          const RasterMetadata& meta) {
   const ValueFunction& main = values.by_speed.front();
   const UtcSeconds origin = main.departures.front();
-  std::vector<WrittenRaster> out;
-  out.push_back(write_raster(s.work_dir, value_raster("value.tif", main, values.crs_wkt), meta, main.departures));
+  struct Job {
+    ProductRaster product;
+    std::vector<UtcSeconds> departures;
+  };
+  std::vector<Job> jobs;
+  jobs.push_back({value_raster("value.tif", main, values.crs_wkt), main.departures});
   for (const auto& vehicle : other_vehicles(s)) {
     const ValueFunction* v = values.for_speed(vehicle.speed_mps);
     if (!v)
       throw InputError(s.artefact(artefacts::kValue).string() + ": no value function for vehicle '" + vehicle.name +
                        "' at " + std::to_string(vehicle.speed_mps) + " m/s (rerun tideplan-solve)");
-    out.push_back(write_raster(s.work_dir, value_raster(value_file(vehicle.name), *v, values.crs_wkt), meta, v->departures));
+    jobs.push_back({value_raster(value_file(vehicle.name), *v, values.crs_wkt), v->departures});
   }
-  for (auto& p : map_layer_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
-  for (auto& p : rendezvous_rasters(maps, origin)) out.push_back(write_raster(s.work_dir, std::move(p), meta));
-  for (auto& p : depth_rasters(maps))
-    out.push_back(write_raster(s.work_dir, std::move(p), meta, maps.depth_by_departure->departures));
+  for (auto& p : map_layer_rasters(maps, origin)) jobs.push_back({std::move(p), {}});
+  for (auto& p : rendezvous_rasters(maps, origin)) jobs.push_back({std::move(p), {}});
+  for (auto& p : depth_rasters(maps)) jobs.push_back({std::move(p), maps.depth_by_departure->departures});
+  std::vector<WrittenRaster> out(jobs.size());
+  std::vector<std::exception_ptr> failed(jobs.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    try {
+      out[k] = write_raster(s.work_dir, std::move(jobs[k].product), meta, jobs[k].departures);
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);  // the first listed, as one after another
   Log::info("wrote the GeoTIFFs and their QGIS styles");
   return out;
 }
@@ -146,14 +166,25 @@ void write_waypoints(const Scenario& s, const MapsArtefact& maps) {
   }
 }
 
-void run_figures(const Scenario& s) {
-  const fs::path script = ScenarioFile::default_defaults_path().parent_path().parent_path() /
-                          "scripts" / "report" / "make_figures.py";
+// make_figures.py, started before the products are written so that Python's imports (0.4-0.6 s)
+// overlap the GeoTIFFs; it reads the products once told to draw (--when-told).
+fs::path figures_script() {
+  return ScenarioFile::default_defaults_path().parent_path().parent_path() / "scripts" / "report" / "make_figures.py";
+}
+
+std::unique_ptr<StartedProgram> start_figures(const Scenario& s) {
   // An argument vector, not a command line: a quote or `;` in the work folder stays text.
-  const std::vector<std::string> argv{"/usr/bin/python3", script.string(), s.work_dir.string()};
+  const std::vector<std::string> argv{"/usr/bin/python3", figures_script().string(), "--when-told",
+                                      s.work_dir.string()};
   Log::info("figures: " + shown_command(argv));
-  const int st = run_program(argv);
-  if (st != 0) throw std::runtime_error("figures: " + script.string() + " failed (status " + std::to_string(st) + ")");
+  return std::make_unique<StartedProgram>(argv);
+}
+
+void finish_figures(StartedProgram& figures) {
+  figures.tell("draw");
+  const int st = figures.wait();
+  if (st != 0)
+    throw std::runtime_error("figures: " + figures_script().string() + " failed (status " + std::to_string(st) + ")");
 }
 
 std::vector<std::string> layer_names(const MapsArtefact& maps) {
@@ -180,6 +211,7 @@ void export_products(const Scenario& s, const ValueArtefact& values, const FlowF
   const ValueFunction& main = values.by_speed.front();
   if (!maps.grid.same_as(main.grid) || !flow.grid.same_as(main.grid))
     throw InputError(s.artefact(artefacts::kMaps).string() + ": grid differs from value.nc or flow.nc (rerun tideplan-derive)");
+  const std::unique_ptr<StartedProgram> figures = s.exports.figures ? start_figures(s) : nullptr;
   const ExportProvenance prov = export_provenance(s, main.departures, main.horizon_end, s.artefact(artefacts::kFlow).string());
   const RasterMetadata meta = prov.metadata();
   const std::vector<WrittenRaster> rasters = write_rasters(s, values, maps, meta);
@@ -188,7 +220,7 @@ void export_products(const Scenario& s, const ValueArtefact& values, const FlowF
                      export_project(prov, vectors, vector_layer_styles(vectors), rasters));
   write_waypoints(s, maps);
   write_export_summary(s.artefact(artefacts::kExportSummary), s, prov, maps, exported_rasters(s, layer_names(maps)));
-  if (s.exports.figures) run_figures(s);
+  if (figures) finish_figures(*figures);
 }
 
 }  // namespace tideplan

@@ -11,7 +11,10 @@ it, else its obstacle flags cell by cell); a figure over all departures (t*, tim
 arrival, gain, t_r) fills what is an obstacle at every departure and hatches, lightly, what is
 one at some departures only (intertidal flats), so that values mapped there stay visible.
 The GeoPackage's land layer (the obstacles at the window start) is drawn as an outline only.
-Usage: make_figures.py WORK_DIR"""
+Usage: make_figures.py [--when-told] WORK_DIR
+--when-told: import first, then wait for the line "draw" on stdin before reading the products
+(the export stage starts this script while it still writes them, so that Python's imports
+overlap that work); any other line, or none, ends it with status 0 and nothing drawn."""
 import ctypes
 import datetime
 import json
@@ -537,10 +540,16 @@ def _draw(k):
 
 def main():
     global _figures, _jobs
-    if len(sys.argv) != 2:
+    args = sys.argv[1:]
+    told = bool(args) and args[0] == "--when-told"
+    if told:
+        args = args[1:]
+    if len(args) != 1:
         print(__doc__, file=sys.stderr)
         return 2
-    f = _figures = Figures(sys.argv[1])
+    if told and sys.stdin.readline().strip() != "draw":
+        return 0  # the export failed before its products were complete: nothing to draw
+    f = _figures = Figures(args[0])
     _jobs = figure_jobs(f)
     workers = max(1, min(len(os.sched_getaffinity(0)), 4))
     # Closed, not terminated, when every figure is drawn: terminate() SIGTERMs workers that wait
