@@ -333,7 +333,9 @@ class Figures:
         path = os.path.join(self.out, file)
         tmp = os.path.join(self.out, ".tmp-%d-%s" % (os.getpid(), file))
         try:
-            fig.savefig(tmp, format="png")
+            # zlib level 1, not 6: the export's 25 PNGs took 0.23 s to encode at 6; at 1 they are
+            # 6 % larger (1.7 MB in all for the Sado job) and about 0.1 s sooner.
+            fig.savefig(tmp, format="png", pil_kwargs={"compress_level": 1})
             os.replace(tmp, path)
         except BaseException:  # SystemExit too: a SIGTERM'd worker (_end_with_parent)
             if os.path.exists(tmp):
