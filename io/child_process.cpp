@@ -143,7 +143,6 @@ int StartedProgram::wait() {
   return wait_for(pid, program_);
 }
 
-
 std::string shown_command(const std::vector<std::string>& argv) {
   std::string out;
   for (const auto& a : argv) {
