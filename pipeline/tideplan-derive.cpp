@@ -87,7 +87,8 @@ void run(const StageContext& ctx) {
   if (request.mission)
     derive_mission_products(request, values.mission_stages, values.greedy_legs, CurrentSampler(flow), out, notes);
   if (request.energy)
-    derive_energy_products(request, *values.energy, values.pareto, CurrentSampler(flow), out, notes);
+    derive_energy_products(request, *values.energy, values.pareto, CurrentSampler(flow),
+                           values.for_speed(values.energy->cost.top_speed()), out, notes);
   if (s.vehicle.depth) {
     std::vector<ValueFunction> chosen, held;
     std::vector<FlowField> flows;

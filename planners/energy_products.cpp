@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "planners/departure_choice.hpp"
 #include "planners/energy_trajectory.hpp"
@@ -22,7 +23,8 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 }  // namespace
 
 void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy,
-                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes) {
+                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current,
+                            const ValueFunction* least_time, DerivedProducts& out, std::vector<DeriveNote>& notes) {
   const PlaneGrid& g = energy.grid;
   const std::size_t n = g.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -96,7 +98,16 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
   plan.time_plan_j = e_time[p] * kJoulesPerWh;
   const ValueSampler sampler(energy, &current);
   const TargetApproach approach = energy_final_approach(current.flow(), out.target, energy.cost);
-  EnergyPath path = least_energy_path(sampler, current, out.target, plan.departure, plan.x_m, plan.y_m, &approach);
+  std::optional<ValueSampler> time_sampler;
+  std::optional<TargetApproach> time_approach;
+  std::optional<FullSpeedPlan> full_speed;
+  if (least_time && std::fabs(least_time->speed_mps - energy.cost.top_speed()) < 1e-9) {
+    time_sampler.emplace(*least_time, &current);
+    time_approach.emplace(current.flow(), out.target, least_time->speed_mps, nullptr);
+    full_speed.emplace(FullSpeedPlan{*time_sampler, &*time_approach});
+  }
+  const FullSpeedPlan* fast = full_speed ? &*full_speed : nullptr;
+  EnergyPath path = least_energy_path(sampler, current, out.target, plan.departure, plan.x_m, plan.y_m, &approach, fast);
   plan.used_j = path.path.status == TrajectoryStatus::reached ? path.energy_used_j : nan;
   plan.travel_s = path.path.status == TrajectoryStatus::reached ? path.path.travel_time_s() : nan;
   plan.min_speed_mps = plan.max_speed_mps = nan;  // fmin and fmax skip a NaN
@@ -126,7 +137,9 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
     if (!b.found) continue;
     const ValueSampler s(w, &current);
     const TargetApproach a = energy_final_approach(current.flow(), out.target, w.cost);
-    plan.pareto.push_back(point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m, &a), b.time));
+    const FullSpeedPlan* same_top = fast && std::fabs(w.cost.top_speed() - energy.cost.top_speed()) < 1e-9 ? fast : nullptr;
+    plan.pareto.push_back(
+        point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m, &a, same_top), b.time));
     const ParetoPoint& q = plan.pareto.back();
     notes.push_back({false, fmt("time weight %g J/s: leaves ", q.time_weight_j_per_s) + format_iso8601(q.departure) +
                                 fmt(", %.1f Wh in ", q.energy_j / kJoulesPerWh) + format_duration(q.travel_s)});

@@ -20,7 +20,10 @@ namespace tideplan {
 // Adds them to `out` (layers, trajectories, energy), which already holds the minimum-time
 // deployment maps (deploy_time, time_to_target) of the vehicle's full speed.
 // `pareto`: the least costs at more time weights (value.nc), for the plan's trade-off.
+// `least_time`: the minimum-time V at the cost's top speed, when value.nc has it: its path is
+// flown beside each least-cost one, and the one that uses less kept (planners/energy_trajectory.hpp).
 void derive_energy_products(const DeriveRequest& request, const ValueFunction& energy,
-                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current, DerivedProducts& out, std::vector<DeriveNote>& notes);
+                            const std::vector<ValueFunction>& pareto, const CurrentSampler& current,
+                            const ValueFunction* least_time, DerivedProducts& out, std::vector<DeriveNote>& notes);
 
 }  // namespace tideplan

@@ -231,8 +231,11 @@ TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& ta
   return TargetApproach(flow, target, cost.top_speed(), nullptr, o);
 }
 
-EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
-                             UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach) {
+namespace {
+
+// The least-energy path: E's feedback law, and its final approach where that uses less.
+EnergyPath energy_steered_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                               UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach) {
   ApproachTry tried;
   EnergyPath out = feedback_energy_path(energy, current, target, t0, x0, y0, final_approach, tried);
   Trajectory& tr = out.path;
@@ -246,6 +249,32 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
     tr.points[k].energy_used_j = tried.used_j + cost.top_rate() * (tr.points[k].time - a.t);
   }
   out.energy_used_j = tr.points.back().energy_used_j;
+  return out;
+}
+
+}  // namespace
+
+EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                             UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach,
+                             const FullSpeedPlan* full_speed) {
+  EnergyPath out = energy_steered_path(energy, current, target, t0, x0, y0, final_approach);
+  if (!full_speed || out.path.status == TrajectoryStatus::unreachable) return out;
+  const RunningCost& cost = energy.value_function().cost;
+  TrajectoryOptions o;
+  o.final_approach = full_speed->final_approach;
+  // From the start only: from points along E's path every decision interval as well took one
+  // more of 334 sado-energy paths within 1 % of E, for four times the paths' cost.
+  Trajectory fast = optimal_trajectory(full_speed->least_time, current, target, t0, x0, y0, o);
+  if (fast.status != TrajectoryStatus::reached) return out;
+  const double used = cost.top_rate() * fast.travel_time_s();
+  if (out.path.status == TrajectoryStatus::reached && !(used < out.energy_used_j)) return out;
+  for (TrajectoryPoint& q : fast.points) {
+    q.speed_through_water_mps = cost.top_speed();
+    q.energy_used_j = cost.top_rate() * (q.time - t0);
+  }
+  fast.expected_time_s = out.path.expected_time_s;
+  out.path = std::move(fast);
+  out.energy_used_j = used;
   return out;
 }
 

@@ -9,6 +9,13 @@
 // law cannot go on, that update's step is taken (all headings where none near the descent has a
 // clear leg). Points carry the speed through the water and the energy used so far: the speed
 // schedule a vehicle can follow.
+//
+// Where the least energy is the full-speed minimum-time plan's, or close to it (E = c(s_max) V,
+// which bounds E from above), the path of least time at full speed, steered by V, is the better
+// guide: along a bank E's differences over a cell are partly its interpolation's, and the
+// feedback law on E crept along the shore, using 1-3 % more than E where V's path from the same
+// place arrives within 0.2 % of V. So that path is flown too, when given, and of the two the one
+// that uses less is kept (both are paths the vehicle can fly).
 #include "core/flow/current_sampler.hpp"
 #include "core/solver/target_approach.hpp"
 #include "core/products/trajectories.hpp"
@@ -27,8 +34,16 @@ struct EnergyPath {
 // `final_approach`: where the path first comes within its reach of the disc, its best law from
 // there (at the top speed, priced at the top rate: ApproachOptions::cost_rate, as the solver
 // bounds E there) replaces the rest of the path when it uses less (energy_final_approach).
+// The minimum-time value function at the cost's top speed, and its final approach
+// (planners/trajectory.hpp), for the full-speed path beside the least-energy one.
+struct FullSpeedPlan {
+  const ValueSampler& least_time;
+  const TargetApproach* final_approach = nullptr;
+};
+
 EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
-                             UtcSeconds t0, double x0_m, double y0_m, const TargetApproach* final_approach = nullptr);
+                             UtcSeconds t0, double x0_m, double y0_m, const TargetApproach* final_approach = nullptr,
+                             const FullSpeedPlan* full_speed = nullptr);
 
 // The final approach for the paths of an energy value function: the solver's flown approaches at
 // the cost's top speed and rate.

@@ -86,6 +86,11 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     const CurrentSampler current(flow);
     const ValueSampler sampler(E, &current);
     const TargetApproach approach = energy_final_approach(flow, va.target, E.cost);  // as derive flies them
+    const ValueFunction* T = va.for_speed(E.cost.top_speed());
+    REQUIRE(T != nullptr);
+    const ValueSampler least_time(*T, &current);
+    const TargetApproach time_approach(flow, va.target, T->speed_mps, nullptr);
+    const FullSpeedPlan full_speed{least_time, &time_approach};
     std::vector<double> off;  // (used - E) / E
     for (std::size_t k : {std::size_t(0), E.departures.size() / 3, 2 * E.departures.size() / 3})
       for (int j = 3; j < E.grid.ny; j += 9)
@@ -93,24 +98,26 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
           const float e = E.at(k, i, j);
           if (!E.reachable(e) || e <= 0) continue;
           const EnergyPath p =
-              least_energy_path(sampler, current, va.target, E.departures[k], E.grid.x(i), E.grid.y(j), &approach);
+              least_energy_path(sampler, current, va.target, E.departures[k], E.grid.x(i), E.grid.y(j), &approach,
+                                &full_speed);
           off.push_back(p.path.status == TrajectoryStatus::reached ? (p.energy_used_j - p.expected_energy_j) / p.expected_energy_j
                                                                   : INFINITY);
         }
     std::sort(off.begin(), off.end());
     REQUIRE(off.size() >= 100);
     const double within = double(std::count_if(off.begin(), off.end(), [](double d) { return std::fabs(d) <= 0.01; })) / off.size();
-    std::printf("sado-energy: %zu paths steered by E: %.0f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
+    std::printf("sado-energy: %zu energy paths (E's, or the full-speed plan V steers where cheaper): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 95.5 % (319 of 334) within 1 %, 95th percentile +0.98 %, worst +2.7 % on 2026-12-21 (evening), each
-    // five-minute piece checked against E (flown at every speed where it comes out over E) and the
-    // feedback law's fallback judged four steps ahead (docs/energy.md, docs/planners.md); 92 %,
-    // +1.4 % and +4.9 % before; 84 %, +2.3 % and +16 % with the DP step's speed and no approach,
-    // 73 % and +2.6 % before the feedback law flew between speed choices. The rest: paths of
-    // hours along banks, and next to the disc where E is above the flown approach. Not yet the
-    // 1 % of issue 18; guarded here.
-    CHECK(within >= 0.92);
+    // 97.3 % (325 of 334) within 1 %, 95th percentile +0.83 %, worst +2.3 % on 2026-12-21 (late night),
+    // with the full-speed plan V steers flown beside E's and the cheaper kept (docs/energy.md); 95.5 %,
+    // +0.98 % and +2.7 % in the evening, each five-minute piece checked against E (flown at every
+    // speed where it comes out over E) and the feedback law's fallback judged four steps ahead
+    // (docs/planners.md); 92 %, +1.4 % and +4.9 % before; 84 %, +2.3 % and +16 % with the DP step's
+    // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices.
+    // The rest: paths of hours along banks where E is below full speed's cost, and next to the
+    // disc where E is above the flown approach. Not yet the 1 % of issue 18; guarded here.
+    CHECK(within >= 0.95);
     CHECK(off[off.size() * 19 / 20] <= 0.02);
     CHECK(off.back() <= 0.05);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate
