@@ -30,10 +30,6 @@ struct EnergyPath {
   double expected_energy_j = 0;  // E(t0, x0)
 };
 
-// `energy`: a sampler of a value function that chooses its speed (ValueFunction::chooses_speed).
-// `final_approach`: where the path first comes within its reach of the disc, its best law from
-// there (at the top speed, priced at the top rate: ApproachOptions::cost_rate, as the solver
-// bounds E there) replaces the rest of the path when it uses less (energy_final_approach).
 // The minimum-time value function at the cost's top speed, and its final approach
 // (planners/trajectory.hpp), for the full-speed path beside the least-energy one.
 struct FullSpeedPlan {
@@ -41,6 +37,11 @@ struct FullSpeedPlan {
   const TargetApproach* final_approach = nullptr;
 };
 
+// `energy`: a sampler of a value function that chooses its speed (ValueFunction::chooses_speed).
+// `final_approach`: where the path first comes within its reach of the disc, its best law from
+// there (at the top speed, priced at the top rate: ApproachOptions::cost_rate, as the solver
+// bounds E there) replaces the rest of the path when it uses less (energy_final_approach).
+// `full_speed`: the full-speed plan flown beside it (above), the one that uses less kept.
 EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
                              UtcSeconds t0, double x0_m, double y0_m, const TargetApproach* final_approach = nullptr,
                              const FullSpeedPlan* full_speed = nullptr);

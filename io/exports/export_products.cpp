@@ -1,11 +1,13 @@
 #include "io/exports/export_products.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <memory>
 #include <cstdlib>
 #include <exception>
+#include <limits>
+#include <memory>
 #include <optional>
 
 #include "core/errors.hpp"
@@ -83,7 +85,9 @@ std::vector<WrittenRaster> write_rasters(const Scenario& s, const ValueArtefact&
   for (auto& p : depth_rasters(maps)) jobs.push_back({std::move(p), maps.depth_by_departure->departures});
   std::vector<WrittenRaster> out(jobs.size());
   std::vector<std::exception_ptr> failed(jobs.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+  // Two at most (OMP_NUM_THREADS=1 keeps one): the value rasters are the long ones, and a third
+  // thread would only wait for GDAL's own locks.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::min(2, omp_get_max_threads()))
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     try {
       out[k] = write_raster(s.work_dir, std::move(jobs[k].product), meta, jobs[k].departures);
