@@ -10,6 +10,7 @@
 
 #include "io/atomic_output.hpp"
 #include "io/exports/geopackage_styles.hpp"
+#include "io/gdal_drivers.hpp"
 #include "io/exports/mission_stops_layer.hpp"
 #include "io/exports/ogr_layer.hpp"
 #include "io/exports/raster_contours.hpp"
@@ -191,7 +192,7 @@ void write_land(GDALDataset& ds, OGRSpatialReference& srs, const VectorProducts&
 }  // namespace
 
 void write_geopackage(const std::filesystem::path& path, const VectorProducts& v) {
-  GDALAllRegister();
+  register_gdal_drivers();
   GDALDriver* gpkg = GetGDALDriverManager()->GetDriverByName("GPKG");
   if (!gpkg) throw std::runtime_error("GDAL has no GPKG driver");
   OGRSpatialReference srs;

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 
 #include "io/atomic_output.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 namespace {
@@ -35,10 +35,7 @@ std::vector<double> north_up_geotransform(const PlaneGrid& g) {
 }
 
 void write_cloud_optimized_geotiff(const std::filesystem::path& path, const GeoRaster& r) {
-  // Once: rasters are written on several threads (io/exports/export_products.cpp), and GDAL's
-  // driver registration is not safe to run concurrently (a crash one run in three).
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
+  register_gdal_drivers();
   const PlaneGrid& g = r.grid;
   if (r.bands.empty()) throw std::logic_error("write_cloud_optimized_geotiff: no band for " + path.string());
   GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");

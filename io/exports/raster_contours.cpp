@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/exports/geotiff_writer.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 namespace {
@@ -24,7 +25,7 @@ using Dataset = std::unique_ptr<GDALDataset, Closer>;
 
 template <class T>
 Dataset memory_raster(const PlaneGrid& g, GDALDataType type, const std::vector<T>& values, T nan_as) {
-  GDALAllRegister();
+  register_gdal_drivers();
   GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
   Dataset ds(mem->Create("", g.nx, g.ny, 1, type, nullptr));
   std::vector<double> gt = north_up_geotransform(g);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/atomic_output.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 namespace {
@@ -53,7 +54,7 @@ void write_waypoints_csv(const std::filesystem::path& path, const NamedTrajector
 }
 
 void write_waypoints_kml(const std::filesystem::path& path, const NamedTrajectory& t, const Projection& proj) {
-  GDALAllRegister();
+  register_gdal_drivers();
   GDALDriver* kml = GetGDALDriverManager()->GetDriverByName("LIBKML");
   if (!kml) throw std::runtime_error("GDAL has no LIBKML driver");
   OGRSpatialReference wgs84;

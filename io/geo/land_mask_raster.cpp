@@ -6,11 +6,12 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 
 LandMaskRaster::LandMaskRaster(const std::filesystem::path& path) {
-  GDALAllRegister();
+  register_gdal_drivers();
   std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
   if (!ds) throw InputError(path.string() + ": cannot read as a raster (expected a GDAL-readable land mask)");
   if (ds->GetGeoTransform(transform_) != CE_None || transform_[2] != 0 || transform_[4] != 0 || transform_[5] >= 0)

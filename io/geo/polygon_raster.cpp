@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 namespace {
@@ -19,7 +20,7 @@ struct DatasetCloser {
 using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
 
 DatasetPtr open_vector(const std::filesystem::path& file, const std::string& key) {
-  GDALAllRegister();
+  register_gdal_drivers();
   DatasetPtr ds(static_cast<GDALDataset*>(GDALOpenEx(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) throw InputError(key + ": " + file.string() + ": not a vector file GDAL/OGR can read (expected GeoJSON, GeoPackage or Shapefile)");
   if (ds->GetLayerCount() == 0) throw InputError(key + ": " + file.string() + ": holds no layer of polygons");

@@ -9,13 +9,14 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "io/gdal_drivers.hpp"
 
 namespace tideplan {
 
 ShorelineDistance::ShorelineDistance(const std::filesystem::path& land_mask, const std::string& crs, double x0,
                                      double y0, double x1, double y1, double cell_m)
     : x0_(x0), y1_(y1), cell_(cell_m) {
-  GDALAllRegister();
+  register_gdal_drivers();
   GDALDatasetH src = GDALOpen(land_mask.c_str(), GA_ReadOnly);
   if (!src) throw InputError(land_mask.string() + ": cannot read as a raster (expected a GDAL-readable land mask)");
   const std::string te[4] = {std::to_string(x0), std::to_string(y0), std::to_string(x1), std::to_string(y1)};
