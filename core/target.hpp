@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <cmath>
+
 #include "core/plane_length.hpp"
 
 namespace tideplan {
@@ -10,6 +13,15 @@ struct TargetDisc {
   // Squares, no square root: every path step asks it.
   bool contains(double x, double y) const {
     return (x - x_m) * (x - x_m) + (y - y_m) * (y - y_m) <= radius_m * radius_m;
+  }
+  // Of a straight move from (x, y) by (sx, sy) that ends in the disc, the fraction of it flown
+  // when it crosses the circle (0 when it starts inside).
+  double entry_fraction(double x, double y, double sx, double sy) const {
+    const double dx = x - x_m, dy = y - y_m;
+    const double a = sx * sx + sy * sy, b = sx * dx + sy * dy, c = dx * dx + dy * dy - radius_m * radius_m;
+    if (!(a > 0)) return 0;
+    const double root = std::sqrt(std::max(0.0, b * b - a * c));
+    return std::clamp((-b - root) / a, 0.0, 1.0);
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include "core/plane_length.hpp"
 #include "core/solver/value_solver.hpp"
+#include "planners/lookahead_path.hpp"
 
 namespace tideplan {
 
@@ -75,9 +76,19 @@ struct Integrator {
   }
 };
 
+// A path's handovers to later layers (with_final_approach): each is a short flight, then a path
+// from its end; where V near the disc came from a chain of them, the path follows the chain.
+constexpr int kHandovers = 4;
+// The solver's approaches hand over to the departure layers within half an hour
+// (core/solver/layer_march.cpp); a path's may, to any kept layer then.
+constexpr double kHandoverWithin_s = 1800;
+// A path later than V by more than this share tries the look-ahead path too: Sado, 0.7 m/s,
+// 2.5 % of the paths from every fifth node (the gain map flies one from every cell).
+constexpr double kLookaheadWhenLate = 0.005;
+
 Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                                UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
-                               FinalApproachStart& approach);
+                               FinalApproachStart& approach, bool hand_over);
 
 }  // namespace
 
@@ -93,17 +104,19 @@ bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1,
 }
 
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
-                                      std::size_t points, double path_length_m) {
+                                      std::size_t points, double path_length_m, const std::vector<LaterLayer>& later) {
   ApproachLaw law;
-  const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law);
+  const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law, later);
   if (!law.known || !(c < budget)) return {};
   return {true, t, x, y, c, path_length_m, points, law};
 }
 
 bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& a, Trajectory& tr,
-                        bool record_points) {
+                        bool record_points, ApproachPoint* end) {
   std::vector<ApproachPoint> flown;
-  if (!approach.path_of(a.t, a.x, a.y, a.law, a.cost + 1, flown) || flown.size() < 2) return false;
+  // A handover's cost counts the later layer's V, which the flight to it need not beat.
+  const double limit = a.law.hands_over ? INFINITY : a.cost + 1;
+  if (!approach.path_of(a.t, a.x, a.y, a.law, limit, flown) || flown.size() < 2) return false;
   if (record_points) tr.points.resize(a.points);
   tr.path_length_m = a.path_length_m;
   for (std::size_t k = 0; k < flown.size(); ++k) {
@@ -115,25 +128,87 @@ bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart
     if (record_points) tr.points.push_back({q.t, q.x, q.y, compass_heading_deg(q.ex, q.ey), sog, tr.path_length_m});
   }
   tr.arrival = flown.back().t;
-  tr.status = TrajectoryStatus::reached;
+  // Flown to the handover time: not in the disc (an entry on the way ends the flight sooner).
+  tr.status = a.law.hands_over && flown.back().t >= a.law.handover_t ? TrajectoryStatus::lost
+                                                                      : TrajectoryStatus::reached;
+  if (end) *end = flown.back();
   return true;
-}
-
-Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
-                              const TargetDisc& target, UtcSeconds t0, double x0, double y0,
-                              const TrajectoryOptions& options) {
-  FinalApproachStart approach;
-  Trajectory tr = feedback_trajectory(value, current, target, t0, x0, y0, options, approach);
-  if (approach.found && (tr.status != TrajectoryStatus::reached || tr.arrival - approach.t > approach.cost))
-    fly_final_approach(*options.final_approach, approach, tr, options.record_points);
-  return tr;
 }
 
 namespace {
 
+// The path's final approach where it beats the feedback law's own way in. A law that hands
+// over to a later layer (as the solver's did, where V came from one) is flown to it and the
+// path goes on from there, handing over at most `handovers` more times; the quicker of that
+// path and the feedback law's is kept, by their arrivals, not by the handover's estimate.
+Trajectory with_final_approach(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                               UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options, int handovers) {
+  FinalApproachStart approach;
+  Trajectory tr = feedback_trajectory(value, current, target, t0, x0, y0, options, approach, handovers > 0);
+  const bool reached = tr.status == TrajectoryStatus::reached;
+  if (!approach.found || (reached && tr.arrival - approach.t <= approach.cost)) return tr;
+  if (!approach.law.hands_over) {
+    fly_final_approach(*options.final_approach, approach, tr, options.record_points);
+    return tr;
+  }
+  Trajectory handed = tr;
+  ApproachPoint end{};
+  if (!fly_final_approach(*options.final_approach, approach, handed, options.record_points, &end)) return tr;
+  if (handed.status != TrajectoryStatus::reached) {
+    const Trajectory rest = with_final_approach(value, current, target, end.t, end.x, end.y, options, handovers - 1);
+    if (rest.status != TrajectoryStatus::reached) return tr;
+    // The handover point is the rest's first; its distances count on from the flight's.
+    const std::size_t from = handed.points.size();
+    handed.points.insert(handed.points.end(), rest.points.begin() + std::min<std::size_t>(1, rest.points.size()),
+                         rest.points.end());
+    for (std::size_t k = from; k < handed.points.size(); ++k) handed.points[k].path_length_m += handed.path_length_m;
+    handed.path_length_m += rest.path_length_m;
+    handed.arrival = rest.arrival;
+    handed.status = TrajectoryStatus::reached;
+  }
+  return reached && tr.arrival <= handed.arrival ? tr : handed;
+}
+
+}  // namespace
+
+Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
+                              const TargetDisc& target, UtcSeconds t0, double x0, double y0,
+                              const TrajectoryOptions& options) {
+  Trajectory tr = with_final_approach(value, current, target, t0, x0, y0, options, kHandovers);
+  // Where it misses V, the look-ahead path too (planners/lookahead_path.hpp), the quicker kept.
+  // Only for a path of V's own vehicle flown whole: the look-ahead prices seconds.
+  const ValueFunction& vf = value.value_function();
+  const bool own_vehicle = options.speed_mps <= 0 || same_speed(options.speed_mps, vf.speed_mps);
+  if (!options.lookahead || vf.chooses_speed() || !own_vehicle || options.max_duration_s > 0) return tr;
+  if (tr.status == TrajectoryStatus::unreachable) return tr;
+  if (tr.status == TrajectoryStatus::reached && tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
+    return tr;
+  LookaheadOptions lo;
+  lo.step_length_m = options.step_length_m;
+  lo.record_points = options.record_points;
+  Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, vf.speed_mps, 1.5 * tr.expected_time_s + 3600, lo);
+  const bool quicker = ahead.status == TrajectoryStatus::reached &&
+                       (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival);
+  return quicker ? ahead : tr;
+}
+
+namespace {
+
+// The kept layers of `vf` after t and within kHandoverWithin_s of it, for a law to hand over to.
+std::vector<LaterLayer> layers_after(const ValueFunction& vf, UtcSeconds t) {
+  std::vector<LaterLayer> later;
+  for (std::size_t k = 0; k < vf.kept_layers(); ++k) {
+    const UtcSeconds tk = vf.kept_time(k);
+    if (tk > t + 1e-6 && tk <= t + kHandoverWithin_s)
+      later.push_back({tk, k < vf.departures.size() ? vf.layer(k) : vf.en_route_layer(k - vf.departures.size()),
+                       static_cast<float>(0.5 * vf.unreachable_s)});
+  }
+  return later;
+}
+
 Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                                UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options,
-                               FinalApproachStart& approach) {
+                               FinalApproachStart& approach, bool hand_over) {
   Trajectory tr;
   tr.departure = t0;
   const ValueFunction& vf = value.value_function();
@@ -180,7 +255,8 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
       approach_tried = true;
       // The flown path starts with this state, the last point recorded (if any).
       approach = try_final_approach(*options.final_approach, t, x, y, t_limit - t,
-                                    tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, tr.path_length_m);
+                                    tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, tr.path_length_m,
+                                    hand_over && !vf.chooses_speed() ? layers_after(vf, t) : std::vector<LaterLayer>{});
     }
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);
@@ -219,10 +295,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
     // Crossing into the disc during the step: where the segment meets the circle.
     const double sx = next.x - x, sy = next.y - y, seg = length(sx, sy);
     if (target.contains(next.x, next.y)) {
-      const double a = sx * sx + sy * sy, b = 2 * (sx * (x - target.x_m) + sy * (y - target.y_m));
-      const double c = dcx * dcx + dcy * dcy - target.radius_m * target.radius_m;
-      const double disc = std::max(0.0, b * b - 4 * a * c);
-      const double f = a > 0 ? std::clamp((-b - std::sqrt(disc)) / (2 * a), 0.0, 1.0) : 0.0;
+      const double f = target.entry_fraction(x, y, sx, sy);
       tr.path_length_m += f * seg;
       tr.arrival = t + f * dt;
       tr.status = TrajectoryStatus::reached;

@@ -3,7 +3,8 @@
 // u* = -r grad V / |grad V| by fourth-order Runge-Kutta until the target disc is reached.
 // Near land a step whose leg would cross an obstacle node is replaced by the solver's own
 // dynamic-programming step (the best heading whose leg is clear), so a path never cuts a
-// corner through land (docs/planners.md).
+// corner through land; where the path so found misses V, the look-ahead path
+// (planners/lookahead_path.hpp) is flown too and the quicker kept (docs/planners.md).
 #include <limits>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct TrajectoryOptions {
   // > 0: the speed through the water to fly at instead of the value function's (a vehicle
   // choosing its speed: the energy paths fly E's feedback law at the speed they chose).
   double speed_mps = 0;
+  // Where the path misses V (not arriving, or late by more than half a per cent), the
+  // look-ahead path (planners/lookahead_path.hpp) is flown too and the quicker kept.
+  bool lookahead = true;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,
@@ -59,13 +63,16 @@ struct FinalApproachStart {
   std::size_t points = 0;
   ApproachLaw law;
 };
-// The best law from (t, x, y) when it costs less than `budget` (not found otherwise).
+// The best law from (t, x, y) when it costs less than `budget` (not found otherwise); `later`:
+// the value function's layers a law may hand over to, as in the solver (none: into the disc).
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
-                                      std::size_t points, double path_length_m);
+                                      std::size_t points, double path_length_m,
+                                      const std::vector<LaterLayer>& later = {});
 // The tail of `tr` from the start replaced by the flown law, a point per step with its heading and
-// speed over ground, the path reaching the disc at its last; false (`tr` unchanged) when the law
-// does not arrive.
+// speed over ground, the path reaching the disc at its last (status reached) or, for a law that
+// hands over, its handover point (status lost: the caller goes on from there); false (`tr`
+// unchanged) when the law does not arrive.
 bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& start, Trajectory& tr,
-                        bool record_points = true);
+                        bool record_points = true, ApproachPoint* end = nullptr);
 
 }  // namespace tideplan

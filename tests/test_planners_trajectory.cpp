@@ -1,5 +1,5 @@
 // Optimal trajectories against exact answers: the straight line of a uniform steady current
-// (case 1), the shortest path around a disc obstacle (case 4), and paths from either side of
+// (case 1, the look-ahead path too), the shortest path around a disc obstacle (case 4), and paths from either side of
 // the line where optimal paths split around an island; and a path leaving at the window's
 // last departure, steered en route through the margin, against the graph reference; V and
 // paths from cells the shoreline cuts.
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/solver/value_solver.hpp"
+#include "planners/lookahead_path.hpp"
 #include "planners/trajectory.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/reference_least_time.hpp"
@@ -33,21 +34,6 @@ double around_disc(double px, double py, double ox, double oy, double a) {
   const double arc = angle - std::acos(a / dp) - std::acos(a / dc);
   if (arc <= 0) return std::hypot(cx - px, cy - py) - kTarget.radius_m;
   return std::sqrt(dp * dp - a * a) + std::sqrt(dc * dc - a * a) + a * arc - kTarget.radius_m;
-}
-
-FlowField island_flow(double u) {
-  FlowField f = test::uniform_flow(101, 101, 100.0, {0.0, 8 * 3600.0}, [u](double) {
-    return std::pair<double, double>{u, 0.0};
-  });
-  // The island by its true outline: the clearance is the distance to the circle.
-  for (std::size_t k = 0; k < 2; ++k)
-    for (int j = 0; j < 101; ++j)
-      for (int i = 0; i < 101; ++i) {
-        const double d = std::hypot(f.grid.x(i) - 5000, f.grid.y(j) - 5000) - 1000;
-        f.clearance_m.push_back(static_cast<float>(d));
-      }
-  f.flags_from_clearance();
-  return f;
 }
 
 // y where the path crosses x = 5000 (the island's meridian).
@@ -98,6 +84,16 @@ TEST_CASE("in a uniform steady current the optimal path is the exact straight li
     for (std::size_t k = 1; k < t.points.size(); ++k) CHECK(t.points[k].time > t.points[k - 1].time);
     CHECK(t.points.front().time == t0);
     CHECK(t.points.back().time == t.arrival);
+    // The look-ahead path (planners/lookahead_path.hpp) too: never quicker than the exact
+    // time; headings every 3.75 degrees, re-decided every 100 s, lose little of it.
+    const Trajectory ahead = lookahead_path(value, current, kTarget, t0, x0, y0, r, 6 * 3600.0);
+    REQUIRE(ahead.status == TrajectoryStatus::reached);
+    CAPTURE(ahead.travel_time_s());
+    CHECK(ahead.travel_time_s() >= T * (1 - 1e-6));
+    CHECK(ahead.travel_time_s() <= 1.005 * T);
+    CHECK(ahead.expected_time_s == t.expected_time_s);
+    CHECK(std::hypot(ahead.points.back().x_m - px, ahead.points.back().y_m - py) < 100.0);
+    CHECK(ahead.points.back().time == ahead.arrival);
   }
 }
 
@@ -140,8 +136,12 @@ TEST_CASE("a path that leaves late in the window is steered by V en route, after
     CHECK(t.expected_time_s < 1.01 * least);
     CHECK(t.travel_time_s() == Approx(t.expected_time_s).epsilon(0.01));
     // Measured 2026-12-20: V 0.14 to 0.27 % below the graph, the paths within 0.05 % of V;
-    // steered by the stale V, 63 %, 10 % and 1.8 % late.
-    const Trajectory s = optimal_trajectory(stale_value, current, kTarget, t0, x0, y0);
+    // steered by the stale V's feedback law, 63 %, 10 % and 1.8 % late. (The look-ahead path,
+    // which flies its legs in the forecast's current, brings the first two under 50 % and 8 % late even so:
+    // the feedback law alone shows what the en-route layers mend.)
+    TrajectoryOptions feedback_only;
+    feedback_only.lookahead = false;
+    const Trajectory s = optimal_trajectory(stale_value, current, kTarget, t0, x0, y0, feedback_only);
     CHECK((s.status != TrajectoryStatus::reached || s.travel_time_s() > stale_at_least * t.expected_time_s));
   }
 }
@@ -150,7 +150,7 @@ TEST_CASE("paths along a shore read V as the solver did, over the cut cells' sho
   // Case 4, still water: from starts in cells the island's shoreline cuts, the way runs along
   // the shore. There V is the solver's own interpolation over the shore points; a plane fitted
   // to the water nodes (without them) extrapolates below what any path can do.
-  const FlowField flow = island_flow(0.0);
+  const FlowField flow = test::island_flow(0.0);
   const ValueFunction V = solve(flow, 1.0, 2 * 3600.0, 4 * 3600.0);
   REQUIRE(!V.shore_edges.empty());
   REQUIRE(V.shore_seconds.size() == V.kept_layers() * V.shore_edges.size());
@@ -173,7 +173,7 @@ TEST_CASE("paths along a shore read V as the solver did, over the cut cells' sho
 }
 
 TEST_CASE("departures from which the target cannot be reached say so and give no path") {
-  const FlowField flow = island_flow(0.0);
+  const FlowField flow = test::island_flow(0.0);
   // No arrival margin: from far away, the last departures cannot arrive in time.
   const ValueFunction V = solve(flow, 1.0, 2 * 3600.0, 0.0);
   const ValueSampler value(V);
@@ -191,7 +191,7 @@ TEST_CASE("departures from which the target cannot be reached say so and give no
 TEST_CASE("paths from either side of the splitting line pass on different sides of an island") {
   for (const double u : {0.0, 0.3}) {
     INFO("current " << u << " m/s east");
-    const FlowField flow = island_flow(u);
+    const FlowField flow = test::island_flow(u);
     const ValueFunction V = solve(flow, 1.0, 2 * 3600.0, 4 * 3600.0);
     const ValueSampler value(V);
     const CurrentSampler current(flow);

@@ -475,7 +475,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 95.2 % and 89.9 % on 2026-12-21 (evening), the fallback step judging its heading four steps
+    // 97.4 % and 93.4 % on 2026-12-22, with the final approach's handovers to later layers
+    // (96.9 % and 90.4 % without the look-ahead path, 95.2 % and 89.9 % without either, planners/
+    // lookahead_path.hpp); on 2026-12-21 (evening), the fallback step judging its heading four steps
     // ahead by a midpoint step (95 % and 89 %, the worst +8 % and +6 %, three steps straight
     // ahead; 91 % and 80 %, the worst +205 % and +110 %, one step ahead; 85 % and 68 %
     // before value.nc kept the en-route layers and shore points; docs/solver.md); the rest next
@@ -483,7 +485,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
     // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
     // paths, crawling along the shore, did not follow; that gap is open (issue 10).
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.90 : 0.87));
+    CHECK(within >= (V->speed_mps > 0.9 ? 0.95 : 0.91));
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
 
@@ -500,9 +502,10 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and 96.15 % with the fallback step judged
-    // three steps straight ahead, 94.9 % and 87.3 % one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.97 : 0.96));
+    // 99.25 % and 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
+    // 97.6 % with the handovers alone); 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and
+    // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.985 : 0.975));
   }
   std::fflush(stdout);
 

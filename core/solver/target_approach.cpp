@@ -114,6 +114,9 @@ class TargetApproach::Flight {
   double cost() const { return cost_; }
   double miss() const { return miss_; }
   double handed() const { return handed_; }
+  UtcSeconds handed_t() const { return handed_t_; }
+  // The flight ends at time t, its cost the time flown (a handover law's flight to its layer).
+  void stop_at(UtcSeconds t) { stop_ = t; }
 
   // One integration step; false once the try has ended.
   bool step() { return start_step() && to_midpoint() && end_step(); }
@@ -171,7 +174,7 @@ class TargetApproach::Flight {
       const double f = std::clamp((later[next_layer_].t - t_) / h, 0.0, 1.0);
       const double cost =
           opt.cost_rate * (later[next_layer_].t - t0_) + a.handover_value(later[next_layer_], x_ + f * mx, y_ + f * my);
-      handed_ = std::min(handed_, cost);
+      if (cost < handed_) handed_ = cost, handed_t_ = later[next_layer_].t;
     }
     if (ex * ex + ey * ey <= R * R) {
       // Into the disc within this step: the entry along the straight move.
@@ -183,6 +186,12 @@ class TargetApproach::Flight {
       if (!(cost < limit_)) return give_up();
       if (path_) path_->push_back({t0_ + tau, x_ + f * mx, y_ + f * my, hx_, hy_});
       cost_ = cost, miss_ = 0, flying_ = false;
+      return false;
+    }
+    if (t_ + h >= stop_) {
+      const double f = std::clamp((stop_ - t_) / h, 0.0, 1.0);
+      if (path_) path_->push_back({stop_, x_ + f * mx, y_ + f * my, hx_, hy_});
+      cost_ = opt.cost_rate * (stop_ - t0_), miss_ = 0, flying_ = false;
       return false;
     }
     x_ += mx, y_ += my, t_ += h;
@@ -201,7 +210,7 @@ class TargetApproach::Flight {
   const std::vector<LaterLayer>* later_ = nullptr;
   std::vector<ApproachPoint>* path_ = nullptr;
   ForwardBracket bracket_{kNoTimes};
-  UtcSeconds t0_ = 0, t_ = 0;
+  UtcSeconds t0_ = 0, t_ = 0, stop_ = kInf, handed_t_ = 0;
   double x_ = 0, y_ = 0, limit_ = 0, hx_ = 1, hy_ = 0, turn_c_ = 1, turn_s_ = 0;
   double free_m_ = 0, since_check_s_ = 0, least_d2_ = kInf;
   double dx_ = 0, dy_ = 0, d2_ = 0, xm_ = 0, ym_ = 0, mx_ = 0, my_ = 0;  // within a step
@@ -213,19 +222,23 @@ class TargetApproach::Flight {
 
 double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, double rate, double limit,
                            double& miss, const std::vector<LaterLayer>& later, double& handed,
-                           std::vector<ApproachPoint>* path) const {
-  Flight f(*this, t0, x, y, theta0, rate, limit, later, path);
+                           UtcSeconds& handed_t) const {
+  Flight f(*this, t0, x, y, theta0, rate, limit, later, nullptr);
   while (f.step()) {
   }
-  miss = f.miss(), handed = f.handed();
+  miss = f.miss(), handed = f.handed(), handed_t = f.handed_t();
   return f.cost();
 }
 
 bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                              std::vector<ApproachPoint>& path) const {
   std::vector<ApproachPoint> flown;
-  double miss, handed;
-  if (!(fly(t, x, y, law.theta0_deg, law.rate_deg_s, limit, miss, {}, handed, &flown) < kInf)) return false;
+  const std::vector<LaterLayer> none;
+  Flight f(*this, t, x, y, law.theta0_deg, law.rate_deg_s, limit, none, &flown);
+  if (law.hands_over) f.stop_at(law.handover_t);
+  while (f.step()) {
+  }
+  if (!(f.cost() < kInf)) return false;
   path.insert(path.end(), flown.begin(), flown.end());
   return true;
 }
@@ -246,11 +259,12 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
   const double limit0 = std::min(bound, cap);
   double best = kInf, b0 = 0, b1 = 0;
   double handover = kInf, h0 = 0, h1 = 0;
+  UtcSeconds handover_t = 0;
   // The limit a try flies to: the best so far once one has arrived.
   auto limit_now = [&] { return best < kMissed ? std::min(best, cap) : cap; };
   // The score of a try (cost, or kMissed + its closest approach), the best kept.
-  auto keep = [&](double th, double rate, double c, double miss, double handed) {
-    if (handed < handover) handover = handed, h0 = th, h1 = rate;
+  auto keep = [&](double th, double rate, double c, double miss, double handed, UtcSeconds handed_t) {
+    if (handed < handover) handover = handed, h0 = th, h1 = rate, handover_t = handed_t;
     const double score = c < kInf ? c : kMissed + miss;
     if (score < best) best = score, b0 = th, b1 = rate;
     return score;
@@ -279,9 +293,11 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
       for (std::size_t k = 0; k < m; ++k) {
         const Try& a = tries[s + k];
         double c = lanes[k].cost(), miss = lanes[k].miss(), handed = lanes[k].handed();
+        UtcSeconds handed_t = lanes[k].handed_t();
         const double own = limit_now();
-        if (own != limit && !(c < own * (1 - 1e-9))) c = fly(t, x, y, a.theta0, a.rate, own, miss, later, handed);
-        scores[s + k] = keep(a.theta0, a.rate, c, miss, handed);
+        if (own != limit && !(c < own * (1 - 1e-9)))
+          c = fly(t, x, y, a.theta0, a.rate, own, miss, later, handed, handed_t);
+        scores[s + k] = keep(a.theta0, a.rate, c, miss, handed, handed_t);
       }
     }
   };
@@ -328,9 +344,10 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
     if (starts.size() > 2) starts.resize(2);
     for (const Start& s : starts) pattern_search(s.th, s.rate, s.score, 360.0 / opt_.headings, 0.5 * opt_.rate_deg_s, 6);
   }
-  if (handover < best) best = handover, b0 = h0, b1 = h1;
+  const bool hands_over = handover < best;
+  if (hands_over) best = handover, b0 = h0, b1 = h1;
   if (!(best < limit0)) return bound;
-  if (found) *found = {b0, b1, true};
+  if (found) *found = {b0, b1, true, hands_over, hands_over ? handover_t : 0};
   return best;
 }
 

@@ -44,6 +44,11 @@ struct ApproachOptions {
 struct ApproachLaw {
   double theta0_deg = 0, rate_deg_s = 0;
   bool known = false;
+  // A law whose best cost hands over to a later layer (best_cost's `later`) instead of
+  // entering the disc: the layer's time. The law is then flown to it (path_of), and a path
+  // goes on from there steered by that layer.
+  bool hands_over = false;
+  UtcSeconds handover_t = 0;
 };
 
 // A departure layer of V already marched (later than the approach's start): a try may hand
@@ -67,6 +72,8 @@ class TargetApproach {
                  const ApproachOptions& options = {}, double max_speed_mps = -1);
   // The path of `law` from (t, x, y) into the disc, a point per integration step and the
   // entry last; false (and `path` unchanged) when it does not arrive within `limit` seconds.
+  // A law that hands over is flown to its handover time instead, the point there last (or
+  // into the disc, if it enters it on the way).
   bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                std::vector<ApproachPoint>& path) const;
   double reach_m() const { return opt_.reach_m; }
@@ -92,7 +99,7 @@ class TargetApproach {
   };
   static constexpr std::size_t kLanes = 4;  // tries flown side by side (best_cost)
   double fly(UtcSeconds t, double x, double y, double theta0, double rate, double limit, double& miss,
-             const std::vector<LaterLayer>& later, double& handed, std::vector<ApproachPoint>* path = nullptr) const;
+             const std::vector<LaterLayer>& later, double& handed, UtcSeconds& handed_t) const;
   double handover_value(const LaterLayer& layer, double x, double y) const;
   CurrentSampler sampler_;
   TargetDisc target_;

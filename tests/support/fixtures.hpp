@@ -62,6 +62,19 @@ FlowField uniform_flow(int nx, int ny, double h, const std::vector<double>& time
   return f;
 }
 
+// Exact case 4's island: a disc of radius 1 km at (5 km, 5 km) by its true outline (the
+// clearance is the distance to the circle) on a 101 x 101 grid of 100 m, in a steady current
+// of u m/s east, over 8 h.
+inline FlowField island_flow(double u) {
+  FlowField f = uniform_flow(101, 101, 100.0, {0.0, 8 * 3600.0}, [u](double) { return std::pair<double, double>{u, 0.0}; });
+  for (std::size_t k = 0; k < f.times.size(); ++k)
+    for (int j = 0; j < f.grid.ny; ++j)
+      for (int i = 0; i < f.grid.nx; ++i)
+        f.clearance_m.push_back(static_cast<float>(std::hypot(f.grid.x(i) - 5000, f.grid.y(j) - 5000) - 1000));
+  f.flags_from_clearance();
+  return f;
+}
+
 // Exact case 2's tidal current (tests/support/exact_solutions.hpp) on an n x n grid of spacing h,
 // sampled at `times`.
 template <class Tide>

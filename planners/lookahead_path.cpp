@@ -1,0 +1,108 @@
+#include "planners/lookahead_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/plane_length.hpp"
+#include "planners/trajectory.hpp"
+
+namespace tideplan {
+namespace {
+
+struct Leg {
+  bool flown = false;   // false: aground, off the grid
+  bool reached = false;  // into the disc at (t, x, y)
+  UtcSeconds t = 0;
+  double x = 0, y = 0, length_m = 0;
+};
+
+// A heading (hx, hy) held from (t, x, y) for `duration` s by midpoint steps of at most `step_m`
+// over ground, each leg clear of land when flown (path_leg_clear), ending early in the disc.
+// `visit(t, x, y, sog, length)`: each step's start, its speed over ground and the distance
+// flown before it, for the path's points.
+template <class Visit>
+Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double r, UtcSeconds t, double x,
+                 double y, double hx, double hy, double duration, double step_m, Visit visit) {
+  Leg leg{true, false, t, x, y, 0};
+  const UtcSeconds end = t + duration;
+  double here = std::numeric_limits<double>::quiet_NaN();
+  while (leg.t < end - 1e-9) {
+    double u, v, um, vm;
+    if (!current.current(leg.t, leg.x, leg.y, u, v)) return {};
+    const double dt = std::min(step_m / (r + length(u, v)), end - leg.t);
+    const double xm = leg.x + 0.5 * dt * (u + r * hx), ym = leg.y + 0.5 * dt * (v + r * hy);
+    if (!current.current(leg.t + 0.5 * dt, xm, ym, um, vm)) return {};
+    const double xf = leg.x + dt * (um + r * hx), yf = leg.y + dt * (vm + r * hy);
+    double there;
+    if (!path_leg_clear(current, leg.t, leg.t + dt, leg.x, leg.y, xf, yf, here, &there)) return {};
+    const double sx = xf - leg.x, sy = yf - leg.y, seg = length(sx, sy);
+    if (target.contains(xf, yf)) {  // where the step meets the circle
+      const double f = target.entry_fraction(leg.x, leg.y, sx, sy);
+      visit(leg.t, leg.x, leg.y, seg / dt, leg.length_m);
+      return {true, true, leg.t + f * dt, leg.x + f * sx, leg.y + f * sy, leg.length_m + f * seg};
+    }
+    visit(leg.t, leg.x, leg.y, seg / dt, leg.length_m);
+    leg = {true, false, leg.t + dt, xf, yf, leg.length_m + seg};
+    here = there;
+  }
+  return leg;
+}
+
+}  // namespace
+
+Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                          UtcSeconds t0, double x0, double y0, double r, double limit_s,
+                          const LookaheadOptions& options) {
+  Trajectory tr;
+  tr.departure = t0;
+  const ValueFunction& vf = value.value_function();
+  const double step_m = options.step_length_m > 0 ? options.step_length_m : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
+  const auto V0 = value.value_near_front(t0, x0, y0);
+  if (!V0) return tr;
+  tr.expected_time_s = *V0;
+  tr.status = TrajectoryStatus::lost;
+  auto ignore = [](UtcSeconds, double, double, double, double) {};
+  UtcSeconds t = t0;
+  double x = x0, y = y0;
+  while (t < t0 + limit_s) {
+    // The best heading over the look-ahead, or over half of it where no leg that long is clear
+    // (along a bank), down to a single step.
+    double best = INFINITY, bx = 1, by = 0, redecide = options.redecide_s;
+    for (double ahead = options.lookahead_s; !(best < INFINITY) && ahead >= 0.5 * options.redecide_s; ahead *= 0.5) {
+      redecide = std::min(options.redecide_s, ahead);
+      for (int k = 0; k < options.headings; ++k) {
+        const double a = 2 * std::numbers::pi * k / options.headings, hx = std::cos(a), hy = std::sin(a);
+        const Leg leg = hold_heading(current, target, r, t, x, y, hx, hy, ahead, step_m, ignore);
+        if (!leg.flown) continue;
+        double cost = leg.t - t;
+        if (!leg.reached) {
+          const auto later = value.value_near_front(leg.t, leg.x, leg.y);
+          if (!later) continue;
+          cost += *later;
+        }
+        if (cost < best) best = cost, bx = hx, by = hy;
+      }
+    }
+    if (!(best < INFINITY)) return tr;
+    const double heading = compass_heading_deg(bx, by);
+    const double travelled = tr.path_length_m;
+    const Leg leg = hold_heading(current, target, r, t, x, y, bx, by, redecide, step_m,
+                                 [&](UtcSeconds tp, double xp, double yp, double sog, double s) {
+                                   if (options.record_points) tr.points.push_back({tp, xp, yp, heading, sog, travelled + s});
+                                 });
+    if (!leg.flown) return tr;
+    tr.path_length_m += leg.length_m;
+    t = leg.t, x = leg.x, y = leg.y;
+    if (leg.reached) {
+      if (options.record_points) tr.points.push_back({t, x, y, heading, tr.points.back().speed_over_ground_mps, tr.path_length_m});
+      tr.arrival = t;
+      tr.status = TrajectoryStatus::reached;
+      return tr;
+    }
+  }
+  return tr;
+}
+
+}  // namespace tideplan

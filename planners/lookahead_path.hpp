@@ -1,0 +1,34 @@
+#pragma once
+// A second way to steer by V: the solver's own dynamic-programming step, on a receding
+// horizon. At each decision the vehicle takes the heading whose leg, held for `lookahead_s`
+// in the forecast current, leads to the least lookahead_s + V(t + lookahead_s, end) (or into the
+// disc sooner), and flies it for `redecide_s` before deciding again.
+//
+// Where V's gradient is no guide (next to the disc, where a current as strong as the vehicle
+// leaves a narrow cone of ground tracks into it, and along the flats), the feedback law's
+// path can miss by minutes what V promises; V differences over a leg of two solver steps are
+// the ones the solver itself compared. optimal_trajectory flies this path where its feedback
+// path misses V and keeps the quicker (docs/planners.md, "Look-ahead paths").
+#include "core/flow/current_sampler.hpp"
+#include "core/products/trajectories.hpp"
+#include "core/target.hpp"
+#include "planners/value_sampler.hpp"
+
+namespace tideplan {
+
+struct LookaheadOptions {
+  // Sado (100 m cells, 200 s solver steps), 0.7 m/s, the reference test's samples within 1 %
+  // of V as the only path: 400 s ahead 90.8 %, 200 s 86.0 %, 600 s 86.0 %, 800 s 76.3 %;
+  // re-deciding every 100 s 90.8 %, 50 s 88.6 %, 150 s 90.8 %; 96 headings 90.8 %, 48 88.2 %.
+  double lookahead_s = 400;
+  double redecide_s = 100;
+  int headings = 96;
+  double step_length_m = 0;  // integration step over ground; 0 = half a grid cell
+  bool record_points = true;
+};
+
+Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
+                          UtcSeconds t0, double x0, double y0, double speed_mps, double limit_s,
+                          const LookaheadOptions& options = {});
+
+}  // namespace tideplan
