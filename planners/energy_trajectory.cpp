@@ -9,6 +9,7 @@
 #include "core/plane_length.hpp"
 #include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
+#include "planners/lookahead_path.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -252,12 +253,14 @@ EnergyPath energy_steered_path(const ValueSampler& energy, const CurrentSampler&
   return out;
 }
 
-}  // namespace
+// A path over E by more than this share tries the look-ahead path on E too (2026-12-22: 31 of the
+// 334 sado-energy test paths).
+constexpr double kLookaheadWhenOver = 0.005;
 
-EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
-                             UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach,
-                             const FullSpeedPlan* full_speed) {
-  EnergyPath out = energy_steered_path(energy, current, target, t0, x0, y0, final_approach);
+// The full-speed plan (FullSpeedPlan) where it uses less than `out`, E's own path.
+EnergyPath full_speed_if_cheaper(EnergyPath out, const ValueSampler& energy, const CurrentSampler& current,
+                                 const TargetDisc& target, UtcSeconds t0, double x0, double y0,
+                                 const FullSpeedPlan* full_speed) {
   if (!full_speed || out.path.status == TrajectoryStatus::unreachable) return out;
   const RunningCost& cost = energy.value_function().cost;
   TrajectoryOptions o;
@@ -274,6 +277,28 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   }
   fast.expected_time_s = out.path.expected_time_s;
   out.path = std::move(fast);
+  out.energy_used_j = used;
+  return out;
+}
+
+}  // namespace
+
+EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& current, const TargetDisc& target,
+                             UtcSeconds t0, double x0, double y0, const TargetApproach* final_approach,
+                             const FullSpeedPlan* full_speed) {
+  EnergyPath out = full_speed_if_cheaper(energy_steered_path(energy, current, target, t0, x0, y0, final_approach),
+                                         energy, current, target, t0, x0, y0, full_speed);
+  if (out.path.status == TrajectoryStatus::unreachable) return out;
+  // Where both miss E, the look-ahead path on E (planners/lookahead_path.hpp), the cheaper kept.
+  const bool reached = out.path.status == TrajectoryStatus::reached;
+  if (reached && out.energy_used_j <= (1 + kLookaheadWhenOver) * out.expected_energy_j) return out;
+  const ValueFunction& vf = energy.value_function();
+  Trajectory ahead = lookahead_path(energy, current, target, t0, x0, y0, vf.cost, vf.horizon_end - t0);
+  if (ahead.status != TrajectoryStatus::reached || ahead.points.empty()) return out;
+  const double used = ahead.points.back().energy_used_j;
+  if (reached && !(used < out.energy_used_j)) return out;
+  ahead.expected_time_s = out.path.expected_time_s;
+  out.path = std::move(ahead);
   out.energy_used_j = used;
   return out;
 }

@@ -15,7 +15,9 @@
 // guide: along a bank E's differences over a cell are partly its interpolation's, and the
 // feedback law on E crept along the shore, using 1-3 % more than E where V's path from the same
 // place arrives within 0.2 % of V. So that path is flown too, when given, and of the two the one
-// that uses less is kept (both are paths the vehicle can fly).
+// that uses less is kept (both are paths the vehicle can fly). Where both use more than E by
+// over half a per cent, the look-ahead path on E (planners/lookahead_path.hpp: the solver's
+// update over heading and speed on a receding horizon) is flown too, and kept where cheaper.
 #include "core/flow/current_sampler.hpp"
 #include "core/solver/target_approach.hpp"
 #include "core/products/trajectories.hpp"

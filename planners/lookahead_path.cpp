@@ -53,50 +53,60 @@ Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double
 }  // namespace
 
 Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
-                          UtcSeconds t0, double x0, double y0, double r, double limit_s,
+                          UtcSeconds t0, double x0, double y0, const RunningCost& cost, double limit_s,
                           const LookaheadOptions& options) {
   Trajectory tr;
   tr.departure = t0;
   const ValueFunction& vf = value.value_function();
   const double step_m = options.step_length_m > 0 ? options.step_length_m : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
+  const bool priced = !cost.is_minimum_time();  // points carry speed and cost
   const auto V0 = value.value_near_front(t0, x0, y0);
   if (!V0) return tr;
   tr.expected_time_s = *V0;
   tr.status = TrajectoryStatus::lost;
   auto ignore = [](UtcSeconds, double, double, double, double) {};
   UtcSeconds t = t0;
-  double x = x0, y = y0;
+  double x = x0, y = y0, used = 0;
   while (t < t0 + limit_s) {
-    // The best heading over the look-ahead, or over half of it where no leg that long is clear
-    // (along a bank), down to a single step.
+    // The best heading and speed over the look-ahead, or over half of it where no leg that
+    // long is clear (along a bank), down to half the re-decision interval.
     double best = INFINITY, bx = 1, by = 0, redecide = options.redecide_s;
+    std::size_t bs = 0;
     for (double ahead = options.lookahead_s; !(best < INFINITY) && ahead >= 0.5 * options.redecide_s; ahead *= 0.5) {
       redecide = std::min(options.redecide_s, ahead);
-      for (int k = 0; k < options.headings; ++k) {
-        const double a = 2 * std::numbers::pi * k / options.headings, hx = std::cos(a), hy = std::sin(a);
-        const Leg leg = hold_heading(current, target, r, t, x, y, hx, hy, ahead, step_m, ignore);
-        if (!leg.flown) continue;
-        double cost = leg.t - t;
-        if (!leg.reached) {
-          const auto later = value.value_near_front(leg.t, leg.x, leg.y);
-          if (!later) continue;
-          cost += *later;
+      for (std::size_t s = 0; s < cost.count(); ++s)
+        for (int k = 0; k < options.headings; ++k) {
+          const double a = 2 * std::numbers::pi * k / options.headings, hx = std::cos(a), hy = std::sin(a);
+          const Leg leg = hold_heading(current, target, cost.speeds_mps[s], t, x, y, hx, hy, ahead, step_m, ignore);
+          if (!leg.flown) continue;
+          double c = cost.rates[s] * (leg.t - t);
+          if (!leg.reached) {
+            const auto later = value.value_near_front(leg.t, leg.x, leg.y);
+            if (!later) continue;
+            c += *later;
+          }
+          if (c < best) best = c, bx = hx, by = hy, bs = s;
         }
-        if (cost < best) best = cost, bx = hx, by = hy;
-      }
     }
     if (!(best < INFINITY)) return tr;
-    const double heading = compass_heading_deg(bx, by);
-    const double travelled = tr.path_length_m;
-    const Leg leg = hold_heading(current, target, r, t, x, y, bx, by, redecide, step_m,
-                                 [&](UtcSeconds tp, double xp, double yp, double sog, double s) {
-                                   if (options.record_points) tr.points.push_back({tp, xp, yp, heading, sog, travelled + s});
-                                 });
+    const double heading = compass_heading_deg(bx, by), speed = cost.speeds_mps[bs], rate = cost.rates[bs];
+    const double travelled = tr.path_length_m, used_before = used;
+    const UtcSeconds start = t;
+    auto record = [&](UtcSeconds tp, double xp, double yp, double sog, double s) {
+      if (!options.record_points) return;
+      tr.points.push_back({tp, xp, yp, heading, sog, travelled + s});
+      if (priced) tr.points.back().speed_through_water_mps = speed, tr.points.back().energy_used_j = used_before + rate * (tp - start);
+    };
+    const Leg leg = hold_heading(current, target, speed, t, x, y, bx, by, redecide, step_m, record);
     if (!leg.flown) return tr;
     tr.path_length_m += leg.length_m;
+    used += rate * (leg.t - start);
     t = leg.t, x = leg.x, y = leg.y;
     if (leg.reached) {
-      if (options.record_points) tr.points.push_back({t, x, y, heading, tr.points.back().speed_over_ground_mps, tr.path_length_m});
+      if (options.record_points) {
+        const double sog = tr.points.back().speed_over_ground_mps;
+        record(t, x, y, sog, leg.length_m);
+      }
       tr.arrival = t;
       tr.status = TrajectoryStatus::reached;
       return tr;

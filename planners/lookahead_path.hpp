@@ -1,16 +1,19 @@
 #pragma once
 // A second way to steer by V: the solver's own dynamic-programming step, on a receding
-// horizon. At each decision the vehicle takes the heading whose leg, held for `lookahead_s`
-// in the forecast current, leads to the least lookahead_s + V(t + lookahead_s, end) (or into the
-// disc sooner), and flies it for `redecide_s` before deciding again.
+// horizon. At each decision the vehicle takes the heading (and, choosing its speed, the speed)
+// whose leg, held for `lookahead_s` in the forecast current, leads to the least
+// c(s) lookahead_s + V(t + lookahead_s, end) (or into the disc sooner), and flies it for
+// `redecide_s` before deciding again; c(s) the running cost per second (1 for minimum time).
 //
 // Where V's gradient is no guide (next to the disc, where a current as strong as the vehicle
 // leaves a narrow cone of ground tracks into it, and along the flats), the feedback law's
 // path can miss by minutes what V promises; V differences over a leg of two solver steps are
 // the ones the solver itself compared. optimal_trajectory flies this path where its feedback
-// path misses V and keeps the quicker (docs/planners.md, "Look-ahead paths").
+// path misses V and keeps the quicker, least_energy_path where its paths miss E and keeps the
+// cheaper (docs/planners.md, "Look-ahead paths").
 #include "core/flow/current_sampler.hpp"
 #include "core/products/trajectories.hpp"
+#include "core/running_cost.hpp"
 #include "core/target.hpp"
 #include "planners/value_sampler.hpp"
 
@@ -27,8 +30,12 @@ struct LookaheadOptions {
   bool record_points = true;
 };
 
+// `cost`: the speeds the vehicle may choose and their rates, as V was solved with
+// (RunningCost::minimum_time(r) for a least-time V). Of a cost other than time, the points
+// carry the speed through the water and the cost used so far (energy_used_j). The path is lost
+// when it has not arrived after limit_s.
 Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
-                          UtcSeconds t0, double x0, double y0, double speed_mps, double limit_s,
+                          UtcSeconds t0, double x0, double y0, const RunningCost& cost, double limit_s,
                           const LookaheadOptions& options = {});
 
 }  // namespace tideplan

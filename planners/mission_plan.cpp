@@ -59,7 +59,11 @@ MissionPlan plan_mission(const std::vector<ValueSampler>& stages, const Mission&
     const TargetDisc& disc = recovery ? mission.recovery : mission.sites[k].disc;
     MissionLeg leg;
     const bool fastest = !recovery && fastest_legs && k < fastest_legs->size() && mission.sites[k].may_wait;
-    leg.path = optimal_trajectory(fastest ? (*fastest_legs)[k] : stages[k], current, disc, t, x, y);
+    // A stage's V counts the rest of the mission from its disc; the look-ahead path prices an
+    // arrival by its time alone, so it flies only the fastest legs (planners/lookahead_path.hpp).
+    TrajectoryOptions options;
+    options.lookahead = fastest;
+    leg.path = optimal_trajectory(fastest ? (*fastest_legs)[k] : stages[k], current, disc, t, x, y, options);
     if (leg.path.status != TrajectoryStatus::reached) return lost(std::move(leg));
     const UtcSeconds arrival = leg.path.arrival;
     if (recovery) {

@@ -186,7 +186,8 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   LookaheadOptions lo;
   lo.step_length_m = options.step_length_m;
   lo.record_points = options.record_points;
-  Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, vf.speed_mps, 1.5 * tr.expected_time_s + 3600, lo);
+  Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps),
+                                    1.5 * tr.expected_time_s + 3600, lo);
   const bool quicker = ahead.status == TrajectoryStatus::reached &&
                        (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival);
   return quicker ? ahead : tr;

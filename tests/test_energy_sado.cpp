@@ -106,18 +106,19 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::sort(off.begin(), off.end());
     REQUIRE(off.size() >= 100);
     const double within = double(std::count_if(off.begin(), off.end(), [](double d) { return std::fabs(d) <= 0.01; })) / off.size();
-    std::printf("sado-energy: %zu energy paths (E's, or the full-speed plan V steers where cheaper): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
+    std::printf("sado-energy: %zu energy paths (E's, the full-speed plan V steers or the look-ahead on E, the cheapest): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 97.3 % (325 of 334) within 1 %, 95th percentile +0.83 %, worst +2.3 % on 2026-12-21 (late night),
-    // with the full-speed plan V steers flown beside E's and the cheaper kept (docs/energy.md); 95.5 %,
+    // 98.2 % (328 of 334) within 1 %, 95th percentile +0.70 %, worst +2.0 % on 2026-12-22, with the
+    // look-ahead path on E where both below miss E by over 0.5 % (planners/lookahead_path.hpp);
+    // 97.3 % (325 of 334), +0.83 % and +2.3 % on 2026-12-21 (late night), with the full-speed plan V steers flown beside E's and the cheaper kept (docs/energy.md); 95.5 %,
     // +0.98 % and +2.7 % in the evening, each five-minute piece checked against E (flown at every
     // speed where it comes out over E) and the feedback law's fallback judged four steps ahead
     // (docs/planners.md); 92 %, +1.4 % and +4.9 % before; 84 %, +2.3 % and +16 % with the DP step's
     // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices.
     // The rest: paths of hours along banks where E is below full speed's cost, and next to the
     // disc where E is above the flown approach. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.95);
+    CHECK(within >= 0.97);
     CHECK(off[off.size() * 19 / 20] <= 0.02);
     CHECK(off.back() <= 0.05);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate

@@ -4,11 +4,13 @@
 // per second, the minimum-time V.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/solver/value_solver.hpp"
 #include "planners/energy_trajectory.hpp"
+#include "planners/lookahead_path.hpp"
 #include "tests/support/error_stats.hpp"
 #include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"
@@ -153,4 +155,39 @@ TEST_CASE("energy: paths steered by E use the energy E predicts", "[energy][traj
   CHECK(n == 10);
   std::printf("energy paths: used within %.2f %% of E, at most %.2f %% above the exact least energy\n", 100 * worst,
               100 * worst_exact);
+}
+
+TEST_CASE("energy: the look-ahead path on E uses the energy E predicts, at the candidate speeds",
+          "[energy][trajectory]") {
+  // planners/lookahead_path.hpp with E's running cost: heading and speed on a receding horizon.
+  const Case c(0.25, -0.1);
+  const RunningCost cost = RunningCost::energy(PowerModel{}, 0.5, 1.2, 8, 0.0);
+  const ValueFunction E = solve_value_function(c.flow, c.target, cost, c.window, SolverSettings{});
+  const CurrentSampler current(c.flow);
+  const ValueSampler sampler(E, &current);
+  double worst = 0;
+  for (auto [x, y] : {std::pair{2500.0, 5000.0}, {6000.0, 1500.0}, {9000.0, 8000.0}, {7300.0, 5400.0}}) {
+    const Trajectory p = lookahead_path(sampler, current, c.target, 0, x, y, cost, E.horizon_end);
+    const double exact = exact_energy_uniform(x, y, 6000, 5000, 100, c.wx, c.wy, cost.speeds_mps, cost.rates);
+    REQUIRE(p.status == TrajectoryStatus::reached);
+    REQUIRE(p.points.size() >= 2);
+    const double used = p.points.back().energy_used_j, predicted = *sampler.value(0, x, y);
+    INFO("from (" << x << ", " << y << "): used " << used << " J, E " << predicted << " J, exact " << exact << " J");
+    CHECK(std::fabs(used - predicted) <= 0.01 * predicted);
+    CHECK(used >= 0.995 * exact);
+    worst = std::max(worst, std::fabs(used - predicted) / predicted);
+    // The schedule: each point at a candidate speed, the energy used rising by that speed's rate.
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const TrajectoryPoint& q = p.points[k];
+      const auto s = std::find_if(cost.speeds_mps.begin(), cost.speeds_mps.end(),
+                                  [&](double v) { return v == q.speed_through_water_mps; });
+      REQUIRE(s != cost.speeds_mps.end());
+      if (k + 1 < p.points.size()) {
+        const double rate = cost.rates[s - cost.speeds_mps.begin()];
+        CHECK(p.points[k + 1].energy_used_j - q.energy_used_j ==
+              Approx(rate * (p.points[k + 1].time - q.time)).epsilon(1e-9));
+      }
+    }
+  }
+  std::printf("look-ahead paths on E: used within %.2f %% of E\n", 100 * worst);
 }

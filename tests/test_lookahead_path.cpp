@@ -46,7 +46,7 @@ TEST_CASE("round a disc obstacle in still water the look-ahead path is the short
   const CurrentSampler current(flow);
   for (const double y0 : {4850.0, 5150.0, 3500.0}) {
     INFO("departure (1500, " << y0 << ")");
-    const Trajectory t = lookahead_path(value, current, kTarget, 0, 1500, y0, 1.0, 6 * 3600.0);
+    const Trajectory t = lookahead_path(value, current, kTarget, 0, 1500, y0, RunningCost::minimum_time(1.0), 6 * 3600.0);
     REQUIRE(t.status == TrajectoryStatus::reached);
     // Case 4: tangent, arc, tangent (exact-solutions.md).
     const double px = 1500 - 5000, py = y0 - 5000, cx = kTarget.x_m - 5000, cy = kTarget.y_m - 5000, a = 1000;
@@ -79,7 +79,7 @@ TEST_CASE("optimal_trajectory keeps the quicker of the feedback path and the loo
     TrajectoryOptions only_feedback;
     only_feedback.lookahead = false;
     const Trajectory feedback = optimal_trajectory(value, current, kTarget, 0, x0, y0, only_feedback);
-    const Trajectory ahead = lookahead_path(value, current, kTarget, 0, x0, y0, 1.0, 6 * 3600.0);
+    const Trajectory ahead = lookahead_path(value, current, kTarget, 0, x0, y0, RunningCost::minimum_time(1.0), 6 * 3600.0);
     const Trajectory kept = optimal_trajectory(value, current, kTarget, 0, x0, y0);
     REQUIRE(feedback.status == TrajectoryStatus::reached);
     REQUIRE(kept.status == TrajectoryStatus::reached);

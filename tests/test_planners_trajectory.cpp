@@ -86,7 +86,7 @@ TEST_CASE("in a uniform steady current the optimal path is the exact straight li
     CHECK(t.points.back().time == t.arrival);
     // The look-ahead path (planners/lookahead_path.hpp) too: never quicker than the exact
     // time; headings every 3.75 degrees, re-decided every 100 s, lose little of it.
-    const Trajectory ahead = lookahead_path(value, current, kTarget, t0, x0, y0, r, 6 * 3600.0);
+    const Trajectory ahead = lookahead_path(value, current, kTarget, t0, x0, y0, RunningCost::minimum_time(r), 6 * 3600.0);
     REQUIRE(ahead.status == TrajectoryStatus::reached);
     CAPTURE(ahead.travel_time_s());
     CHECK(ahead.travel_time_s() >= T * (1 - 1e-6));
