@@ -82,8 +82,8 @@ constexpr int kHandovers = 4;
 // The solver's approaches hand over to the departure layers within half an hour
 // (core/solver/layer_march.cpp); a path's may, to any kept layer then.
 constexpr double kHandoverWithin_s = 1800;
-// A path later than V by more than this share tries the look-ahead path too: Sado, 0.7 m/s,
-// 2.5 % of the paths from every fifth node (the gain map flies one from every cell).
+// A path later than V by more than this share tries the look-ahead path too: on the Sado job,
+// of the paths from every fifth node, 1.9 % at 1.0 m/s and 11.2 % at 0.7 m/s (2026-12-22).
 constexpr double kLookaheadWhenLate = 0.005;
 
 Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
