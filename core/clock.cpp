@@ -109,9 +109,11 @@ std::optional<double> parse_duration_s(const std::string& text) {
 std::string format_duration(double seconds) {
   const long s = std::lround(std::fabs(seconds));
   char buf[48];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%s%ldh %02ldmin", seconds < 0 ? "-" : "", s / 3600, (s % 3600) / 60);
-  else if (s >= 60)
+  if (s >= 3600) {
+    // To the nearest minute, as the report and its figures write it (2 h 5 min 52 s: "2h 06min").
+    const long minutes = (s + 30) / 60;
+    std::snprintf(buf, sizeof buf, "%s%ldh %02ldmin", seconds < 0 ? "-" : "", minutes / 60, minutes % 60);
+  } else if (s >= 60)
     std::snprintf(buf, sizeof buf, "%s%ldmin %02lds", seconds < 0 ? "-" : "", s / 60, s % 60);
   else
     std::snprintf(buf, sizeof buf, "%s%lds", seconds < 0 ? "-" : "", s);

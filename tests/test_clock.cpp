@@ -31,3 +31,13 @@ TEST_CASE("durations such as 12h, 10min, 90s") {
   // A long digit run that is not a duration is refused in one pass (std::regex took seconds).
   CHECK_FALSE(parse_duration_s(std::string(20000, '1') + " " + std::string(20000, '0') + "h"));
 }
+
+TEST_CASE("durations written for people: to the nearest minute from an hour on, never 60 minutes") {
+  CHECK(format_duration(7551.6) == "2h 06min");  // 2 h 5 min 52 s (the sado-energy plan)
+  CHECK(format_duration(7529) == "2h 05min");
+  CHECK(format_duration(7190) == "2h 00min");    // 1 h 59 min 50 s
+  CHECK(format_duration(3599.6) == "1h 00min");
+  CHECK(format_duration(5400) == "1h 30min");
+  CHECK(format_duration(-139) == "-2min 19s");
+  CHECK(format_duration(59.4) == "59s");
+}

@@ -47,7 +47,8 @@ def energy_map(f, Raster, layer_features, lines):
 
 
 def hours(s):
-    return "%d h %02d min" % (s // 3600, (s % 3600) // 60) if s is not None else "lost"
+    # To the nearest minute, as the report writes it.
+    return "%d h %02d min" % divmod(int(round(s / 60)), 60) if s is not None else "lost"
 
 
 def energy_schedule(f, plt):

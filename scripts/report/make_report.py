@@ -99,8 +99,9 @@ def esc(v):
 def duration(s):
     if s is None:
         return "-"
-    s = float(s)
-    return "%dh %02dmin" % (s // 3600, round(s % 3600 / 60)) if s >= 3600 else "%.0f min" % (s / 60)
+    # To the nearest minute (tideplan's logs too): 7190 s is "2h 00min", never "1h 60min".
+    minutes = int(round(float(s) / 60))
+    return "%dh %02dmin" % divmod(minutes, 60) if minutes >= 60 else "%d min" % minutes
 
 
 ISO_TIME = re.compile(r"^\d{4}-\d\d-\d\dT[\d:]+Z$")

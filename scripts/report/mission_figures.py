@@ -63,7 +63,7 @@ def mission_map(f, Raster, layer_features, lines):
 def total_text(s):
     if s["status"] != "reached" or s["total_s"] is None:
         return s["status"]
-    return "total %d h %02d min" % (s["total_s"] // 3600, (s["total_s"] % 3600) // 60)
+    return "total %d h %02d min" % divmod(int(round(s["total_s"] / 60)), 60)  # to the nearest minute, as the report
 
 
 def recovery_water_level(f, stop):
