@@ -110,8 +110,9 @@ std::string format_duration(double seconds) {
   const long s = std::lround(std::fabs(seconds));
   char buf[48];
   if (s >= 3600) {
-    // To the nearest minute, as the report and its figures write it (2 h 5 min 52 s: "2h 06min").
-    const long minutes = (s + 30) / 60;
+    // To the nearest minute, halves up, as the report and its figures write it (2 h 5 min 52 s:
+    // "2h 06min"); from the seconds themselves, not from whole seconds rounded first.
+    const long minutes = std::lround(std::fabs(seconds) / 60);
     std::snprintf(buf, sizeof buf, "%s%ldh %02ldmin", seconds < 0 ? "-" : "", minutes / 60, minutes % 60);
   } else if (s >= 60)
     std::snprintf(buf, sizeof buf, "%s%ldmin %02lds", seconds < 0 ? "-" : "", s / 60, s % 60);

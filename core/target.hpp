@@ -14,8 +14,15 @@ struct TargetDisc {
   bool contains(double x, double y) const {
     return (x - x_m) * (x - x_m) + (y - y_m) * (y - y_m) <= radius_m * radius_m;
   }
-  // Of a straight move from (x, y) by (sx, sy) that ends in the disc, the fraction of it flown
-  // when it crosses the circle (0 when it starts inside).
+  // Whether a straight move from (x, y) by (sx, sy) comes into the disc anywhere along it (a
+  // long step may cross it and end outside).
+  bool meets(double x, double y, double sx, double sy) const {
+    const double a = sx * sx + sy * sy;
+    const double f = a > 0 ? std::clamp(-(sx * (x - x_m) + sy * (y - y_m)) / a, 0.0, 1.0) : 0.0;
+    return contains(x + f * sx, y + f * sy);
+  }
+  // Of a straight move from (x, y) by (sx, sy) that comes into the disc, the fraction of it
+  // flown when it crosses the circle (0 when it starts inside).
   double entry_fraction(double x, double y, double sx, double sy) const {
     const double dx = x - x_m, dy = y - y_m;
     const double a = sx * sx + sy * sy, b = sx * dx + sy * dy, c = dx * dx + dy * dy - radius_m * radius_m;

@@ -242,7 +242,7 @@ EnergyPath energy_steered_path(const ValueSampler& energy, const CurrentSampler&
   Trajectory& tr = out.path;
   const FinalApproachStart& a = tried.start;
   if (!a.found || (tr.status == TrajectoryStatus::reached && out.energy_used_j - tried.used_j <= a.cost)) return out;
-  if (!fly_final_approach(*final_approach, a, tr)) return out;
+  if (fly_final_approach(*final_approach, a, tr) == ApproachFlight::failed) return out;
   // Flown at the top speed from there.
   const RunningCost& cost = energy.value_function().cost;
   for (std::size_t k = a.points; k < tr.points.size(); ++k) {

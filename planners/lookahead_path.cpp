@@ -11,6 +11,10 @@
 namespace tideplan {
 namespace {
 
+// A leg's end within this of its time is its time: at epoch seconds (~1.5e9 s) a double
+// resolves 2.4e-7 s, and a smaller slack would leave steps of nothing at a leg's end.
+constexpr double kTimeSlack_s = 1e-3;
+
 struct Leg {
   bool flown = false;   // false: aground, off the grid
   bool reached = false;  // into the disc at (t, x, y)
@@ -28,7 +32,7 @@ Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double
   Leg leg{true, false, t, x, y, 0};
   const UtcSeconds end = t + duration;
   double here = std::numeric_limits<double>::quiet_NaN();
-  while (leg.t < end - 1e-9) {
+  while (leg.t < end - kTimeSlack_s) {
     double u, v, um, vm;
     if (!current.current(leg.t, leg.x, leg.y, u, v)) return {};
     const double dt = std::min(step_m / (r + length(u, v)), end - leg.t);
@@ -38,7 +42,7 @@ Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double
     double there;
     if (!path_leg_clear(current, leg.t, leg.t + dt, leg.x, leg.y, xf, yf, here, &there)) return {};
     const double sx = xf - leg.x, sy = yf - leg.y, seg = length(sx, sy);
-    if (target.contains(xf, yf)) {  // where the step meets the circle
+    if (target.meets(leg.x, leg.y, sx, sy)) {  // where the step crosses the circle
       const double f = target.entry_fraction(leg.x, leg.y, sx, sy);
       visit(leg.t, leg.x, leg.y, seg / dt, leg.length_m);
       return {true, true, leg.t + f * dt, leg.x + f * sx, leg.y + f * sy, leg.length_m + f * seg};
@@ -60,6 +64,8 @@ Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& curre
   const ValueFunction& vf = value.value_function();
   const double step_m = options.step_length_m > 0 ? options.step_length_m : 0.5 * std::min(vf.grid.dx_m, vf.grid.dy_m);
   const bool priced = !cost.is_minimum_time();  // points carry speed and cost
+  // A decision flies at least a second and looks at least as far ahead as it flies.
+  const double redecide_s = std::max(options.redecide_s, 1.0), lookahead_s = std::max(options.lookahead_s, redecide_s);
   const auto V0 = value.value_near_front(t0, x0, y0);
   if (!V0) return tr;
   tr.expected_time_s = *V0;
@@ -70,10 +76,10 @@ Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& curre
   while (t < t0 + limit_s) {
     // The best heading and speed over the look-ahead, or over half of it where no leg that
     // long is clear (along a bank), down to half the re-decision interval.
-    double best = INFINITY, bx = 1, by = 0, redecide = options.redecide_s;
+    double best = INFINITY, bx = 1, by = 0, redecide = redecide_s;
     std::size_t bs = 0;
-    for (double ahead = options.lookahead_s; !(best < INFINITY) && ahead >= 0.5 * options.redecide_s; ahead *= 0.5) {
-      redecide = std::min(options.redecide_s, ahead);
+    for (double ahead = lookahead_s; !(best < INFINITY) && ahead >= 0.5 * redecide_s; ahead *= 0.5) {
+      redecide = std::min(redecide_s, ahead);
       for (std::size_t s = 0; s < cost.count(); ++s)
         for (int k = 0; k < options.headings; ++k) {
           const double a = 2 * std::numbers::pi * k / options.headings, hx = std::cos(a), hy = std::sin(a);

@@ -23,8 +23,8 @@ struct LookaheadOptions {
   // Sado (100 m cells, 200 s solver steps), 0.7 m/s, the reference test's samples within 1 %
   // of V as the only path: 400 s ahead 90.8 %, 200 s 86.0 %, 600 s 86.0 %, 800 s 76.3 %;
   // re-deciding every 100 s 90.8 %, 50 s 88.6 %, 150 s 90.8 %; 96 headings 90.8 %, 48 88.2 %.
-  double lookahead_s = 400;
-  double redecide_s = 100;
+  double lookahead_s = 400;  // at least redecide_s
+  double redecide_s = 100;   // at least 1 s
   int headings = 96;
   double step_length_m = 0;  // integration step over ground; 0 = half a grid cell
   bool record_points = true;
@@ -32,8 +32,9 @@ struct LookaheadOptions {
 
 // `cost`: the speeds the vehicle may choose and their rates, as V was solved with
 // (RunningCost::minimum_time(r) for a least-time V). Of a cost other than time, the points
-// carry the speed through the water and the cost used so far (energy_used_j). The path is lost
-// when it has not arrived after limit_s.
+// carry the speed through the water and the cost used so far (energy_used_j), and
+// expected_time_s holds V(t0, x0) in the cost's unit (J for energy). The path is lost when it
+// has not arrived after limit_s.
 Trajectory lookahead_path(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                           UtcSeconds t0, double x0, double y0, const RunningCost& cost, double limit_s,
                           const LookaheadOptions& options = {});

@@ -108,15 +108,17 @@ FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds
   ApproachLaw law;
   const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law, later);
   if (!law.known || !(c < budget)) return {};
-  return {true, t, x, y, c, path_length_m, points, law};
+  return {true, t, x, y, c, path_length_m, points, law, budget};
 }
 
-bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& a, Trajectory& tr,
-                        bool record_points, ApproachPoint* end) {
+ApproachFlight fly_final_approach(const TargetApproach& approach, const FinalApproachStart& a, Trajectory& tr,
+                                  bool record_points, ApproachPoint* end) {
   std::vector<ApproachPoint> flown;
   // A handover's cost counts the later layer's V, which the flight to it need not beat.
   const double limit = a.law.hands_over ? INFINITY : a.cost + 1;
-  if (!approach.path_of(a.t, a.x, a.y, a.law, limit, flown) || flown.size() < 2) return false;
+  bool handed_over = false;
+  if (!approach.path_of(a.t, a.x, a.y, a.law, limit, flown, &handed_over) || flown.size() < 2)
+    return ApproachFlight::failed;
   if (record_points) tr.points.resize(a.points);
   tr.path_length_m = a.path_length_m;
   for (std::size_t k = 0; k < flown.size(); ++k) {
@@ -128,45 +130,58 @@ bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart
     if (record_points) tr.points.push_back({q.t, q.x, q.y, compass_heading_deg(q.ex, q.ey), sog, tr.path_length_m});
   }
   tr.arrival = flown.back().t;
-  // Flown to the handover time: not in the disc (an entry on the way ends the flight sooner).
-  tr.status = a.law.hands_over && flown.back().t >= a.law.handover_t ? TrajectoryStatus::lost
-                                                                      : TrajectoryStatus::reached;
+  tr.status = handed_over ? TrajectoryStatus::lost : TrajectoryStatus::reached;
   if (end) *end = flown.back();
-  return true;
+  return handed_over ? ApproachFlight::handed_over : ApproachFlight::reached;
 }
 
 namespace {
 
 // The path's final approach where it beats the feedback law's own way in. A law that hands
 // over to a later layer (as the solver's did, where V came from one) is flown to it and the
-// path goes on from there, handing over at most `handovers` more times; the quicker of that
-// path and the feedback law's is kept, by their arrivals, not by the handover's estimate.
+// path goes on from there, handing over at most `handovers` more times; then the best law into
+// the disc is flown too, as the handover's estimate (the later layer's V) may promise more than
+// its path keeps. Of these and the feedback law's path the quickest is kept, by arrival.
 Trajectory with_final_approach(const ValueSampler& value, const CurrentSampler& current, const TargetDisc& target,
                                UtcSeconds t0, double x0, double y0, const TrajectoryOptions& options, int handovers) {
   FinalApproachStart approach;
-  Trajectory tr = feedback_trajectory(value, current, target, t0, x0, y0, options, approach, handovers > 0);
-  const bool reached = tr.status == TrajectoryStatus::reached;
-  if (!approach.found || (reached && tr.arrival - approach.t <= approach.cost)) return tr;
-  if (!approach.law.hands_over) {
-    fly_final_approach(*options.final_approach, approach, tr, options.record_points);
-    return tr;
+  Trajectory best = feedback_trajectory(value, current, target, t0, x0, y0, options, approach, handovers > 0);
+  if (!approach.found || (best.status == TrajectoryStatus::reached && best.arrival - approach.t <= approach.cost))
+    return best;
+  const Trajectory feedback = best;
+  auto keep = [&](Trajectory&& path) {
+    if (path.status == TrajectoryStatus::reached && (best.status != TrajectoryStatus::reached || path.arrival < best.arrival))
+      best = std::move(path);
+  };
+  const TargetApproach& laws = *options.final_approach;
+  FinalApproachStart into_disc = approach;
+  if (approach.law.hands_over) {
+    Trajectory handed = feedback;
+    ApproachPoint end{};
+    const ApproachFlight flight = fly_final_approach(laws, approach, handed, options.record_points, &end);
+    if (flight == ApproachFlight::handed_over) {
+      const Trajectory rest = with_final_approach(value, current, target, end.t, end.x, end.y, options, handovers - 1);
+      if (rest.status == TrajectoryStatus::reached) {
+        // The handover point is the rest's first; its distances count on from the flight's.
+        const std::size_t from = handed.points.size();
+        handed.points.insert(handed.points.end(), rest.points.begin() + std::min<std::size_t>(1, rest.points.size()),
+                             rest.points.end());
+        for (std::size_t k = from; k < handed.points.size(); ++k) handed.points[k].path_length_m += handed.path_length_m;
+        handed.path_length_m += rest.path_length_m;
+        handed.arrival = rest.arrival;
+        handed.status = TrajectoryStatus::reached;
+      }
+    }
+    keep(std::move(handed));
+    into_disc = try_final_approach(laws, approach.t, approach.x, approach.y, approach.budget, approach.points,
+                                   approach.path_length_m);
   }
-  Trajectory handed = tr;
-  ApproachPoint end{};
-  if (!fly_final_approach(*options.final_approach, approach, handed, options.record_points, &end)) return tr;
-  if (handed.status != TrajectoryStatus::reached) {
-    const Trajectory rest = with_final_approach(value, current, target, end.t, end.x, end.y, options, handovers - 1);
-    if (rest.status != TrajectoryStatus::reached) return tr;
-    // The handover point is the rest's first; its distances count on from the flight's.
-    const std::size_t from = handed.points.size();
-    handed.points.insert(handed.points.end(), rest.points.begin() + std::min<std::size_t>(1, rest.points.size()),
-                         rest.points.end());
-    for (std::size_t k = from; k < handed.points.size(); ++k) handed.points[k].path_length_m += handed.path_length_m;
-    handed.path_length_m += rest.path_length_m;
-    handed.arrival = rest.arrival;
-    handed.status = TrajectoryStatus::reached;
+  if (into_disc.found) {
+    Trajectory flown = feedback;
+    fly_final_approach(laws, into_disc, flown, options.record_points);
+    keep(std::move(flown));
   }
-  return reached && tr.arrival <= handed.arrival ? tr : handed;
+  return best;
 }
 
 }  // namespace

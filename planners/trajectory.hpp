@@ -62,6 +62,7 @@ struct FinalApproachStart {
   double x = 0, y = 0, cost = 0, path_length_m = 0;
   std::size_t points = 0;
   ApproachLaw law;
+  double budget = 0;  // what the search was given (try_final_approach)
 };
 // The best law from (t, x, y) when it costs less than `budget` (not found otherwise); `later`:
 // the value function's layers a law may hand over to, as in the solver (none: into the disc).
@@ -69,10 +70,11 @@ FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds
                                       std::size_t points, double path_length_m,
                                       const std::vector<LaterLayer>& later = {});
 // The tail of `tr` from the start replaced by the flown law, a point per step with its heading and
-// speed over ground, the path reaching the disc at its last (status reached) or, for a law that
-// hands over, its handover point (status lost: the caller goes on from there); false (`tr`
-// unchanged) when the law does not arrive.
-bool fly_final_approach(const TargetApproach& approach, const FinalApproachStart& start, Trajectory& tr,
-                        bool record_points = true, ApproachPoint* end = nullptr);
+// speed over ground: the path reaching the disc at its last point (reached, status reached) or,
+// for a law that hands over, at its handover point (handed_over, status lost until the caller
+// goes on from `end`); `tr` unchanged when the law does not arrive (failed).
+enum class ApproachFlight { failed, reached, handed_over };
+ApproachFlight fly_final_approach(const TargetApproach& approach, const FinalApproachStart& start, Trajectory& tr,
+                                  bool record_points = true, ApproachPoint* end = nullptr);
 
 }  // namespace tideplan

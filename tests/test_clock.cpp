@@ -36,6 +36,8 @@ TEST_CASE("durations written for people: to the nearest minute from an hour on, 
   CHECK(format_duration(7551.6) == "2h 06min");  // 2 h 5 min 52 s (the sado-energy plan)
   CHECK(format_duration(7529) == "2h 05min");
   CHECK(format_duration(7190) == "2h 00min");    // 1 h 59 min 50 s
+  CHECK(format_duration(7230) == "2h 01min");    // half a minute: up
+  CHECK(format_duration(7229.6) == "2h 00min");  // not 2h 01min by way of 7230 s
   CHECK(format_duration(3599.6) == "1h 00min");
   CHECK(format_duration(5400) == "1h 30min");
   CHECK(format_duration(-139) == "-2min 19s");

@@ -56,14 +56,14 @@ TEST_CASE("the report and its figures write durations as the logs do, to the nea
   // format_duration (core/clock.hpp), which the stages' logs use; 7190 s once read "1h 60min".
   const fs::path out = fs::temp_directory_path() / ("tideplan-durations-" + std::to_string(::getpid()) + ".txt");
   const std::string cmd = "cd " TIDEPLAN_SOURCE_DIR "/scripts/report && /usr/bin/python3 -c \"import make_report, "
-                          "energy_figures, mission_figures\nfor s in (7551.6, 7529, 7190, 3599.6, 5400, 86399):\n"
+                          "energy_figures, mission_figures\nfor s in (7551.6, 7529, 7190, 3599.6, 5400, 86399, 7230, 7229.6):\n"
                           "    print(make_report.duration(s) + '|' + energy_figures.hours(s) + '|' + "
                           "mission_figures.total_text({'status': 'reached', 'total_s': s}))\" > " +
                           out.string();
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::istringstream lines(read_text(out));
   fs::remove(out);
-  for (const double s : {7551.6, 7529.0, 7190.0, 3599.6, 5400.0, 86399.0}) {
+  for (const double s : {7551.6, 7529.0, 7190.0, 3599.6, 5400.0, 86399.0, 7230.0, 7229.6}) {
     std::string line;
     REQUIRE(std::getline(lines, line));
     const std::string logged = format_duration(s);  // "2h 06min"

@@ -72,7 +72,7 @@ TEST_CASE("optimal_trajectory keeps the quicker of the feedback path and the loo
   const ValueFunction V = solve(flow, 1.0, 2 * 3600.0, 4 * 3600.0);
   const ValueSampler value(V);
   const CurrentSampler current(flow);
-  int tried = 0;
+  int tried = 0, won = 0;
   for (const auto& [x0, y0] : std::vector<std::pair<double, double>>{
            {7500, 3300}, {7500, 4000}, {7500, 6100}, {7500, 6800}, {1500, 2000}, {3000, 8000}}) {
     INFO("departure (" << x0 << ", " << y0 << ")");
@@ -86,11 +86,13 @@ TEST_CASE("optimal_trajectory keeps the quicker of the feedback path and the loo
     CAPTURE(feedback.expected_time_s, feedback.travel_time_s(), ahead.travel_time_s(), kept.travel_time_s());
     const bool late = feedback.travel_time_s() > 1.005 * feedback.expected_time_s;
     tried += late;
+    won += late && ahead.status == TrajectoryStatus::reached && ahead.arrival < feedback.arrival;
     const double quicker = late && ahead.status == TrajectoryStatus::reached ? std::min(feedback.arrival, ahead.arrival)
                                                                              : feedback.arrival;
     CHECK(kept.arrival == quicker);
     CHECK(std::fabs(kept.travel_time_s() - kept.expected_time_s) <= 0.01 * kept.expected_time_s);
     for (const TrajectoryPoint& q : kept.points) CHECK(std::hypot(q.x_m - 5000, q.y_m - 5000) > 1000 - 1.5);
   }
-  CHECK(tried >= 2);  // the look-ahead path was tried, and kept where quicker
+  CHECK(tried >= 2);  // the look-ahead path was tried ...
+  CHECK(won >= 1);    // ... and quicker somewhere, so kept there (the check above)
 }

@@ -99,5 +99,26 @@ TEST_CASE("flown approaches: the path of the best law arrives when best_cost say
     CHECK(std::fabs(path.back().t - cost) < 1e-6);
     CHECK(disc.distance_to_centre(path.back().x, path.back().y) <= disc.radius_m + 1e-6);
     for (const ApproachPoint& q : path) CHECK_FALSE(sampler.blocked(q.t, q.x, q.y));
+    // The same law handing over halfway (a path flies it to the later layer's time, then on
+    // from there): the flight stops at that time, where the whole flight was then, and says so.
+    ApproachLaw handing = law;
+    handing.hands_over = true;
+    handing.handover_t = 0.5 * cost;
+    std::vector<ApproachPoint> half;
+    bool handed_over = false;
+    REQUIRE(approach.path_of(0, x, y, handing, INFINITY, half, &handed_over));
+    CHECK(handed_over);
+    CHECK(half.back().t == handing.handover_t);
+    std::size_t k = 0;
+    while (k + 1 < path.size() && path[k + 1].t <= handing.handover_t) ++k;
+    const double f = (handing.handover_t - path[k].t) / (path[k + 1].t - path[k].t);
+    CHECK(half.back().x == Approx(path[k].x + f * (path[k + 1].x - path[k].x)).margin(1e-6));
+    CHECK(half.back().y == Approx(path[k].y + f * (path[k + 1].y - path[k].y)).margin(1e-6));
+    // Handing over after the entry: the flight enters the disc as before, and says it did.
+    handing.handover_t = cost + 600;
+    half.clear();
+    REQUIRE(approach.path_of(0, x, y, handing, INFINITY, half, &handed_over));
+    CHECK_FALSE(handed_over);
+    CHECK(std::fabs(half.back().t - cost) < 1e-6);
   }
 }

@@ -115,8 +115,10 @@ class TargetApproach::Flight {
   double miss() const { return miss_; }
   double handed() const { return handed_; }
   UtcSeconds handed_t() const { return handed_t_; }
-  // The flight ends at time t, its cost the time flown (a handover law's flight to its layer).
+  // The flight ends at time t, its cost the time flown (a handover law's flight to its layer),
+  // unless it enters the disc first; stopped() then says it did not.
   void stop_at(UtcSeconds t) { stop_ = t; }
+  bool stopped() const { return stopped_; }
 
   // One integration step; false once the try has ended.
   bool step() { return start_step() && to_midpoint() && end_step(); }
@@ -191,7 +193,7 @@ class TargetApproach::Flight {
     if (t_ + h >= stop_) {
       const double f = std::clamp((stop_ - t_) / h, 0.0, 1.0);
       if (path_) path_->push_back({stop_, x_ + f * mx, y_ + f * my, hx_, hy_});
-      cost_ = opt.cost_rate * (stop_ - t0_), miss_ = 0, flying_ = false;
+      cost_ = opt.cost_rate * (stop_ - t0_), miss_ = 0, flying_ = false, stopped_ = true;
       return false;
     }
     x_ += mx, y_ += my, t_ += h;
@@ -216,7 +218,7 @@ class TargetApproach::Flight {
   double dx_ = 0, dy_ = 0, d2_ = 0, xm_ = 0, ym_ = 0, mx_ = 0, my_ = 0;  // within a step
   FlowField::Bracket mid_{};
   std::size_t next_layer_ = 0;
-  bool flying_ = true;
+  bool flying_ = true, stopped_ = false;
   double cost_ = kInf, miss_ = kInf, handed_ = kInf;
 };
 
@@ -231,7 +233,7 @@ double TargetApproach::fly(UtcSeconds t0, double x, double y, double theta0, dou
 }
 
 bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
-                             std::vector<ApproachPoint>& path) const {
+                             std::vector<ApproachPoint>& path, bool* handed_over) const {
   std::vector<ApproachPoint> flown;
   const std::vector<LaterLayer> none;
   Flight f(*this, t, x, y, law.theta0_deg, law.rate_deg_s, limit, none, &flown);
@@ -240,6 +242,7 @@ bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw
   }
   if (!(f.cost() < kInf)) return false;
   path.insert(path.end(), flown.begin(), flown.end());
+  if (handed_over) *handed_over = f.stopped();
   return true;
 }
 

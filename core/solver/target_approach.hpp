@@ -73,9 +73,9 @@ class TargetApproach {
   // The path of `law` from (t, x, y) into the disc, a point per integration step and the
   // entry last; false (and `path` unchanged) when it does not arrive within `limit` seconds.
   // A law that hands over is flown to its handover time instead, the point there last (or
-  // into the disc, if it enters it on the way).
+  // into the disc, if it enters it on the way: `handed_over`, where given, says which).
   bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
-               std::vector<ApproachPoint>& path) const;
+               std::vector<ApproachPoint>& path, bool* handed_over = nullptr) const;
   double reach_m() const { return opt_.reach_m; }
   const PlaneGrid& grid() const { return sampler_.flow().grid; }
   // Whether the current within reach of the disc (and a kilometre beyond) comes up to

@@ -6,6 +6,7 @@ import base64
 import datetime
 import html
 import json
+import math
 import os
 import re
 import sys
@@ -99,8 +100,8 @@ def esc(v):
 def duration(s):
     if s is None:
         return "-"
-    # To the nearest minute (tideplan's logs too): 7190 s is "2h 00min", never "1h 60min".
-    minutes = int(round(float(s) / 60))
+    # To the nearest minute, halves up (tideplan's logs too): 7190 s is "2h 00min", never "1h 60min".
+    minutes = math.floor(float(s) / 60 + 0.5)
     return "%dh %02dmin" % divmod(minutes, 60) if minutes >= 60 else "%d min" % minutes
 
 
