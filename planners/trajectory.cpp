@@ -105,10 +105,11 @@ bool path_leg_clear(const CurrentSampler& current, UtcSeconds t0, UtcSeconds t1,
 
 FinalApproachStart try_final_approach(const TargetApproach& approach, UtcSeconds t, double x, double y, double budget,
                                       std::size_t points, double path_length_m, const std::vector<LaterLayer>& later) {
-  ApproachLaw law;
-  const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law, later);
+  ApproachLaw law, into_disc;
+  double into_disc_cost = 0;
+  const double c = approach.best_cost(t, x, y, budget, budget, {}, true, &law, later, &into_disc, &into_disc_cost);
   if (!law.known || !(c < budget)) return {};
-  return {true, t, x, y, c, path_length_m, points, law, budget};
+  return {true, t, x, y, c, path_length_m, points, law, into_disc, into_disc_cost};
 }
 
 ApproachFlight fly_final_approach(const TargetApproach& approach, const FinalApproachStart& a, Trajectory& tr,
@@ -173,8 +174,8 @@ Trajectory with_final_approach(const ValueSampler& value, const CurrentSampler& 
       }
     }
     keep(std::move(handed));
-    into_disc = try_final_approach(laws, approach.t, approach.x, approach.y, approach.budget, approach.points,
-                                   approach.path_length_m);
+    into_disc.found = approach.into_disc.known;
+    into_disc.law = approach.into_disc, into_disc.cost = approach.into_disc_cost;
   }
   if (into_disc.found) {
     Trajectory flown = feedback;

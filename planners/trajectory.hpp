@@ -62,7 +62,9 @@ struct FinalApproachStart {
   double x = 0, y = 0, cost = 0, path_length_m = 0;
   std::size_t points = 0;
   ApproachLaw law;
-  double budget = 0;  // what the search was given (try_final_approach)
+  // Where `law` hands over: the best law into the disc beside it (not known: none) and its cost.
+  ApproachLaw into_disc;
+  double into_disc_cost = 0;
 };
 // The best law from (t, x, y) when it costs less than `budget` (not found otherwise); `later`:
 // the value function's layers a law may hand over to, as in the solver (none: into the disc).

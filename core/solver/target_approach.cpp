@@ -257,7 +257,8 @@ bool TargetApproach::path_of(UtcSeconds t, double x, double y, const ApproachLaw
 // and lead the search to the best handover nearby instead of the cone).
 double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound, double cap,
                                  const std::vector<ApproachLaw>& seeds, bool wide, ApproachLaw* found,
-                                 const std::vector<LaterLayer>& later) const {
+                                 const std::vector<LaterLayer>& later, ApproachLaw* into_disc,
+                                 double* into_disc_cost) const {
   constexpr double kMissed = 1e12;
   const double limit0 = std::min(bound, cap);
   double best = kInf, b0 = 0, b1 = 0;
@@ -348,6 +349,7 @@ double TargetApproach::best_cost(UtcSeconds t, double x, double y, double bound,
     for (const Start& s : starts) pattern_search(s.th, s.rate, s.score, 360.0 / opt_.headings, 0.5 * opt_.rate_deg_s, 6);
   }
   const bool hands_over = handover < best;
+  if (hands_over && into_disc && best < limit0) *into_disc = {b0, b1, true}, *into_disc_cost = best;
   if (hands_over) best = handover, b0 = h0, b1 = h1;
   if (!(best < limit0)) return bound;
   if (found) *found = {b0, b1, true, hands_over, hands_over ? handover_t : 0};

@@ -87,10 +87,13 @@ class TargetApproach {
   // (t, x, y), when it is below `bound`; otherwise `bound`. Arrivals after t + cap do not count.
   // `seeds`: laws to try first (the node's best at the previous time, the march's heading);
   // where one arrives, only the neighbourhood of the best is searched, unless `wide`.
-  // The winner, when it beats the bound, is written to `found`.
+  // The winner, when it beats the bound, is written to `found`; when it hands over, the best
+  // law into the disc (if any arrives below the bound) to `into_disc`, its cost to
+  // `into_disc_cost` (a path flies both: planners/trajectory.cpp).
   double best_cost(UtcSeconds t, double x, double y, double bound, double cap,
                    const std::vector<ApproachLaw>& seeds = {}, bool wide = true, ApproachLaw* found = nullptr,
-                   const std::vector<LaterLayer>& later = {}) const;
+                   const std::vector<LaterLayer>& later = {}, ApproachLaw* into_disc = nullptr,
+                   double* into_disc_cost = nullptr) const;
 
  private:
   class Flight;

@@ -4,10 +4,11 @@ energy plan's path, the minimum-time plan's path from the same place and the bat
 edge; energy_schedule.png, the energy plan's speed through the water and energy used against
 the time since departure, next to the minimum-time plan at full speed; energy_pareto.png, the
 time-energy trade-off from the plan's place by time weight."""
-import math
 import os
 
 import numpy as np
+
+import durations
 
 ENERGY = "#00468c"
 TIME = "#e67800"
@@ -48,8 +49,7 @@ def energy_map(f, Raster, layer_features, lines):
 
 
 def hours(s):
-    # To the nearest minute, halves up, as the report writes it.
-    return "%d h %02d min" % divmod(math.floor(s / 60 + 0.5), 60) if s is not None else "lost"
+    return "%d h %02d min" % durations.hours_minutes(s) if s is not None else "lost"
 
 
 def energy_schedule(f, plt):

@@ -6,10 +6,11 @@ import base64
 import datetime
 import html
 import json
-import math
 import os
 import re
 import sys
+
+import durations
 
 FIGURE_ORDER = ["energy_schedule", "energy_pareto", "qgis_energy", "energy_to_target", "energy_saving",
                 "qgis_depth", "depth_saving", "depth_at_departure", "depth_vs_depth_average", "mission_timeline", "mission_comparison", "qgis_mission", "mission_time", "ensemble_arrivals",
@@ -100,9 +101,8 @@ def esc(v):
 def duration(s):
     if s is None:
         return "-"
-    # To the nearest minute, halves up (tideplan's logs too): 7190 s is "2h 00min", never "1h 60min".
-    minutes = math.floor(float(s) / 60 + 0.5)
-    return "%dh %02dmin" % divmod(minutes, 60) if minutes >= 60 else "%d min" % minutes
+    h, m = durations.hours_minutes(s)
+    return "%dh %02dmin" % (h, m) if h else "%d min" % m
 
 
 ISO_TIME = re.compile(r"^\d{4}-\d\d-\d\dT[\d:]+Z$")

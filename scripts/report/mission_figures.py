@@ -6,11 +6,12 @@ windows) above the forecast's water level at the recovery area, so that a wait c
 against the tide that explains it; mission_comparison.png, both schedules' totals at every
 launch time from the launch point."""
 import datetime
-import math
 import os
 
 import numpy as np
 from matplotlib.patches import Circle, Patch
+
+import durations
 
 LEG = {"optimal": "#00468c", "greedy": "#e67800"}
 SURVEY = "#2ca02c"
@@ -64,7 +65,7 @@ def mission_map(f, Raster, layer_features, lines):
 def total_text(s):
     if s["status"] != "reached" or s["total_s"] is None:
         return s["status"]
-    return "total %d h %02d min" % divmod(math.floor(s["total_s"] / 60 + 0.5), 60)  # to the nearest minute, as the report
+    return "total %d h %02d min" % durations.hours_minutes(s["total_s"])
 
 
 def recovery_water_level(f, stop):
