@@ -144,6 +144,11 @@ void run(const StageContext& ctx) {
                   speed, rep.internal_steps, rep.internal_step_s,
                   100.0 * reachable / out.by_speed.back().seconds.size());
     Log::info(buf);
+    if (rep.refined_nodes) {
+      std::snprintf(buf, sizeof buf, "speed %.2f m/s: next to the target also %zu nodes %.0f m apart (solver.target_refinement)",
+                    speed, rep.refined_nodes, rep.refined_spacing_m);
+      Log::info(buf);
+    }
   }
   if (s.vehicle.energy) {
     const RunningCost cost = s.vehicle.energy_cost();

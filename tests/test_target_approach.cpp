@@ -51,7 +51,12 @@ TEST_CASE("flown approaches: in a current 1.3 times the vehicle's speed, V next 
   SolverSettings march;
   march.approach_reach_m = 0;
   const NearDisc without = compare_near_disc(solve_value_function(flow, disc, r, w, march), disc, r, wx, wy);
-  const NearDisc with = compare_near_disc(solve_value_function(flow, disc, r, w, SolverSettings{}), disc, r, wx, wy);
+  // With the finer grid next to the target (core/solver/target_refinement.hpp), whose cubic
+  // values once undershot the cone's edge by 10.6 % here.
+  SolveReport rep;
+  const NearDisc with =
+      compare_near_disc(solve_value_function(flow, disc, r, w, SolverSettings{}, {}, &rep), disc, r, wx, wy);
+  REQUIRE(rep.refined_nodes > 0);
   INFO("march alone: " << without.compared << " nodes, " << 100 * without.worst_below << " .. +"
                        << 100 * without.worst_above << " %; with the approaches: " << 100 * with.worst_below << " .. +"
                        << 100 * with.worst_above << " %");

@@ -18,10 +18,12 @@
 // beyond +-3.5 %; of all the samples, 95 % within it. Everywhere: V at most 3 % below the reference where its path never met a
 // current as strong as the vehicle (beyond that the graph's FIFO assumption may fail and it may
 // be long, see reference_least_time.hpp), the lower bound, and the four rendezvous paths V steers
-// arriving within 1 % of V, and of the paths V steers from every sample at least 90 % (1.0 m/s)
-// and 87 % (0.7 m/s), none more than 15 % late, and from every fifth node at every sixth departure 97 %
-// (1.0 m/s) and 95 % (0.7 m/s). Next to the target V at most 3 % (1.0 m/s) and 9 % (0.7 m/s)
-// above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). The tables go
+// arriving within 1 % of V, and of the paths V steers from every sample at least 95 % (1.0 m/s)
+// and 94 % (0.7 m/s), none more than 15 % late, and from every fifth node at every sixth departure 99 %
+// (1.0 m/s) and 98 % (0.7 m/s). Next to the target V at most 3 % (1.0 m/s) and 2 % (0.7 m/s)
+// above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). Where V
+// comes out more than 2.5 % below a reference, that reference is searched again on a finer graph
+// before it counts. The tables go
 // to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
 // ("|v|>=r": reference paths that met a current at least as strong as the vehicle; "waited":
@@ -251,7 +253,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   std::size_t total = 0, within_total = 0;
   int beyond_total = 0;
   long settled_total = 0;
-  int shot_better = 0, polished = 0, finer_tried = 0, finer_better = 0;
+  int shot_better = 0, polished = 0, finer_tried = 0, finer_better = 0, finest_tried = 0, finest_better = 0;
   double polish_most = 0;  // the largest share the polish took off a path's time
   std::FILE* csv = std::fopen((work / "reference_samples.csv").string().c_str(), "w");
   REQUIRE(csv != nullptr);
@@ -280,25 +282,30 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // headings), and the better of the two (both feasible paths). With K = 8 for every sample
     // the reference took another 0.4 to 0.7 % off at some long paths east of the target at
     // 0.7 m/s, but the search costs 3.4 times as much (2026-12-21).
+    // The queries `which` picks searched again with `options`, the better of each pair kept
+    // (both feasible paths); counts what was tried and what came shorter.
+    auto search_again = [&](const ReferenceOptions& options, auto which, int& tried, int& better) {
+      const ReferenceLeastTime again(flow, target, V->speed_mps, options);
+      std::vector<LeastTimeQuery> picked_q;
+      std::vector<std::size_t> picked_m;
+      for (std::size_t m = 0; m < q.size(); ++m)
+        if (which(m)) picked_q.push_back(q[m]), picked_m.push_back(m);
+      const std::vector<LeastTimeResult> second = again.solve_all(picked_q);
+      for (std::size_t z = 0; z < picked_m.size(); ++z) {
+        LeastTimeResult& r = res[picked_m[z]];
+        r.settled += second[z].settled;
+        if (second[z].seconds < r.seconds) {
+          r.seconds = second[z].seconds;
+          r.max_current_ratio = second[z].max_current_ratio;
+          r.waited = second[z].waited;
+          ++better;
+        }
+      }
+      tried += static_cast<int>(picked_m.size());
+    };
     ReferenceOptions fine_opt = opt;
     fine_opt.K = 8;
-    const ReferenceLeastTime fine(flow, target, V->speed_mps, fine_opt);
-    std::vector<LeastTimeQuery> cheap_q;
-    std::vector<std::size_t> cheap_m;
-    for (std::size_t m = 0; m < q.size(); ++m)
-      if (res[m].settled < 5000) cheap_q.push_back(q[m]), cheap_m.push_back(m);
-    const std::vector<LeastTimeResult> finer = fine.solve_all(cheap_q);
-    for (std::size_t z = 0; z < cheap_m.size(); ++z) {
-      LeastTimeResult& r = res[cheap_m[z]];
-      r.settled += finer[z].settled;
-      if (finer[z].seconds < r.seconds) {
-        r.seconds = finer[z].seconds;
-        r.max_current_ratio = finer[z].max_current_ratio;
-        r.waited = finer[z].waited;
-        ++finer_better;
-      }
-    }
-    finer_tried += static_cast<int>(cheap_m.size());
+    search_again(fine_opt, [&](std::size_t m) { return res[m].settled < 5000; }, finer_tried, finer_better);
     starts[V] = q;
     // Next to the target the graph's straight edges miss the narrow cone of ground tracks a
     // current as strong as the vehicle leaves open: there the steering-law family too, and the
@@ -318,6 +325,23 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
         res[near_m[z]].max_current_ratio = 0;  // not known along the steering law's path
         ++shot_better;
       }
+    // Before V is called more than 2.5 % short of a reference, that reference is searched again
+    // on a graph eight times as fine as the flow grid (12.5 m), and the better of the two
+    // counts: where the vehicle is swept past the disc and crawls back along a bank the graph
+    // converges slowly (at (150, 31), 0.7 m/s, +3h30: 4613 s at 33 m, 4563 s at 20 m, 4557 s at
+    // 17 m, 4525 s at 12.5 m; the path V steers, 4452 s; east of the target at (179, 30), +0:
+    // 9401 s at 33 m, 9161 s at 17 m, V 9150 s). Only there: elsewhere a finer reference could
+    // only confirm V's verdict or move V up, never into the band from below (2026-12-24: 2
+    // samples, 35 s).
+    ReferenceOptions finest_opt = opt;
+    finest_opt.refine = 8;
+    search_again(
+        finest_opt,
+        [&](std::size_t m) {
+          const double v = V->at(what[m].second, samples[what[m].first].i, samples[what[m].first].j);
+          return std::isfinite(res[m].seconds) && v < (1 - 0.025) * res[m].seconds;
+        },
+        finest_tried, finest_better);
     std::vector<Comparison> cmp;
     for (std::size_t m = 0; m < q.size(); ++m) {
       const Sample& s = samples[what[m].first];
@@ -372,15 +396,16 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     INFO("speed " << V->speed_mps);
     CHECK(solver_unreachable == 0);
     CHECK(ref_unreachable == 0);
-    CHECK(away.in_band >= 0.90 * away.n);  // 99 % and 95 % on 2026-12-21
+    CHECK(away.in_band >= 0.90 * away.n);  // 100 % and 97 % on 2026-12-24 (99 % and 95 % on 2026-12-21)
     CHECK(std::max(std::fabs(away.min), std::fabs(away.max)) <= 0.035);
     CHECK(trusted_lowest >= -0.03);
     CHECK(near_lowest >= -0.10);
-    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp): +2.5 % and
-    // +8.5 % at worst (2026-12-21, against the polished reference, which found paths the graph
-    // had not: 1769 s where the graph's took 1821 s and V says 1813 s, 2540 s where it took
-    // 2599 s and V says 2755 s; docs/solver.md), against +15 % and +20 % by the march alone.
-    CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.03 : 0.09));
+    // Next to the disc, with the flown approaches (core/solver/target_approach.hpp) and the finer
+    // grid there (core/solver/target_refinement.hpp): +2.6 % and +1.1 % at worst (2026-12-24;
+    // +2.5 % and +8.5 % at 100 m alone, 2026-12-21, against the polished reference, which found
+    // paths the graph had not: 1769 s where the graph's took 1821 s, 2540 s where it took 2599 s;
+    // docs/solver.md), against +15 % and +20 % by the march alone.
+    CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.03 : 0.02));
   }
   std::fclose(csv);
   const double ref_s = seconds_since(t_ref);
@@ -427,10 +452,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
               "%zu sample nodes, departures +0, +1h10, +2h10, +3h30, +6h, +9h from %s; flow %s clearance; max |v| %.2f m/s\n"
               "%s\nlower bound (distance to disc) / (r + max|v|):\n%s"
               "chain %.1f s, reference %.1f s (%ld nodes settled; %d paths polished, by up to %.1f %%; %d of %d "
-              "shorter with K = 8; %d shorter by the steering laws), total %.1f s\n",
+              "shorter with K = 8; %d shorter by the steering laws; %d of %d V called short searched at 12.5 m "
+              "shorter), total %.1f s\n",
               samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
               tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
-              finer_tried, shot_better,
+              finer_tried, shot_better, finest_better, finest_tried,
               seconds_since(t_start));
   for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);
   std::fflush(stdout);
@@ -440,8 +466,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   CHECK(samples.size() >= 30);
   CHECK(total >= 300);
-  // The boundary-accuracy issue's share: 95 % within the band (435 of 456 on 2026-12-21). Its
-  // "none beyond +-2.5 %" is not met: four next to the target (docs/solver.md).
+  // The boundary-accuracy issue's share: 95 % within the band (440 of 456 on 2026-12-24, with the
+  // finer grid next to the target; 435 on 2026-12-21). Its "none beyond +-2.5 %" is not met:
+  // one or two next to the target (docs/solver.md).
   CHECK(within_total >= 0.95 * total);
   CHECK(violations_total == 0);
 
@@ -475,7 +502,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 97.4 % and 93.4 % on 2026-12-22, with the final approach's handovers to later layers
+    // 96.9 % and 96.1 % on 2026-12-24, with the finer grid next to the target (core/solver/
+    // target_refinement.hpp; the paths still read value.nc's 100 m nodes there); 97.4 % and
+    // 93.4 % on 2026-12-22, with the final approach's handovers to later layers
     // (96.9 % and 90.4 % without the look-ahead path, 95.2 % and 89.9 % without either, planners/
     // lookahead_path.hpp); on 2026-12-21 (evening), the fallback step judging its heading four steps
     // ahead by a midpoint step (95 % and 89 %, the worst +8 % and +6 %, three steps straight
@@ -485,7 +514,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
     // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
     // paths, crawling along the shore, did not follow; that gap is open (issue 10).
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.95 : 0.91));
+    CHECK(within >= (V->speed_mps > 0.9 ? 0.95 : 0.94));
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
 
@@ -502,10 +531,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.25 % and 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
+    // 99.70 % and 98.73 % on 2026-12-24 with the finer grid next to the target; 99.25 % and
+    // 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
     // 97.6 % with the handovers alone); 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and
     // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.985 : 0.975));
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.99 : 0.98));
   }
   std::fflush(stdout);
 

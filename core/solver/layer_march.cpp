@@ -64,6 +64,7 @@ void fly_approaches(const TargetApproach& approach, UtcSeconds t, double cap, lo
 ApproachOptions approach_options(const MarchPlan& plan) {
   ApproachOptions o;
   o.reach_m = plan.settings.approach_reach_m;
+  o.step_cells = plan.settings.approach_step_cells;
   o.cost_rate = plan.cost.top_rate();  // flown at the top speed (docs/solver.md, "Energy")
   return o;
 }
@@ -309,6 +310,12 @@ void LayerMarch::step(int k) {
   s.edge_later = edge_later_.data();
   s.top_rate = c_top_;
   s.later_cap = later_cap;
+  // V's cliff next to the disc: only where the flown approaches run (a current that can sweep
+  // the vehicle past the disc), out to twice their reach.
+  if (plan_.cliff_cells && approaches_ && approach_.strong_current(t, std::min(t + cap_at(t), t + 7200.0))) {
+    const double zone = target.radius_m + 2 * plan_.settings.approach_reach_m;
+    s.cliff_zone_m2 = zone * zone;
+  }
   const RunningCost& cost = plan_.cost;
   std::vector<Step> by_speed;
   by_speed.reserve(cost.count());

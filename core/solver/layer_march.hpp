@@ -36,6 +36,9 @@ struct MarchPlan {
   std::vector<UtcSeconds> times;  // internal_times: horizon first
   double unreachable = 0;        // M, in cost units
   double vmax_mps = 0;           // strongest current of all the marches' flows: the step length
+  // Cliff cells next to the disc (Step::cliff_zone_m2): the finer grid's march there
+  // (target_refinement.hpp) only; the main grid at 100 m came out worse with them (docs/solver.md).
+  bool cliff_cells = false;
 };
 
 // The plan of a solve with the forecast `flow` (or several with the same grid and times, whose

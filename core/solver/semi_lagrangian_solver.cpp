@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/solver/layer_march.hpp"
+#include "core/solver/target_refinement.hpp"
 #include "core/solver/value_solver.hpp"
 
 namespace tideplan {
@@ -101,16 +102,24 @@ ValueFunction march(const FlowField& flow, const TargetDisc& target, const Runni
     if (progress) progress(1.0);
     return out;
   }
-  LayerMarch m(flow, plan);
+  const std::unique_ptr<TargetRefinement> near_target = TargetRefinement::make(flow, plan);
+  // Where the fine grid marches next to the disc, the flown approaches run there: the main
+  // grid's nodes within their reach take the fine grid's values.
+  MarchPlan main_plan = plan;
+  if (near_target) main_plan.settings.approach_reach_m = 0;
+  LayerMarch m(flow, main_plan);
   const int steps = m.steps();
   rep.internal_steps = steps;
   rep.internal_step_s = steps > 0 ? (plan.times.front() - plan.times.back()) / steps : 0;
   for (int k = 0; k < steps; ++k) {
     m.step(k);
+    if (near_target) near_target->step(k, m);
     m.finish(k);
+    if (near_target) near_target->finish(k);
     if (progress) progress(double(k + 1) / steps);
   }
   rep.steady_sweeps = m.steady_sweeps();
+  if (near_target) rep.refined_nodes = near_target->fine_grid().size(), rep.refined_spacing_m = near_target->fine_grid().dx_m;
   if (report) *report = rep;
   return m.take();
 }

@@ -74,6 +74,9 @@ struct Step {
   // by the difference of the rates at every step and the unreachable look reachable.
   double cost_rate = 1, top_rate = 1;
   double later_cap = std::numeric_limits<double>::infinity();
+  // Within this (squared) distance of the disc's centre, a foot point in a cell whose corners
+  // span V's cliff is valued no lower than the best corner it can reach (cliff_value); 0: none.
+  double cliff_zone_m2 = 0;
 };
 
 // The value on the disc when arriving at time `arrival`. V is a time to go and never negative
@@ -222,6 +225,41 @@ inline float shore_value(const Step& s, std::size_t p, double x, double y) {
   return std::isnan(v) ? kInvalid : static_cast<float>(v);  // NaN: a channel narrower than a cell
 }
 
+// V(t + dt) at a foot point whose cell spans V's cliff next to the disc (its corners further
+// apart than two cell diagonals at the vehicle's speed: more than any path across the cell can
+// take where the vehicle can stem the current). Bilinear, the near side's values leak into the
+// far side and promise what no path keeps: at Sado's (149, 32), 0.7 m/s, +9h, V came out 2.8 %
+// below both references at 100 m and 12.7 % below at 50 m. A corner the vehicle can reach in a
+// straight line, in the foot point's current, bounds V there by its value plus the way to it
+// (the corner's value a little later, the time it takes, is not known to the step, so this is
+// a guide, not a bound); a corner the current keeps it from lends nothing. The foot point takes
+// the larger of the bilinear value and that bound: the cliff's near side keeps its values
+// (the flown approaches, core/solver/target_approach.hpp, lower those that are too high), the
+// far side no longer borrows them.
+inline float cliff_value(const Step& s, std::size_t p, const float* c, double bilinear, double x, double y) {
+  const float hi = std::max(std::max(c[0], c[1]), std::max(c[2], c[3]));
+  const float lo = std::min(std::min(c[0], c[1]), std::min(c[2], c[3]));
+  double u, v;
+  if (!(hi - lo > 2 * s.cost_rate * std::hypot(s.g.dx_m, s.g.dy_m) / s.r) || !sample_current(s, x, y, u, v))
+    return static_cast<float>(bilinear);
+  const int i0 = static_cast<int>(p % s.g.nx), j0 = static_cast<int>(p / s.g.nx);
+  double reachable = kInvalid;
+  for (int k = 0; k < 4; ++k) {
+    const double dx = s.g.x(i0 + (k & 1)) - x, dy = s.g.y(j0 + (k >> 1)) - y, d = std::hypot(dx, dy);
+    if (d < 1e-9) {
+      reachable = std::min(reachable, double(c[k]));
+      continue;
+    }
+    // Ground speed holding the course to the corner: d.v + sqrt(r^2 - (d x v)^2).
+    const double along = (u * dx + v * dy) / d, across = (u * dy - v * dx) / d;
+    const double root = s.r * s.r - across * across;
+    if (root < 0) continue;
+    const double ground = along + std::sqrt(root);
+    if (ground > 1e-6) reachable = std::min(reachable, c[k] + s.cost_rate * d / ground);
+  }
+  return static_cast<float>(std::max(bilinear, reachable));
+}
+
 // V(t + dt) at a point (x, y) that is not inside the disc:
 // - in a cell that touches the disc, or within 3/4 of a cell of it: the exact arrival time
 //   from the point for the current there, since V is a cone there, with its kink at the
@@ -252,7 +290,10 @@ inline float sample_later(const Step& s, double x, double y) {
     return static_cast<float>(s.target_value && std::isfinite(T) ? s.cost_rate * T + value_on_target(s, s.t + s.dt + T)
                                                                   : s.cost_rate * T);
   }
-  if (water_corners) return static_cast<float>(w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3]);
+  if (water_corners) {
+    const double bilinear = w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3] * c[3];
+    return tx * tx + ty * ty < s.cliff_zone_m2 ? cliff_value(s, p, c, bilinear, x, y) : static_cast<float>(bilinear);
+  }
   if (!in_water()) return kInvalid;
   return shore_value(s, p, x, y);
 }
@@ -279,13 +320,24 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
   weights(a, wx);
   weights(b, wy);
   double sum = 0;
+  float most = 0;
   for (int r = 0; r < 4; ++r) {
     const float* row = s.later + g.index(i0 - 1, j0 - 1 + r);
     const float c0 = row[0], c1 = row[1], c2 = row[2], c3 = row[3];
-    if (!(std::min(std::min(c0, c1), std::min(c2, c3)) >= 0 && c0 + c1 + c2 + c3 < kInvalid))
-      return std::numeric_limits<double>::quiet_NaN();
+    const float row_least = std::min(std::min(c0, c1), std::min(c2, c3));
+    if (!(row_least >= 0 && c0 + c1 + c2 + c3 < kInvalid)) return std::numeric_limits<double>::quiet_NaN();
+    most = std::max(most, std::max(std::max(c0, c1), std::max(c2, c3)));
     sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
   }
+  // Not next to the disc where the stencil reaches nodes that cannot arrive: in a current
+  // stronger than the vehicle the cone of starts that can reach the disc ends there in a jump
+  // to the time left, and the cubic undershoots within the cell's corner values beside it (a
+  // uniform current 1.3 times the vehicle's speed at 50 m: V 10.6 % below the exact time at the
+  // cone's edge, tests/test_target_approach.cpp). Across V's cliff between finite values it
+  // stays: without it there the Sado job's V came out up to 12 % long.
+  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
+  if (tx * tx + ty * ty < s.cliff_zone_m2 && !(most < s.later_cap - s.tolerance))
+    return std::numeric_limits<double>::quiet_NaN();
   const std::size_t p = g.index(i0, j0), n = g.nx;
   const float lo = std::min(std::min(s.later[p], s.later[p + 1]), std::min(s.later[p + n], s.later[p + n + 1]));
   const float hi = std::max(std::max(s.later[p], s.later[p + 1]), std::max(s.later[p + n], s.later[p + n + 1]));

@@ -25,6 +25,12 @@ struct SolverSettings {
   // march and at every departure.
   double approach_reach_m = 500;
   double approach_every_s = 600;
+  // Their integration step, in cells (the fine grid next to the target flies the main grid's
+  // metres: its own half cell doubled the cost and changed no sample of the Sado job by 0.1 %).
+  double approach_step_cells = 0.5;
+  // Where the flown approaches run, a box round the disc is also marched on a grid this many
+  // times as fine, in lockstep (core/solver/target_refinement.hpp); 1: none.
+  int target_refinement = 2;
   // M; 0 = automatic: 10 x (horizon - window start), at least 1 day.
   double unreachable_s = 0;
   // Steady fast-sweeping solver: stop when a full set of 4 sweeps changes no value by more

@@ -34,6 +34,10 @@ struct SolveReport {
   int internal_steps = 0;
   double unreachable_s = 0;
   int steady_sweeps = 0;  // when a steady solve was part of it
+  // The finer grid next to the target (core/solver/target_refinement.hpp): its nodes and
+  // spacing; 0 where none was marched.
+  std::size_t refined_nodes = 0;
+  double refined_spacing_m = 0;
 };
 
 // `target_value`: see TargetValue. It needs a forecast with several times and the

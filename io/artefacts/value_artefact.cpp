@@ -210,6 +210,7 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     nc.put_att("", "solver_max_step_length_m", a.settings.max_step_length_m);
     nc.put_att("", "solver_internal_step_s", a.settings.internal_step_s);
     nc.put_att("", "solver_approach_reach_m", a.settings.approach_reach_m);
+    nc.put_att("", "solver_target_refinement", static_cast<double>(a.settings.target_refinement));
     define_time_axis(nc, "time", first.departures.size(), "departure time");
     nc.define_dim("speed", a.by_speed.size());
     nc.define_var("speed", NC_DOUBLE, {"speed"});

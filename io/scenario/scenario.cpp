@@ -145,6 +145,9 @@ void read_solver(const ScenarioFile& f, Scenario& s) {
   s.solver.approach_reach_m = f.number("solver.approach_reach_m");
   if (!(s.solver.approach_reach_m >= 0 && s.solver.approach_reach_m <= 1e5))
     f.fail("solver.approach_reach_m", "a distance in metres from 0 (no flown approaches) to 100000");
+  s.solver.target_refinement = f.integer("solver.target_refinement");
+  if (s.solver.target_refinement < 1 || s.solver.target_refinement > 4)
+    f.fail("solver.target_refinement", "a factor from 1 (no finer grid next to the target) to 4");
   if (f.text("solver.unreachable_value") != "auto")
     s.solver.unreachable_s = f.duration_s("solver.unreachable_value");
   if (f.text("solver.max_memory_gib") == "auto") s.max_memory_bytes = 0.8 * physical_memory_bytes();
