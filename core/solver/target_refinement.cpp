@@ -13,6 +13,14 @@ namespace {
 // The core reaches this far beyond the flown approaches' reach: the paths of the nodes next to
 // the disc swing out that far with the tide before they come back (the Sado job's worst, 500 m).
 constexpr double kCoreBeyondReach_m = 500;
+
+// The box's rim: wider than the longest internal step can carry the vehicle (top speed plus the
+// strongest current), so that no foot point of the core lies outside the box.
+double rim_m(const PlaneGrid& g, const MarchPlan& plan) {
+  double longest = 0;
+  for (std::size_t k = 0; k + 1 < plan.times.size(); ++k) longest = std::max(longest, plan.times[k] - plan.times[k + 1]);
+  return (plan.cost.top_speed() + plan.vmax_mps) * longest + 2 * std::max(g.dx_m, g.dy_m);
+}
 }  // namespace
 
 std::unique_ptr<TargetRefinement> TargetRefinement::make(const FlowField& flow, const MarchPlan& plan) {
@@ -21,10 +29,7 @@ std::unique_ptr<TargetRefinement> TargetRefinement::make(const FlowField& flow, 
   const TargetApproach approach(flow, plan.target, plan.cost.top_speed(), nullptr, {}, plan.vmax_mps);
   if (!approach.strong_current(plan.times.back(), plan.times.front())) return nullptr;
   const PlaneGrid& g = flow.grid;
-  const double dt = plan.times.size() > 1 ? plan.times[0] - plan.times[1] : 0;
-  // The rim: more than a step's reach at the top speed plus the strongest current.
-  const double rim_m = (plan.cost.top_speed() + plan.vmax_mps) * dt + 2 * std::max(g.dx_m, g.dy_m);
-  const double half = plan.target.radius_m + s.approach_reach_m + kCoreBeyondReach_m + rim_m;
+  const double half = plan.target.radius_m + s.approach_reach_m + kCoreBeyondReach_m + rim_m(g, plan);
   auto clamp_i = [&](double x) { return std::clamp(static_cast<int>(std::floor(g.fi(x))), 0, g.nx - 1); };
   auto clamp_j = [&](double y) { return std::clamp(static_cast<int>(std::floor(g.fj(y))), 0, g.ny - 1); };
   const int i0 = clamp_i(plan.target.x_m - half), i1 = std::min(clamp_i(plan.target.x_m + half) + 1, g.nx - 1);
@@ -45,12 +50,11 @@ TargetRefinement::TargetRefinement(const FlowField& flow, const MarchPlan& plan,
   fine_ = std::make_unique<LayerMarch>(flow_, plan_);
   const PlaneGrid& g = flow.grid;
   const PlaneGrid& f = flow_.grid;
-  const double dt = plan.times[0] - plan.times[1];
-  const double rim_m = (plan.cost.top_speed() + plan.vmax_mps) * dt + 2 * std::max(g.dx_m, g.dy_m);
+  const double rim = rim_m(g, plan);
   // The core: the box less its rim, except along the main grid's own edges, beyond which no
   // foot point lies in either grid.
-  const double x_lo = i0 > 0 ? g.x(i0) + rim_m : g.x(0), x_hi = i1 < g.nx - 1 ? g.x(i1) - rim_m : g.x(g.nx - 1);
-  const double y_lo = j0 > 0 ? g.y(j0) + rim_m : g.y(0), y_hi = j1 < g.ny - 1 ? g.y(j1) - rim_m : g.y(g.ny - 1);
+  const double x_lo = i0 > 0 ? g.x(i0) + rim : g.x(0), x_hi = i1 < g.nx - 1 ? g.x(i1) - rim : g.x(g.nx - 1);
+  const double y_lo = j0 > 0 ? g.y(j0) + rim : g.y(0), y_hi = j1 < g.ny - 1 ? g.y(j1) - rim : g.y(g.ny - 1);
   auto in_core = [&](double x, double y) { return x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi; };
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i)
