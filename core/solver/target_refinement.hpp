@@ -36,8 +36,6 @@ class TargetRefinement {
   // and before either finishes it.
   void step(int k, LayerMarch& main);
   void finish(int k) { fine_->finish(k); }
-  // The main grid's nodes that take the fine march's values.
-  std::size_t core_nodes() const { return core_.size(); }
   const PlaneGrid& fine_grid() const { return flow_.grid; }
 
  private:
