@@ -503,7 +503,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
     // 96.9 % and 96.1 % on 2026-12-24, with the finer grid next to the target (core/solver/
-    // target_refinement.hpp; the paths still read value.nc's 100 m nodes there); 97.4 % and
+    // target_refinement.hpp; the paths read value.nc's 100 m nodes there, and did no better
+    // steered by the finer grid's own V: docs/solver.md); 97.4 % and
     // 93.4 % on 2026-12-22, with the final approach's handovers to later layers
     // (96.9 % and 90.4 % without the look-ahead path, 95.2 % and 89.9 % without either, planners/
     // lookahead_path.hpp); on 2026-12-21 (evening), the fallback step judging its heading four steps
