@@ -293,13 +293,23 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   const bool reached = out.path.status == TrajectoryStatus::reached;
   if (reached && out.energy_used_j <= (1 + kLookaheadWhenOver) * out.expected_energy_j) return out;
   const ValueFunction& vf = energy.value_function();
-  Trajectory ahead = lookahead_path(energy, current, target, t0, x0, y0, vf.cost, vf.horizon_end - t0);
-  if (ahead.status != TrajectoryStatus::reached || ahead.points.empty()) return out;
-  const double used = ahead.points.back().energy_used_j;
-  if (reached && !(used < out.energy_used_j)) return out;
-  ahead.expected_time_s = out.path.expected_time_s;
-  out.path = std::move(ahead);
-  out.energy_used_j = used;
+  const double expected_time_s = out.path.expected_time_s;
+  auto fly_ahead = [&](double lookahead_s) {
+    LookaheadOptions lo;
+    lo.lookahead_s = lookahead_s;
+    Trajectory ahead = lookahead_path(energy, current, target, t0, x0, y0, vf.cost, vf.horizon_end - t0, lo);
+    if (ahead.status != TrajectoryStatus::reached || ahead.points.empty()) return;
+    const double used = ahead.points.back().energy_used_j;
+    if (out.path.status == TrajectoryStatus::reached && !(used < out.energy_used_j)) return;
+    ahead.expected_time_s = expected_time_s;
+    out.path = std::move(ahead);
+    out.energy_used_j = used;
+  };
+  // As optimal_trajectory's: where the look-ahead still misses, shorter and longer ones too.
+  fly_ahead(LookaheadOptions{}.lookahead_s);
+  for (const double seconds : kSecondLookaheads_s)
+    if (out.path.status != TrajectoryStatus::reached || out.energy_used_j > (1 + kLookaheadWhenOver) * out.expected_energy_j)
+      fly_ahead(seconds);
   return out;
 }
 

@@ -30,6 +30,13 @@ struct LookaheadOptions {
   bool record_points = true;
 };
 
+// Where the look-ahead path (lookahead_s) still misses its value function, optimal_trajectory
+// and least_energy_path fly it looking these far ahead too and keep the quickest (cheapest):
+// next to the target the best horizon varies from path to path (docs/planners.md, "Look-ahead
+// paths"; on the Sado job 200 s alone, 800 s alone, and 600 s or 1200 s beside them did worse or
+// no better, 2026-12-25).
+inline constexpr double kSecondLookaheads_s[] = {200, 800};
+
 // `cost`: the speeds the vehicle may choose and their rates, as V was solved with
 // (RunningCost::minimum_time(r) for a least-time V). Of a cost other than time, the points
 // carry the speed through the water and the cost used so far (energy_used_j), and

@@ -199,14 +199,23 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   if (tr.status == TrajectoryStatus::unreachable) return tr;
   if (tr.status == TrajectoryStatus::reached && tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
     return tr;
-  LookaheadOptions lo;
-  lo.step_length_m = options.step_length_m;
-  lo.record_points = options.record_points;
-  Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps),
-                                    1.5 * tr.expected_time_s + 3600, lo);
-  const bool quicker = ahead.status == TrajectoryStatus::reached &&
-                       (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival);
-  return quicker ? ahead : tr;
+  auto late = [&](const Trajectory& t) {
+    return t.status != TrajectoryStatus::reached || t.travel_time_s() > (1 + kLookaheadWhenLate) * t.expected_time_s;
+  };
+  auto fly_ahead = [&](double lookahead_s) {
+    LookaheadOptions lo;
+    lo.lookahead_s = lookahead_s;
+    lo.step_length_m = options.step_length_m;
+    lo.record_points = options.record_points;
+    Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps),
+                                      1.5 * tr.expected_time_s + 3600, lo);
+    if (ahead.status == TrajectoryStatus::reached && (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival))
+      tr = std::move(ahead);
+  };
+  fly_ahead(LookaheadOptions{}.lookahead_s);
+  for (const double seconds : kSecondLookaheads_s)
+    if (late(tr)) fly_ahead(seconds);
+  return tr;
 }
 
 namespace {

@@ -109,7 +109,9 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::printf("sado-energy: %zu energy paths (E's, the full-speed plan V steers or the look-ahead on E, the cheapest): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
-    // 98.2 % (328 of 334) within 1 %, 95th percentile +0.70 %, worst +2.0 % on 2026-12-22, with the
+    // 99.4 % (332 of 334), +0.66 % and +1.6 % on 2026-12-25, with look-aheads of 200 s and 800 s
+    // beside the 400 s one where it misses; 98.5 % on 2026-12-24 with the solver's finer grid next
+    // to the target; 98.2 % (328 of 334) within 1 %, 95th percentile +0.70 %, worst +2.0 % on 2026-12-22, with the
     // look-ahead path on E where both below miss E by over 0.5 % (planners/lookahead_path.hpp);
     // 97.3 % (325 of 334), +0.83 % and +2.3 % on 2026-12-21 (late night), with the full-speed plan V steers flown beside E's and the cheaper kept (docs/energy.md); 95.5 %,
     // +0.98 % and +2.7 % in the evening, each five-minute piece checked against E (flown at every
@@ -118,7 +120,7 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices.
     // The rest: paths of hours along banks where E is below full speed's cost, and next to the
     // disc where E is above the flown approach. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.97);
+    CHECK(within >= 0.99);
     CHECK(off[off.size() * 19 / 20] <= 0.02);
     CHECK(off.back() <= 0.05);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate

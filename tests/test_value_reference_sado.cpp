@@ -502,7 +502,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
-    // 96.9 % and 96.1 % on 2026-12-24, with the finer grid next to the target (core/solver/
+    // 97.8 % and 96.5 % on 2026-12-25, with look-aheads of 200 s and 800 s beside the 400 s one
+    // where it misses (planners/lookahead_path.hpp); 96.9 % and 96.1 % on 2026-12-24, with the finer grid next to the target (core/solver/
     // target_refinement.hpp; the paths read value.nc's 100 m nodes there, and did no better
     // steered by the finer grid's own V: docs/solver.md); 97.4 % and
     // 93.4 % on 2026-12-22, with the final approach's handovers to later layers
@@ -515,7 +516,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
     // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
     // paths, crawling along the shore, did not follow; that gap is open (issue 10).
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.95 : 0.94));
+    CHECK(within >= (V->speed_mps > 0.9 ? 0.97 : 0.955));
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
 
@@ -532,11 +533,12 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.70 % and 98.73 % on 2026-12-24 with the finer grid next to the target; 99.25 % and
+    // 99.76 % and 98.97 % on 2026-12-25 with the three look-aheads; 99.70 % and 98.73 % on
+    // 2026-12-24 with the finer grid next to the target; 99.25 % and
     // 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
     // 97.6 % with the handovers alone); 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and
     // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.99 : 0.98));
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.995 : 0.985));
   }
   std::fflush(stdout);
 
