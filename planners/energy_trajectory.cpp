@@ -290,8 +290,10 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
                                          energy, current, target, t0, x0, y0, full_speed);
   if (out.path.status == TrajectoryStatus::unreachable) return out;
   // Where both miss E, the look-ahead path on E (planners/lookahead_path.hpp), the cheaper kept.
-  const bool reached = out.path.status == TrajectoryStatus::reached;
-  if (reached && out.energy_used_j <= (1 + kLookaheadWhenOver) * out.expected_energy_j) return out;
+  auto over = [&] {
+    return out.path.status != TrajectoryStatus::reached || out.energy_used_j > (1 + kLookaheadWhenOver) * out.expected_energy_j;
+  };
+  if (!over()) return out;
   const ValueFunction& vf = energy.value_function();
   const double expected_time_s = out.path.expected_time_s;
   auto fly_ahead = [&](double lookahead_s) {
@@ -308,8 +310,7 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   // As optimal_trajectory's: where the look-ahead still misses, shorter and longer ones too.
   fly_ahead(LookaheadOptions{}.lookahead_s);
   for (const double seconds : kSecondLookaheads_s)
-    if (out.path.status != TrajectoryStatus::reached || out.energy_used_j > (1 + kLookaheadWhenOver) * out.expected_energy_j)
-      fly_ahead(seconds);
+    if (over()) fly_ahead(seconds);
   return out;
 }
 

@@ -197,11 +197,10 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   const bool own_vehicle = options.speed_mps <= 0 || same_speed(options.speed_mps, vf.speed_mps);
   if (!options.lookahead || vf.chooses_speed() || !own_vehicle || options.max_duration_s > 0) return tr;
   if (tr.status == TrajectoryStatus::unreachable) return tr;
-  if (tr.status == TrajectoryStatus::reached && tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
-    return tr;
   auto late = [&](const Trajectory& t) {
     return t.status != TrajectoryStatus::reached || t.travel_time_s() > (1 + kLookaheadWhenLate) * t.expected_time_s;
   };
+  if (!late(tr)) return tr;
   auto fly_ahead = [&](double lookahead_s) {
     LookaheadOptions lo;
     lo.lookahead_s = lookahead_s;
