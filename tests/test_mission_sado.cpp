@@ -48,7 +48,7 @@ UtcSeconds utc(const char* iso) { return *parse_iso8601(iso); }
 }  // namespace
 
 // One test case with a section per check, so that one process runs the job once (ctest runs
-// each test case in a process of its own, and the job is most of the time: 150 s).
+// each test case in a process of its own, and the job is most of the time).
 TEST_CASE("sado-mission: an operator's run, its plan and its V") {
   const fs::path& out = published();
   SECTION("the plan meets every window, never loses to the greedy plan, and the report shows it") {
