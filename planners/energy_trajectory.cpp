@@ -289,28 +289,22 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
   EnergyPath out = full_speed_if_cheaper(energy_steered_path(energy, current, target, t0, x0, y0, final_approach),
                                          energy, current, target, t0, x0, y0, full_speed);
   if (out.path.status == TrajectoryStatus::unreachable) return out;
-  // Where both miss E, the look-ahead path on E (planners/lookahead_path.hpp), the cheaper kept.
-  auto over = [&] {
-    return out.path.status != TrajectoryStatus::reached || out.energy_used_j > (1 + kLookaheadWhenOver) * out.expected_energy_j;
-  };
-  if (!over()) return out;
+  // Where both miss E, the look-ahead paths on E (planners/lookahead_path.hpp), the cheapest kept.
   const ValueFunction& vf = energy.value_function();
   const double expected_time_s = out.path.expected_time_s;
-  auto fly_ahead = [&](double lookahead_s) {
-    LookaheadOptions lo;
-    lo.lookahead_s = lookahead_s;
+  LookaheadOptions lo;
+  for (const double seconds : kLookaheadHorizons_s) {
+    if (out.path.status == TrajectoryStatus::reached && out.energy_used_j <= (1 + kLookaheadWhenOver) * out.expected_energy_j)
+      break;
+    lo.lookahead_s = seconds;
     Trajectory ahead = lookahead_path(energy, current, target, t0, x0, y0, vf.cost, vf.horizon_end - t0, lo);
-    if (ahead.status != TrajectoryStatus::reached || ahead.points.empty()) return;
+    if (ahead.status != TrajectoryStatus::reached || ahead.points.empty()) continue;
     const double used = ahead.points.back().energy_used_j;
-    if (out.path.status == TrajectoryStatus::reached && !(used < out.energy_used_j)) return;
+    if (out.path.status == TrajectoryStatus::reached && !(used < out.energy_used_j)) continue;
     ahead.expected_time_s = expected_time_s;
     out.path = std::move(ahead);
     out.energy_used_j = used;
-  };
-  // As optimal_trajectory's: where the look-ahead still misses, shorter and longer ones too.
-  fly_ahead(LookaheadOptions{}.lookahead_s);
-  for (const double seconds : kSecondLookaheads_s)
-    if (over()) fly_ahead(seconds);
+  }
   return out;
 }
 

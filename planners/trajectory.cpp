@@ -191,29 +191,25 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
                               const TargetDisc& target, UtcSeconds t0, double x0, double y0,
                               const TrajectoryOptions& options) {
   Trajectory tr = with_final_approach(value, current, target, t0, x0, y0, options, kHandovers);
-  // Where it misses V, the look-ahead path too (planners/lookahead_path.hpp), the quicker kept.
+  // Where it misses V, the look-ahead paths too (planners/lookahead_path.hpp), the quickest kept.
   // Only for a path of V's own vehicle flown whole: the look-ahead prices seconds.
   const ValueFunction& vf = value.value_function();
   const bool own_vehicle = options.speed_mps <= 0 || same_speed(options.speed_mps, vf.speed_mps);
   if (!options.lookahead || vf.chooses_speed() || !own_vehicle || options.max_duration_s > 0) return tr;
   if (tr.status == TrajectoryStatus::unreachable) return tr;
-  auto late = [&](const Trajectory& t) {
-    return t.status != TrajectoryStatus::reached || t.travel_time_s() > (1 + kLookaheadWhenLate) * t.expected_time_s;
-  };
-  if (!late(tr)) return tr;
-  auto fly_ahead = [&](double lookahead_s) {
-    LookaheadOptions lo;
-    lo.lookahead_s = lookahead_s;
-    lo.step_length_m = options.step_length_m;
-    lo.record_points = options.record_points;
-    Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps),
-                                      1.5 * tr.expected_time_s + 3600, lo);
+  const double limit_s = 1.5 * tr.expected_time_s + 3600;
+  LookaheadOptions lo;
+  lo.step_length_m = options.step_length_m;
+  lo.record_points = options.record_points;
+  for (const double seconds : kLookaheadHorizons_s) {
+    if (tr.status == TrajectoryStatus::reached && tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
+      break;
+    lo.lookahead_s = seconds;
+    Trajectory ahead =
+        lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps), limit_s, lo);
     if (ahead.status == TrajectoryStatus::reached && (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival))
       tr = std::move(ahead);
-  };
-  fly_ahead(LookaheadOptions{}.lookahead_s);
-  for (const double seconds : kSecondLookaheads_s)
-    if (late(tr)) fly_ahead(seconds);
+  }
   return tr;
 }
 

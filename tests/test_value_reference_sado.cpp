@@ -503,10 +503,10 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
     // 97.8 % and 96.5 % on 2026-12-25, with look-aheads of 200 s and 800 s beside the 400 s one
-    // where it misses (planners/lookahead_path.hpp); 96.9 % and 96.1 % on 2026-12-24, with the finer grid next to the target (core/solver/
-    // target_refinement.hpp; the paths read value.nc's 100 m nodes there, and did no better
-    // steered by the finer grid's own V: docs/solver.md); 97.4 % and
-    // 93.4 % on 2026-12-22, with the final approach's handovers to later layers
+    // where it misses (planners/lookahead_path.hpp); 96.9 % and 96.1 % on 2026-12-24, with the
+    // finer grid next to the target (core/solver/target_refinement.hpp; the paths read value.nc's
+    // 100 m nodes there, and did no better steered by the finer grid's own V: docs/solver.md);
+    // 97.4 % and 93.4 % on 2026-12-22, with the final approach's handovers to later layers
     // (96.9 % and 90.4 % without the look-ahead path, 95.2 % and 89.9 % without either, planners/
     // lookahead_path.hpp); on 2026-12-21 (evening), the fallback step judging its heading four steps
     // ahead by a midpoint step (95 % and 89 %, the worst +8 % and +6 %, three steps straight
