@@ -778,7 +778,10 @@ inline float cheapest_speed(const Step* steps, int count, std::uint8_t& speed, b
   };
   int best = count - 1;
   if (scan || speed >= count) {
-    for (int k = count - 1; k >= 0; --k)
+    // The top speed first: where it cannot arrive by the horizon no slower speed can (a vehicle
+    // that may go at s_max may go slower), and the others are not tried.
+    const bool arrives = at(best) < steps[best].cap - steps[best].tolerance;
+    for (int k = count - 2; arrives && k >= 0; --k)
       if (at(k) < at(best)) best = k;
   } else {
     best = speed;
