@@ -19,23 +19,23 @@
 
 namespace tideplan {
 
-struct LookaheadOptions {
-  // Sado (100 m cells, 200 s solver steps), 0.7 m/s, the reference test's samples within 1 %
-  // of V as the only path: 400 s ahead 90.8 %, 200 s 86.0 %, 600 s 86.0 %, 800 s 76.3 %;
-  // re-deciding every 100 s 90.8 %, 50 s 88.6 %, 150 s 90.8 %; 96 headings 90.8 %, 48 88.2 %.
-  double lookahead_s = 400;  // at least redecide_s; kLookaheadHorizons_s[0]
-  double redecide_s = 100;   // at least 1 s
-  int headings = 96;
-  double step_length_m = 0;  // integration step over ground; 0 = half a grid cell
-  bool record_points = true;
-};
-
 // The horizons optimal_trajectory and least_energy_path fly the look-ahead path with, in turn,
 // each only while the path kept so far still misses its value function, the quickest (cheapest)
 // kept: next to the target the best horizon varies from path to path (docs/planners.md,
 // "Look-ahead paths"; on the Sado job 200 s alone, 800 s alone, and 600 s or 1200 s beside them
 // did worse or no better, 2026-12-25). The first is LookaheadOptions' own.
 inline constexpr double kLookaheadHorizons_s[] = {400, 200, 800};
+
+struct LookaheadOptions {
+  // Sado (100 m cells, 200 s solver steps), 0.7 m/s, the reference test's samples within 1 %
+  // of V as the only path: 400 s ahead 90.8 %, 200 s 86.0 %, 600 s 86.0 %, 800 s 76.3 %;
+  // re-deciding every 100 s 90.8 %, 50 s 88.6 %, 150 s 90.8 %; 96 headings 90.8 %, 48 88.2 %.
+  double lookahead_s = kLookaheadHorizons_s[0];  // at least redecide_s
+  double redecide_s = 100;  // at least 1 s
+  int headings = 96;
+  double step_length_m = 0;  // integration step over ground; 0 = half a grid cell
+  bool record_points = true;
+};
 
 // `cost`: the speeds the vehicle may choose and their rates, as V was solved with
 // (RunningCost::minimum_time(r) for a least-time V). Of a cost other than time, the points

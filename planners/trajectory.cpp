@@ -198,6 +198,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   if (!options.lookahead || vf.chooses_speed() || !own_vehicle || options.max_duration_s > 0) return tr;
   if (tr.status == TrajectoryStatus::unreachable) return tr;
   const double limit_s = 1.5 * tr.expected_time_s + 3600;
+  const RunningCost time_cost = RunningCost::minimum_time(vf.speed_mps);
   LookaheadOptions lo;
   lo.step_length_m = options.step_length_m;
   lo.record_points = options.record_points;
@@ -205,8 +206,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     if (tr.status == TrajectoryStatus::reached && tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
       break;
     lo.lookahead_s = seconds;
-    Trajectory ahead =
-        lookahead_path(value, current, target, t0, x0, y0, RunningCost::minimum_time(vf.speed_mps), limit_s, lo);
+    Trajectory ahead = lookahead_path(value, current, target, t0, x0, y0, time_cost, limit_s, lo);
     if (ahead.status == TrajectoryStatus::reached && (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival))
       tr = std::move(ahead);
   }

@@ -776,13 +776,14 @@ inline float cheapest_speed(const Step* steps, int count, std::uint8_t& speed, b
     }
     return value[k];
   };
+  auto arrives = [&](int k) { return at(k) < steps[k].cap - steps[k].tolerance; };  // by the horizon
   int best = count - 1;
   if (scan || speed >= count) {
     // The top speed first: where it cannot arrive by the horizon no slower speed can (a vehicle
     // that may go at s_max may go slower), and the others are not tried.
-    const bool arrives = at(best) < steps[best].cap - steps[best].tolerance;
-    for (int k = count - 2; arrives && k >= 0; --k)
-      if (at(k) < at(best)) best = k;
+    if (arrives(best))
+      for (int k = count - 2; k >= 0; --k)
+        if (at(k) < at(best)) best = k;
   } else {
     best = speed;
     while (best + 1 < count && at(best + 1) < at(best)) ++best;
@@ -790,7 +791,7 @@ inline float cheapest_speed(const Step* steps, int count, std::uint8_t& speed, b
       while (best > 0 && at(best - 1) < at(best)) --best;
   }
   heading_x = hx[best], heading_y = hy[best];
-  speed = at(best) < steps[best].cap - steps[best].tolerance ? static_cast<std::uint8_t>(best) : kSpeedUnknown;
+  speed = arrives(best) ? static_cast<std::uint8_t>(best) : kSpeedUnknown;
   return value[best];
 }
 
