@@ -408,6 +408,46 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     CHECK(near_highest <= (V->speed_mps > 0.9 ? 0.03 : 0.02));
   }
   std::fclose(csv);
+
+  // North of the disc, where V's cliff lies within the 4 x 4 nodes of cells that are smooth
+  // themselves, at every departure from +2h10 to +3h20 (1.0 m/s), against the steering-law
+  // reference: no sample above sits there, and Catmull-Rom's cubic across the cliff made V 4 to
+  // 19 % short of it ((146, 34) at +3h20: 254.9 s against 299.0 s; docs/solver.md, "A finer grid
+  // next to the target"). With the monotone cubic next to the disc -0.0 .. +1.8 % (2026-12-25;
+  // the longest at (145, 36), where the cubic's undershoot had been offsetting the march's excess).
+  std::string north;
+  {
+    const ShootingReference shooting(flow, target, fast->speed_mps);
+    std::vector<std::array<double, 3>> q;
+    std::vector<std::array<std::size_t, 3>> what;  // (i, j, departure layer)
+    for (auto [east, north_m] : {std::pair{-200.0, 400.0}, {-200.0, 500.0}, {-300.0, 700.0}, {-400.0, 700.0}}) {
+      int i = 0, j = 0;
+      REQUIRE(nearest_wet(target.x_m + east, target.y_m + north_m, i, j));
+      for (std::size_t k = 0; k < fast->departures.size(); ++k) {
+        const double offset = fast->departures[k] - window_start;
+        if (offset < 7800 - 1 || offset > 12000 + 1) continue;
+        q.push_back({fast->departures[k], g.x(i), g.y(j)});
+        what.push_back({std::size_t(i), std::size_t(j), k});
+      }
+    }
+    REQUIRE(q.size() == 32);
+    const std::vector<double> shot = shooting.least_times(q);
+    double lowest = 0, highest = 0;
+    for (std::size_t m = 0; m < q.size(); ++m) {
+      const double v = fast->at(what[m][2], int(what[m][0]), int(what[m][1]));
+      INFO("node (" << what[m][0] << ", " << what[m][1] << ") at +"
+                    << (fast->departures[what[m][2]] - window_start) / 60 << " min: V " << v << " s, reference "
+                    << shot[m] << " s");
+      REQUIRE(std::isfinite(shot[m]));
+      const double rel = (v - shot[m]) / shot[m];
+      lowest = std::min(lowest, rel), highest = std::max(highest, rel);
+      CHECK(rel >= -0.01);
+      CHECK(rel <= 0.025);
+    }
+    north = "north of the disc, 1.0 m/s, +2h10 .. +3h20: " + std::to_string(q.size()) +
+            " node-departures, (V - steering-law reference) / reference " + fmt("%+.2f %%", 100 * lowest) + " .. " +
+            fmt("%+.2f %%\n", 100 * highest);
+  }
   const double ref_s = seconds_since(t_ref);
 
   // Lower bound V >= (distance to the disc) / (r + max |v|) at every node and departure, with
@@ -450,12 +490,12 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   std::printf("\n== Sado: solver V vs reference (tests/test_value_reference_sado.cpp) ==\n"
               "%zu sample nodes, departures +0, +1h10, +2h10, +3h30, +6h, +9h from %s; flow %s clearance; max |v| %.2f m/s\n"
-              "%s\nlower bound (distance to disc) / (r + max|v|):\n%s"
+              "%s\n%slower bound (distance to disc) / (r + max|v|):\n%s"
               "chain %.1f s, reference %.1f s (%ld nodes settled; %d paths polished, by up to %.1f %%; %d of %d "
               "shorter with K = 8; %d shorter by the steering laws; %d of %d V called short searched at 12.5 m "
               "shorter), total %.1f s\n",
               samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
-              tables.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
+              tables.c_str(), north.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
               finer_tried, shot_better, finest_better, finest_tried,
               seconds_since(t_start));
   for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);

@@ -298,6 +298,19 @@ inline float sample_later(const Step& s, double x, double y) {
   return shore_value(s, p, x, y);
 }
 
+// The cubic through f1 (t = 0) and f2 (t = 1), nodes f0 .. f3 a cell apart, with the slopes at
+// f1 and f2 the harmonic means of the chords on either side (Fritsch and Butland's monotone
+// piecewise cubic; zero where the chords change sign): it stays within [f1, f2], and a jump in
+// the next cell bends it by at most twice its own chord, where Catmull-Rom's central slope
+// carries half the jump into the cell.
+inline double monotone_cubic(double f0, double f1, double f2, double f3, double t) {
+  const double d0 = f1 - f0, d1 = f2 - f1, d2 = f3 - f2;
+  const double m1 = d0 * d1 > 0 ? 2 * d0 * d1 / (d0 + d1) : 0;
+  const double m2 = d1 * d2 > 0 ? 2 * d1 * d2 / (d1 + d2) : 0;
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * f1 + (t3 - 2 * t2 + t) * m1 + (-2 * t3 + 3 * t2) * f2 + (t3 - t2) * m2;
+}
+
 // V(t + dt) at (x, y) by bicubic (Catmull-Rom) interpolation over the 4 x 4 nodes around,
 // where all of them hold ordinary values (no obstacle, no mark of the disc); NaN elsewhere.
 // Bilinear interpolation errs by h^2/8 times V's curvature at every step, always upwards
@@ -319,7 +332,16 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
   double wx[4], wy[4];
   weights(a, wx);
   weights(b, wy);
-  double sum = 0;
+  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
+  const bool in_cliff_zone = tx * tx + ty * ty < s.cliff_zone_m2;
+  // Next to the disc, monotone in each direction: there V's cliff (a jump of minutes between
+  // nodes that can stem the current and nodes that cannot) lies within the 4 x 4 nodes of
+  // cells whose own corners differ smoothly, and Catmull-Rom, bounded only by those corners,
+  // undershot: on the Sado job at 1.0 m/s, north of the disc at +2h10 .. +3h20, V came out up to
+  // 19 % below the steering-law reference (at (146, 34), +3h20, 254.9 s against 299.0 s;
+  // 299.0 s with the monotone cubic). Away from the disc V has no cliff and Catmull-Rom's
+  // fourth order stays.
+  double sum = 0, rows[4];
   float most = 0;
   for (int r = 0; r < 4; ++r) {
     const float* row = s.later + g.index(i0 - 1, j0 - 1 + r);
@@ -327,16 +349,17 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
     const float row_least = std::min(std::min(c0, c1), std::min(c2, c3));
     if (!(row_least >= 0 && c0 + c1 + c2 + c3 < kInvalid)) return std::numeric_limits<double>::quiet_NaN();
     most = std::max(most, std::max(std::max(c0, c1), std::max(c2, c3)));
-    sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
+    if (in_cliff_zone) rows[r] = monotone_cubic(c0, c1, c2, c3, a);
+    else sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
   }
+  if (in_cliff_zone) sum = monotone_cubic(rows[0], rows[1], rows[2], rows[3], b);
   // Not next to the disc where the stencil reaches nodes that cannot arrive: in a current
   // stronger than the vehicle the cone of starts that can reach the disc ends there in a jump
   // to the time left, and the cubic undershoots within the cell's corner values beside it (a
   // uniform current 1.3 times the vehicle's speed at 50 m: V 10.6 % below the exact time at the
   // cone's edge, tests/test_target_approach.cpp). Across V's cliff between finite values it
   // stays: without it there the Sado job's V came out up to 12 % long.
-  const double tx = s.target.x_m - x, ty = s.target.y_m - y;
-  if (tx * tx + ty * ty < s.cliff_zone_m2 && !(most < s.later_cap - s.tolerance))
+  if (in_cliff_zone && !(most < s.later_cap - s.tolerance))
     return std::numeric_limits<double>::quiet_NaN();
   const std::size_t p = g.index(i0, j0), n = g.nx;
   const float lo = std::min(std::min(s.later[p], s.later[p + 1]), std::min(s.later[p + n], s.later[p + n + 1]));
