@@ -537,8 +537,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     for (const LeastTimeQuery& q : starts[V]) add_path(late, q.t0, q.x, q.y);
     REQUIRE(late.size() >= 200);
     const double within = share_within_1pc(late);
-    std::printf("r = %.1f m/s: paths steered from %zu samples: %.0f %% within 1 %% of V; 5th percentile %+.2f %%, "
-                "95th %+.2f %%, worst %+.0f %%\n",
+    std::printf("r = %.1f m/s: paths steered from %zu samples: %.1f %% within 1 %% of V; 5th percentile %+.2f %%, "
+                "95th %+.2f %%, worst %+.1f %%\n",
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
