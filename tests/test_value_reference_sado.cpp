@@ -415,7 +415,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   // 19 % short of it ((146, 34) at +3h20: 254.9 s against 299.0 s; docs/solver.md, "A finer grid
   // next to the target"). With the monotone cubic next to the disc -0.0 .. +1.8 % (2026-12-25;
   // the longest at (145, 36), where the cubic's undershoot had been offsetting the march's excess).
-  std::string north;
+  std::string north_line;
   {
     const ShootingReference shooting(flow, target, fast->speed_mps);
     std::vector<std::array<double, 3>> q;
@@ -444,7 +444,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
       CHECK(rel >= -0.01);
       CHECK(rel <= 0.025);
     }
-    north = "north of the disc, 1.0 m/s, +2h10 .. +3h20: " + std::to_string(q.size()) +
+    north_line = "north of the disc, 1.0 m/s, +2h10 .. +3h20: " + std::to_string(q.size()) +
             " node-departures, (V - steering-law reference) / reference " + fmt("%+.2f %%", 100 * lowest) + " .. " +
             fmt("%+.2f %%\n", 100 * highest);
   }
@@ -495,7 +495,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
               "shorter with K = 8; %d shorter by the steering laws; %d of %d V called short searched at 12.5 m "
               "shorter), total %.1f s\n",
               samples.size(), format_iso8601(window_start).c_str(), flow.clearance_m.empty() ? "without" : "with", vmax,
-              tables.c_str(), north.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
+              tables.c_str(), north_line.c_str(), bounds.c_str(), chain_s, ref_s, settled_total, polished, 100 * polish_most, finer_better,
               finer_tried, shot_better, finest_better, finest_tried,
               seconds_since(t_start));
   for (const auto& [name, count] : dropped) std::printf("%s: %d anchors without a wet node nearby\n", name.c_str(), count);

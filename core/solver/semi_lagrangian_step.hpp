@@ -311,8 +311,9 @@ inline double monotone_cubic(double f0, double f1, double f2, double f3, double 
   return (2 * t3 - 3 * t2 + 1) * f1 + (t3 - 2 * t2 + t) * m1 + (-2 * t3 + 3 * t2) * f2 + (t3 - t2) * m2;
 }
 
-// V(t + dt) at (x, y) by bicubic (Catmull-Rom) interpolation over the 4 x 4 nodes around,
-// where all of them hold ordinary values (no obstacle, no mark of the disc); NaN elsewhere.
+// V(t + dt) at (x, y) by bicubic interpolation (Catmull-Rom; monotone next to the disc) over the
+// 4 x 4 nodes around, where all of them hold ordinary values (no obstacle, no mark of the disc);
+// NaN elsewhere.
 // Bilinear interpolation errs by h^2/8 times V's curvature at every step, always upwards
 // where V is convex, and in narrow channels, where isochrones bend round the banks, that
 // sums to percents over a path; the cubic's error is of fourth order. The result is kept
@@ -329,11 +330,10 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
     w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
     w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
   };
-  double wx[4], wy[4];
-  weights(a, wx);
-  weights(b, wy);
   const double tx = s.target.x_m - x, ty = s.target.y_m - y;
   const bool in_cliff_zone = tx * tx + ty * ty < s.cliff_zone_m2;
+  double wx[4], wy[4];
+  if (!in_cliff_zone) weights(a, wx), weights(b, wy);
   // Next to the disc, monotone in each direction: there V's cliff (a jump of minutes between
   // nodes that can stem the current and nodes that cannot) lies within the 4 x 4 nodes of
   // cells whose own corners differ smoothly, and Catmull-Rom, bounded only by those corners,
@@ -357,8 +357,9 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
   // stronger than the vehicle the cone of starts that can reach the disc ends there in a jump
   // to the time left, and the cubic undershoots within the cell's corner values beside it (a
   // uniform current 1.3 times the vehicle's speed at 50 m: V 10.6 % below the exact time at the
-  // cone's edge, tests/test_target_approach.cpp). Across V's cliff between finite values it
-  // stays: without it there the Sado job's V came out up to 12 % long.
+  // cone's edge, tests/test_target_approach.cpp; measured with Catmull-Rom: with the monotone
+  // cubic no Sado sample moves without this rule). Across V's cliff between finite values the
+  // cubic stays: without it there the Sado job's V came out up to 12 % long.
   if (in_cliff_zone && !(most < s.later_cap - s.tolerance))
     return std::numeric_limits<double>::quiet_NaN();
   const std::size_t p = g.index(i0, j0), n = g.nx;
