@@ -78,7 +78,7 @@ solver:
   terminal: unreachable   # unreachable | hold_last
   internal_step: auto     # a duration, or auto (from max_step_length_m)
   max_step_length_m: null # overrides the preset
-  approach_reach_m: 500   # flown approaches from nodes this close to the disc (docs/solver.md); 0 = none
+  approach_reach_m: 600   # flown approaches from nodes this close to the disc (docs/solver.md); 0 = none
   target_refinement: 2    # where they fly, a grid this many times as fine round the disc (docs/solver.md); 1 = none
   unreachable_value: auto # M, a duration, or auto (10 x the window and margin, >= 1 day)
   max_memory_gib: auto    # refuse grids needing more; auto = 80 % of physical memory

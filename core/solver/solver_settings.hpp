@@ -23,7 +23,9 @@ struct SolverSettings {
   // Next to the target, V is also bounded by flown approaches (core/solver/target_approach.hpp)
   // from the nodes within this of the disc's edge (0: none), every this many seconds of the
   // march and at every departure.
-  double approach_reach_m = 500;
+  // 600 m: at 500 m the Sado job's V was 2-6 % long at nodes just beyond it, where no sample
+  // sits ((147, 36) at 1.0 m/s, +2h10 .. +3h20; docs/solver.md, "A finer grid next to the target").
+  double approach_reach_m = 600;
   double approach_every_s = 600;
   // Their integration step, in cells (the fine grid next to the target flies the main grid's
   // metres: its own half cell doubled the cost and changed no sample of the Sado job by 0.1 %).

@@ -23,7 +23,7 @@
 namespace tideplan {
 
 struct ApproachOptions {
-  double reach_m = 500;         // nodes within this of the disc's edge
+  double reach_m = SolverSettings{}.approach_reach_m;  // nodes within this of the disc's edge
   double step_cells = 0.5;      // integration step: at most this many cells per step
   int headings = 48;            // first pass: theta0 every 360/headings degrees ...
   double rate_deg_s = 0.1;      // ... with rate 0 and +-this; then a pattern search
