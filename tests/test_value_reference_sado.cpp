@@ -507,9 +507,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   CHECK(samples.size() >= 30);
   CHECK(total >= 300);
   // The boundary-accuracy issue's share: 95 % within the band (440 of 456 on 2026-12-24, with the
-  // finer grid next to the target; 435 on 2026-12-21). Its "none beyond +-2.5 %" is not met:
-  // one or two next to the target (docs/solver.md).
+  // finer grid next to the target; 435 on 2026-12-21; 439 on 2026-12-25 with the approaches
+  // flown from 600 m). Its "none beyond +-2.5 %": met since the approaches reach 600 m (the worst
+  // +2.35 %, (150, 31) at 1.0 m/s, +2h10; +2.67 % from 500 m, docs/solver.md).
   CHECK(within_total >= 0.95 * total);
+  CHECK(beyond_total == 0);
   CHECK(violations_total == 0);
 
   // The paths V steers from every sample (planners/trajectory.hpp, with the final approach, as
