@@ -25,6 +25,7 @@ struct Context {
   const CurrentSampler& current;
   const DepartureChoice& choice;
   const TargetDisc& target;
+  const SolverSettings& solved_with;  // value.nc's: its flown approaches
   std::vector<DeriveNote>& notes;
   std::map<double, std::unique_ptr<TargetApproach>> approaches{};
   void info(const std::string& t) { notes.push_back({false, t}); }
@@ -32,7 +33,8 @@ struct Context {
   Trajectory path(const ValueSampler& value, UtcSeconds t0, double x, double y) {
     const double speed = value.value_function().speed_mps;
     std::unique_ptr<TargetApproach>& a = approaches[speed];
-    if (!a) a = std::make_unique<TargetApproach>(current.flow(), target, speed, nullptr);
+    if (!a)
+      a = std::make_unique<TargetApproach>(current.flow(), target, speed, nullptr, flown_approach_options(solved_with));
     TrajectoryOptions opt;
     opt.final_approach = a.get();
     return optimal_trajectory(value, current, target, t0, x, y, opt);
@@ -122,7 +124,7 @@ DerivedProducts derive_products(const DeriveRequest& request, const std::vector<
   const ValueSampler& main_value = samplers.at(request.speed_mps);
   const ValueFunction& v = main_value.value_function();
   const DepartureChoice choice(v.departures, request.allowed, v.horizon_end);
-  Context c{samplers, current, choice, target, notes};
+  Context c{samplers, current, choice, target, request.solved_with, notes};
 
   DerivedProducts out;
   out.grid = flow.grid;

@@ -97,13 +97,14 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
   plan.time_plan_s = v_star->values[p];
   plan.time_plan_j = e_time[p] * kJoulesPerWh;
   const ValueSampler sampler(energy, &current);
-  const TargetApproach approach = energy_final_approach(current.flow(), out.target, energy.cost);
+  const TargetApproach approach = energy_final_approach(current.flow(), out.target, energy.cost, request.solved_with);
   std::optional<ValueSampler> time_sampler;
   std::optional<TargetApproach> time_approach;
   std::optional<FullSpeedPlan> full_speed;
   if (least_time && std::fabs(least_time->speed_mps - energy.cost.top_speed()) < 1e-9) {
     time_sampler.emplace(*least_time, &current);
-    time_approach.emplace(current.flow(), out.target, least_time->speed_mps, nullptr);
+    time_approach.emplace(current.flow(), out.target, least_time->speed_mps, nullptr,
+                          flown_approach_options(request.solved_with));
     full_speed.emplace(FullSpeedPlan{*time_sampler, &*time_approach});
   }
   const FullSpeedPlan* fast = full_speed ? &*full_speed : nullptr;
@@ -136,7 +137,7 @@ void derive_energy_products(const DeriveRequest& request, const ValueFunction& e
     const BestDeparture b = c.best(&w.seconds[p], n, 0.5 * w.unreachable_s);
     if (!b.found) continue;
     const ValueSampler s(w, &current);
-    const TargetApproach a = energy_final_approach(current.flow(), out.target, w.cost);
+    const TargetApproach a = energy_final_approach(current.flow(), out.target, w.cost, request.solved_with);
     const FullSpeedPlan* same_top = fast && std::fabs(w.cost.top_speed() - energy.cost.top_speed()) < 1e-9 ? fast : nullptr;
     plan.pareto.push_back(
         point(w, least_energy_path(s, current, out.target, b.time, plan.x_m, plan.y_m, &a, same_top), b.time));

@@ -226,10 +226,9 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
 
 }  // namespace
 
-TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost) {
-  ApproachOptions o;
-  o.cost_rate = cost.top_rate();
-  return TargetApproach(flow, target, cost.top_speed(), nullptr, o);
+TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost,
+                                     const SolverSettings& solved_with) {
+  return TargetApproach(flow, target, cost.top_speed(), nullptr, flown_approach_options(solved_with, cost.top_rate()));
 }
 
 namespace {

@@ -48,8 +48,9 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
                              UtcSeconds t0, double x0_m, double y0_m, const TargetApproach* final_approach = nullptr,
                              const FullSpeedPlan* full_speed = nullptr);
 
-// The final approach for the paths of an energy value function: the solver's flown approaches at
-// the cost's top speed and rate.
-TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost);
+// The final approach for the paths of an energy value function: the flown approaches of the solve
+// (`solved_with`: value.nc's settings) at the cost's top speed and rate.
+TargetApproach energy_final_approach(const FlowField& flow, const TargetDisc& target, const RunningCost& cost,
+                                     const SolverSettings& solved_with);
 
 }  // namespace tideplan

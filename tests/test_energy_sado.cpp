@@ -85,11 +85,11 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     const ValueFunction& E = *va.energy;
     const CurrentSampler current(flow);
     const ValueSampler sampler(E, &current);
-    const TargetApproach approach = energy_final_approach(flow, va.target, E.cost);  // as derive flies them
+    const TargetApproach approach = energy_final_approach(flow, va.target, E.cost, va.settings);  // as derive flies them
     const ValueFunction* T = va.for_speed(E.cost.top_speed());
     REQUIRE(T != nullptr);
     const ValueSampler least_time(*T, &current);
-    const TargetApproach time_approach(flow, va.target, T->speed_mps, nullptr);
+    const TargetApproach time_approach(flow, va.target, T->speed_mps, nullptr, flown_approach_options(va.settings));
     const FullSpeedPlan full_speed{least_time, &time_approach};
     std::vector<double> off;  // (used - E) / E
     for (std::size_t k : {std::size_t(0), E.departures.size() / 3, 2 * E.departures.size() / 3})

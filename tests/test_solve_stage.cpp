@@ -6,10 +6,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "io/artefacts/flow_artefact.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/artefacts/value_artefact.hpp"
+#include "io/scenario/derive_request.hpp"
+#include "io/scenario/scenario.hpp"
 #include "tests/support/exact_solutions.hpp"
 #include "tests/support/fixtures.hpp"
 
@@ -92,6 +95,29 @@ TEST_CASE("tideplan-solve writes value.nc that matches the in-process solver") {
   const NcFile nc = NcFile::open(c.dir / "value.nc");
   CHECK(nc.text_att("", "Conventions").value() == "CF-1.8");
   CHECK(nc.text_att("value_function", "units").value() == "s");
+}
+
+// The paths' final approach must fly the approaches the solve's V assumes next to the disc
+// (planners/derive_products.cpp): value.nc carries their reach and step, and derive's request
+// takes them from it, not from the defaults.
+TEST_CASE("value.nc records the flown approaches, and derive's request takes them from it") {
+  const Case c = make_case("approach", "solver: {approach_reach_m: 350}\n");
+  const StageRun r = run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const ValueArtefact a = read_values(c.dir / "value.nc");
+  CHECK(a.settings.approach_reach_m == 350);
+  CHECK(a.settings.approach_step_cells == SolverSettings{}.approach_step_cells);
+  // derive is run from a scenario that no longer says so (the defaults' 600 m): value.nc wins.
+  write_text(c.scenario, "work_dir: " + c.dir.string() +
+                             "\ntarget: {x_m: 503000, y_m: 4251500, radius_m: 100}\n"
+                             "window: {start: 2018-09-13T23:27Z, duration: 1h, departure_step: 10min, arrival_margin: 1h}\n");
+  const Scenario s = load_scenario(c.scenario);
+  REQUIRE(s.solver.approach_reach_m == SolverSettings{}.approach_reach_m);
+  CHECK(derive_request(s, a).solved_with.approach_reach_m == 350);
+  const ApproachOptions o = flown_approach_options(derive_request(s, a).solved_with);
+  CHECK(o.reach_m == 350);
+  CHECK(o.step_cells == SolverSettings{}.approach_step_cells);
 }
 
 TEST_CASE("an internal step shorter than the automatic one is warned of, naming the file and both steps") {

@@ -519,7 +519,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   const CurrentSampler current(flow);
   for (const ValueFunction* V : {fast, slow}) {
     const ValueSampler value(*V, &current);
-    const TargetApproach approach(flow, target, V->speed_mps, nullptr);
+    const TargetApproach approach(flow, target, V->speed_mps, nullptr, flown_approach_options(va.settings));
     TrajectoryOptions o;
     o.record_points = false;
     o.final_approach = &approach;

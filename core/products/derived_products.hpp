@@ -20,6 +20,7 @@
 #include "core/products/mission_products.hpp"
 #include "core/products/rendezvous_maps.hpp"
 #include "core/products/trajectories.hpp"
+#include "core/solver/solver_settings.hpp"
 #include "core/target.hpp"
 
 namespace tideplan {
@@ -63,6 +64,9 @@ struct DeriveRequest {
   // Energy plans (vehicle.cost.energy; value.nc has the least energy): the battery budget, Wh.
   bool energy = false;
   std::optional<double> battery_wh;
+  // The settings value.nc was solved with: its paths' final approach flies the approaches V
+  // assumes (reach and step; ValueArtefact::settings).
+  SolverSettings solved_with;
   int threads = 0;
 };
 

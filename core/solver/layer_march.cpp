@@ -61,14 +61,6 @@ void fly_approaches(const TargetApproach& approach, UtcSeconds t, double cap, lo
   }
 }
 
-ApproachOptions approach_options(const MarchPlan& plan) {
-  ApproachOptions o;
-  o.reach_m = plan.settings.approach_reach_m;
-  o.step_cells = plan.settings.approach_step_cells;
-  o.cost_rate = plan.cost.top_rate();  // flown at the top speed (docs/solver.md, "Energy")
-  return o;
-}
-
 }  // namespace
 
 std::vector<UtcSeconds> internal_times(const DepartureWindow& w, double dt_target) {
@@ -133,8 +125,9 @@ LayerMarch::LayerMarch(const FlowField& flow, const MarchPlan& plan)
       c_top_(plan.cost.top_rate()),
       vmax_(flow.max_speed_mps()),
       threads_(plan.settings.threads > 0 ? plan.settings.threads : omp_get_max_threads()),
+      // flown at the top speed, priced at its rate (docs/solver.md, "Energy")
       approach_(flow, plan.target, plan.cost.top_speed(), plan.target_value ? &plan.target_value : nullptr,
-                approach_options(plan), vmax_) {
+                flown_approach_options(plan.settings, plan.cost.top_rate()), vmax_) {
   const DepartureWindow& window = plan.window;
   const double M = plan.unreachable;
   out_.grid = g_;

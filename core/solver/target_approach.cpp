@@ -34,6 +34,14 @@ class ForwardBracket {
 
 }  // namespace
 
+ApproachOptions flown_approach_options(const SolverSettings& settings, double cost_rate) {
+  ApproachOptions o;
+  o.reach_m = settings.approach_reach_m;
+  o.step_cells = settings.approach_step_cells;
+  o.cost_rate = cost_rate;
+  return o;
+}
+
 TargetApproach::TargetApproach(const FlowField& flow, const TargetDisc& target, double speed_mps,
                                const TargetValue* target_value, const ApproachOptions& options,
                                double max_speed_mps)

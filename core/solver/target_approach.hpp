@@ -40,6 +40,10 @@ struct ApproachOptions {
   double cost_rate = 1;
 };
 
+// The approaches a solve with these settings flies (priced at cost_rate per second of flight):
+// the march's, and a path's final approach, which must fly the same ones to follow V.
+ApproachOptions flown_approach_options(const SolverSettings& settings, double cost_rate = 1);
+
 // A steering law of the family: heading theta0 + rate s (degrees, degrees per second).
 struct ApproachLaw {
   double theta0_deg = 0, rate_deg_s = 0;

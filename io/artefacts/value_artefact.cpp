@@ -210,6 +210,7 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     nc.put_att("", "solver_max_step_length_m", a.settings.max_step_length_m);
     nc.put_att("", "solver_internal_step_s", a.settings.internal_step_s);
     nc.put_att("", "solver_approach_reach_m", a.settings.approach_reach_m);
+    nc.put_att("", "solver_approach_step_cells", a.settings.approach_step_cells);
     nc.put_att("", "solver_target_refinement", static_cast<double>(a.settings.target_refinement));
     define_time_axis(nc, "time", first.departures.size(), "departure time");
     nc.define_dim("speed", a.by_speed.size());
@@ -335,6 +336,11 @@ ValueArtefact read_values(const fs::path& path) {
   const std::vector<double> speeds = nc.read_doubles("speed");
   a.target = read_target_attributes(nc);
   const double M = required_global_number(nc, "unreachable_value_s");
+  // The flown approaches V assumes next to the disc: the paths' final approach flies the same
+  // (planners/trajectory.cpp). A file without them was solved with the defaults.
+  a.settings.approach_reach_m = nc.number_att("", "solver_approach_reach_m").value_or(a.settings.approach_reach_m);
+  a.settings.approach_step_cells =
+      nc.number_att("", "solver_approach_step_cells").value_or(a.settings.approach_step_cells);
   const UtcSeconds horizon = parse_iso8601(nc.text_att("", "horizon_end").value_or("")).value_or(times.back());
   std::vector<UtcSeconds> en_route;
   if (nc.has_var("value_en_route")) {

@@ -71,6 +71,7 @@ DeriveRequest derive_request(const Scenario& s, const ValueArtefact& values) {
     r.isochrone_departures.push_back(check.departure(s.deployment.isochrone_departures[k],
                                                      "deployment.isochrone_departures[" + std::to_string(k) + "]"));
   r.isochrone_step_s = s.deployment.isochrone_step_s;
+  r.solved_with = values.settings;
   r.threads = s.solver.threads;
   if (s.vehicle.energy) {
     if (!values.energy)
