@@ -419,7 +419,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   {
     const ShootingReference shooting(flow, target, fast->speed_mps);
     std::vector<std::array<double, 3>> q;
-    std::vector<std::array<std::size_t, 3>> what;  // (i, j, departure layer)
+    struct NodeDeparture {
+      int i, j;
+      std::size_t k;  // departure layer
+    };
+    std::vector<NodeDeparture> what;
     for (auto [east, north_m] : {std::pair{-200.0, 400.0}, {-200.0, 500.0}, {-300.0, 700.0}, {-400.0, 700.0}}) {
       int i = 0, j = 0;
       REQUIRE(nearest_wet(target.x_m + east, target.y_m + north_m, i, j));
@@ -427,17 +431,17 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
         const double offset = fast->departures[k] - window_start;
         if (offset < 7800 - 1 || offset > 12000 + 1) continue;
         q.push_back({fast->departures[k], g.x(i), g.y(j)});
-        what.push_back({std::size_t(i), std::size_t(j), k});
+        what.push_back({i, j, k});
       }
     }
     REQUIRE(q.size() == 32);
     const std::vector<double> shot = shooting.least_times(q);
     double lowest = 0, highest = 0;
     for (std::size_t m = 0; m < q.size(); ++m) {
-      const double v = fast->at(what[m][2], int(what[m][0]), int(what[m][1]));
-      INFO("node (" << what[m][0] << ", " << what[m][1] << ") at +"
-                    << (fast->departures[what[m][2]] - window_start) / 60 << " min: V " << v << " s, reference "
-                    << shot[m] << " s");
+      const auto [i, j, k] = what[m];
+      const double v = fast->at(k, i, j);
+      INFO("node (" << i << ", " << j << ") at +" << (fast->departures[k] - window_start) / 60 << " min: V " << v
+                    << " s, reference " << shot[m] << " s");
       REQUIRE(std::isfinite(shot[m]));
       const double rel = (v - shot[m]) / shot[m];
       lowest = std::min(lowest, rel), highest = std::max(highest, rel);
