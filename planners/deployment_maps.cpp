@@ -23,6 +23,9 @@ void velocity_gain_map(const ValueSampler& value, const CurrentSampler& current,
   opt.step_length_m = step_length_m > 0 ? step_length_m : 2 * std::min(g.dx_m, g.dy_m);
   opt.record_points = false;
   opt.midpoint = true;  // a quarter less time than RK4, the gain's 99th percentile 0.0087 instead of 0.0081
+  // A polish costs a tenth of a second or more (planners/path_polish.hpp): for the few plans' paths,
+  // not for a path from every cell.
+  opt.polish = false;
   std::size_t lost_count = 0;
   const int nthreads = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 16) num_threads(nthreads) reduction(+ : lost_count)

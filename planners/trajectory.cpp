@@ -8,6 +8,7 @@
 #include "core/plane_length.hpp"
 #include "core/solver/value_solver.hpp"
 #include "planners/lookahead_path.hpp"
+#include "planners/path_polish.hpp"
 
 namespace tideplan {
 
@@ -210,7 +211,22 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
     if (ahead.status == TrajectoryStatus::reached && (tr.status != TrajectoryStatus::reached || ahead.arrival < tr.arrival))
       tr = std::move(ahead);
   }
-  return tr;
+  // Still late: the quickest polished (planners/path_polish.hpp). The polish starts from the
+  // path's points; where they were not asked for, the path is flown again with them: for these
+  // few paths, instead of every path recording its points.
+  if (!options.polish || tr.status != TrajectoryStatus::reached ||
+      tr.travel_time_s() <= (1 + kLookaheadWhenLate) * tr.expected_time_s)
+    return tr;
+  if (!options.record_points) {
+    TrajectoryOptions with_points = options;
+    with_points.record_points = true;
+    Trajectory polished = optimal_trajectory(value, current, target, t0, x0, y0, with_points);
+    polished.points = {};
+    return polished;
+  }
+  PolishOptions po;
+  po.step_length_m = options.step_length_m;
+  return polish_path(tr, current, target, vf.speed_mps, po);
 }
 
 namespace {

@@ -4,7 +4,8 @@
 // Near land a step whose leg would cross an obstacle node is replaced by the solver's own
 // dynamic-programming step (the best heading whose leg is clear), so a path never cuts a
 // corner through land; where the path so found misses V, the look-ahead path
-// (planners/lookahead_path.hpp) is flown too and the quicker kept (docs/planners.md).
+// (planners/lookahead_path.hpp) is flown too and the quicker kept, and where that still misses
+// V, it is polished (planners/path_polish.hpp; docs/planners.md).
 #include <limits>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ struct TrajectoryOptions {
   // Where the path misses V (not arriving, or late by more than half a per cent), the
   // look-ahead path (planners/lookahead_path.hpp) is flown too and the quicker kept.
   bool lookahead = true;
+  // Where even the quickest of these misses V so, it is polished (planners/path_polish.hpp).
+  bool polish = true;
 };
 
 Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& current,

@@ -20,7 +20,7 @@ set(SANITIZE_SUBSET test_scenario_validation test_fuzz_regressions test_ingest_c
   test_ingest_delft3d test_regrid_delft3d test_regrid_polygons test_regrid_value_function
   test_shore_points test_steady_solver test_still_water_departures test_hold_last_and_single_time
   test_planners_trajectory test_planners_departure_choice test_mission_solver test_map_layers test_clock
-  test_target_approach test_grid_masks test_lookahead_path)
+  test_target_approach test_grid_masks test_lookahead_path test_path_polish)
 # The longest tests first, so that `ctest -j` does not leave one running alone at the end.
 set(LONG_TESTS test_value_reference_sado test_mission_sado test_ensemble_mpi test_export_qgis_project
   test_export_unattended test_synthetic_forecast test_hostile_makefile)

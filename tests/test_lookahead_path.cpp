@@ -11,6 +11,7 @@
 #include "planners/lookahead_path.hpp"
 #include "planners/trajectory.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/path_checks.hpp"
 
 using namespace tideplan;
 
@@ -21,20 +22,6 @@ const TargetDisc kTarget{8000, 5000, 100};
 ValueFunction solve(const FlowField& flow, double r, double duration_s, double margin_s) {
   const DepartureWindow w = DepartureWindow::from_duration(0, duration_s, 600, margin_s);
   return solve_value_function(flow, kTarget, r, w, SolverSettings{});
-}
-
-void check_points(const Trajectory& t, UtcSeconds t0) {
-  REQUIRE(t.points.size() >= 2);
-  CHECK(t.points.front().time == t0);
-  CHECK(t.points.back().time == t.arrival);
-  for (std::size_t k = 1; k < t.points.size(); ++k) {
-    CHECK(t.points[k].time > t.points[k - 1].time);
-    CHECK(t.points[k].path_length_m >= t.points[k - 1].path_length_m);
-  }
-  CHECK(t.points.back().path_length_m == Approx(t.path_length_m).epsilon(1e-9));
-  // The last point on the disc's edge.
-  CHECK(std::hypot(t.points.back().x_m - kTarget.x_m, t.points.back().y_m - kTarget.y_m) ==
-        Approx(kTarget.radius_m).epsilon(1e-6));
 }
 
 }  // namespace
@@ -60,7 +47,8 @@ TEST_CASE("round a disc obstacle in still water the look-ahead path is the short
     CHECK(t.path_length_m == Approx(t.travel_time_s()).epsilon(1e-6));  // still water: speed 1 m/s over ground
     // Never on the island (the bilinear clearance's zero lies within h^2 / 8a of the circle).
     for (const TrajectoryPoint& q : t.points) CHECK(std::hypot(q.x_m - 5000, q.y_m - 5000) > 1000 - 1.5);
-    check_points(t, 0);
+    CHECK(t.departure == 0);
+    test::check_path_points(t, kTarget);
   }
 }
 

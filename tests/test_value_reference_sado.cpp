@@ -548,6 +548,10 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
+    // 97.4 % and 98.7 % on 2026-12-25 (later) with the paths that still miss V polished
+    // (planners/path_polish.hpp): at 1.0 m/s three of the six misses are paths quicker than V by
+    // 1.4-1.8 %, next to the disc, where the polish found ways the references did not ((149, 32)
+    // at +2h10: 1386 s, V 1408 s, the steering-law reference 1412 s); at 0.7 m/s 8 misses -> 3.
     // 97.8 % and 96.5 % on 2026-12-25, with look-aheads of 200 s and 800 s beside the 400 s one
     // where it misses (planners/lookahead_path.hpp); 96.9 % and 96.1 % on 2026-12-24, with the
     // finer grid next to the target (core/solver/target_refinement.hpp; the paths read value.nc's
@@ -562,7 +566,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
     // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
     // paths, crawling along the shore, did not follow; that gap is open (issue 10).
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.97 : 0.955));
+    CHECK(within >= (V->speed_mps > 0.9 ? 0.97 : 0.975));
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
 
@@ -579,12 +583,13 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
                 "of V; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.76 % and 98.97 % on 2026-12-25 with the three look-aheads; 99.70 % and 98.73 % on
+    // 99.91 % and 99.57 % on 2026-12-25 (later) with the polish (at 0.7 m/s 12 of the 20 misses
+    // now paths quicker than V); 99.76 % and 98.97 % on 2026-12-25 with the three look-aheads; 99.70 % and 98.73 % on
     // 2026-12-24 with the finer grid next to the target; 99.25 % and
     // 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
     // 97.6 % with the handovers alone); 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and
     // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.995 : 0.985));
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.997 : 0.993));
   }
   std::fflush(stdout);
 
