@@ -10,6 +10,7 @@
 #include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "planners/lookahead_path.hpp"
+#include "planners/path_polish.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -303,6 +304,14 @@ EnergyPath least_energy_path(const ValueSampler& energy, const CurrentSampler& c
     ahead.expected_time_s = expected_time_s;
     out.path = std::move(ahead);
     out.energy_used_j = used;
+  }
+  // Still over E: the cheapest polished at its own speeds (planners/path_polish.hpp).
+  if (out.path.status == TrajectoryStatus::reached && out.energy_used_j > (1 + kLookaheadWhenOver) * out.expected_energy_j) {
+    Trajectory polished = polish_path(out.path, current, target, vf.cost, vf.horizon_end);
+    if (polished.status == TrajectoryStatus::reached && polished.points.back().energy_used_j < out.energy_used_j) {
+      out.energy_used_j = polished.points.back().energy_used_j;
+      out.path = std::move(polished);
+    }
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/plane_length.hpp"
+#include "core/running_cost.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -22,77 +23,105 @@ constexpr double kTimeSlack_s = 1e-3;
 struct KnotState {
   UtcSeconds t = 0;
   double x = 0, y = 0, length_m = 0;
+  double used = 0;  // the cost so far (for minimum time, the time)
   double clearance = std::numeric_limits<double>::quiet_NaN();  // at (t, x, y); NaN: not known
 };
 
 // A heading schedule: the seed's heading (its points', each held to the next) turned by offsets
-// (degrees) at the knots, linear between them, the last held after it. The knots are points of
-// the seed, so that a try flies on from where the seed was (or an earlier try took it): an open
-// loop replay of a whole path drifts aground along a bank.
+// (degrees) at the knots, linear between them, the last held after it; the speed through the
+// water the seed's at each time (a vehicle choosing its speed: moving it too, a step of the
+// cost's speeds between two knots, found nothing on the sado-energy paths that miss E) or the
+// cost's only one. The knots
+// are points of the seed, so that a try flies on from where the seed was (or an earlier try took
+// it): an open loop replay of a whole path drifts aground along a bank.
 class Flier {
  public:
-  Flier(const CurrentSampler& current, const TargetDisc& target, const Trajectory& seed,
-        std::vector<UtcSeconds> knot_times, double r, double step_m)
-      : current_(current), target_(target), seed_(seed.points), knots_(std::move(knot_times)), r_(r), step_m_(step_m) {}
+  Flier(const CurrentSampler& current, const TargetDisc& target, const Trajectory& seed, const RunningCost& cost,
+        std::vector<UtcSeconds> knot_times, double step_m, UtcSeconds deadline)
+      : current_(current), target_(target), seed_(seed.points), cost_(cost), knots_(std::move(knot_times)),
+        step_m_(step_m), deadline_(deadline), priced_(!cost.is_minimum_time()) {}
 
-  // Flies `turn` from knot m (states[m] its state) until it enters the disc (its time) or
-  // reaches `limit`, storing the state at each later knot in `states`; each point flown into
-  // `points` where given. +inf where it runs aground or leaves the forecast.
-  double fly(const std::vector<double>& turn, std::size_t m, std::vector<KnotState>& states, UtcSeconds limit,
-             std::vector<TrajectoryPoint>* points) const {
+  // Flies `turn` from knot m (states[m] its state) until it enters the disc (the cost then) or
+  // its cost reaches `limit`, storing the state at each later knot in `states` and the last
+  // knot passed in `passed`; each point flown into `points` where given. +inf where it runs
+  // aground, leaves the forecast or is late for the deadline.
+  double fly(const std::vector<double>& turn, std::size_t m, std::vector<KnotState>& states, double limit,
+             std::size_t& passed, std::vector<TrajectoryPoint>* points = nullptr) const {
     KnotState s = states[m];
     std::size_t k = m;
     const std::size_t last = knots_.size() - 1;
-    while (s.t < limit) {
+    while (s.used < limit && s.t <= deadline_) {
       double u, v;
       if (!current_.current(s.t, s.x, s.y, u, v)) return kInf;
       const UtcSeconds next_knot = k < last ? knots_[k + 1] : kInf;
-      const double dt = std::min(step_m_ / (r_ + length(u, v)), next_knot - s.t);
+      const TrajectoryPoint& seed = seed_at(s.t);
+      const std::size_t speed = speed_index(seed);
+      const double r = cost_.speeds_mps[speed], rate = cost_.rates[speed];
+      const double dt = std::min(step_m_ / (r + length(u, v)), next_knot - s.t);
       const double tm = s.t + 0.5 * dt;
       const double w = k < last ? std::clamp((tm - knots_[k]) / (knots_[k + 1] - knots_[k]), 0.0, 1.0) : 0.0;
-      const double deg = seed_heading(tm) + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
+      const double deg = seed_at(tm).heading_deg + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
       const double ex = std::sin(deg * kRadPerDeg), ey = std::cos(deg * kRadPerDeg);
       double um, vm;
-      const double xm = s.x + 0.5 * dt * (u + r_ * ex), ym = s.y + 0.5 * dt * (v + r_ * ey);
+      const double xm = s.x + 0.5 * dt * (u + r * ex), ym = s.y + 0.5 * dt * (v + r * ey);
       if (!current_.current(tm, xm, ym, um, vm)) return kInf;
-      const double xf = s.x + dt * (um + r_ * ex), yf = s.y + dt * (vm + r_ * ey);
+      const double xf = s.x + dt * (um + r * ex), yf = s.y + dt * (vm + r * ey);
       double there;
       if (!path_leg_clear(current_, s.t, s.t + dt, s.x, s.y, xf, yf, s.clearance, &there)) return kInf;
       const double sx = xf - s.x, sy = yf - s.y, seg = length(sx, sy);
-      if (points) points->push_back({s.t, s.x, s.y, compass_heading_deg(ex, ey), seg / dt, s.length_m});
+      auto record = [&](UtcSeconds t, double x, double y, double length_m, double used) {
+        if (!points) return;
+        points->push_back({t, x, y, compass_heading_deg(ex, ey), seg / dt, length_m});
+        if (priced_) points->back().speed_through_water_mps = r, points->back().energy_used_j = used;
+      };
+      record(s.t, s.x, s.y, s.length_m, s.used);
       if (target_.meets(s.x, s.y, sx, sy)) {
         const double f = target_.entry_fraction(s.x, s.y, sx, sy);
-        if (points)
-          points->push_back({s.t + f * dt, s.x + f * sx, s.y + f * sy, compass_heading_deg(ex, ey), seg / dt,
-                             s.length_m + f * seg});
-        return s.t + f * dt;
+        if (s.t + f * dt > deadline_) return kInf;
+        record(s.t + f * dt, s.x + f * sx, s.y + f * sy, s.length_m + f * seg, s.used + rate * f * dt);
+        return s.used + rate * f * dt;
       }
-      s = {s.t + dt, xf, yf, s.length_m + seg, there};
+      s = {s.t + dt, xf, yf, s.length_m + seg, s.used + rate * dt, there};
       if (s.t >= next_knot - kTimeSlack_s) {
         s.t = next_knot;
         states[++k] = s;
+        passed = k;
       }
     }
     return kInf;
   }
 
  private:
-  double seed_heading(UtcSeconds t) const {
+  // The seed's point at or before t (its first before it).
+  const TrajectoryPoint& seed_at(UtcSeconds t) const {
     const auto after = std::upper_bound(seed_.begin(), seed_.end(), t,
                                         [](UtcSeconds a, const TrajectoryPoint& p) { return a < p.time; });
-    return after == seed_.begin() ? seed_.front().heading_deg : std::prev(after)->heading_deg;
+    return after == seed_.begin() ? seed_.front() : *std::prev(after);
+  }
+  // The cost's speed nearest the point's (the top one where the point has none).
+  std::size_t speed_index(const TrajectoryPoint& p) const {
+    if (!priced_ || !std::isfinite(p.speed_through_water_mps)) return cost_.count() - 1;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < cost_.count(); ++i)
+      if (std::fabs(cost_.speeds_mps[i] - p.speed_through_water_mps) <
+          std::fabs(cost_.speeds_mps[best] - p.speed_through_water_mps))
+        best = i;
+    return best;
   }
   const CurrentSampler& current_;
   const TargetDisc& target_;
   const std::vector<TrajectoryPoint>& seed_;
+  const RunningCost& cost_;
   std::vector<UtcSeconds> knots_;
-  double r_, step_m_;
+  double step_m_;
+  UtcSeconds deadline_;
+  bool priced_;
 };
 
 }  // namespace
 
 Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, const TargetDisc& target,
-                       double speed_mps, const PolishOptions& options) {
+                       const RunningCost& cost, UtcSeconds deadline, const PolishOptions& options) {
   if (seed.status != TrajectoryStatus::reached || seed.points.size() < 3 || !(seed.travel_time_s() > 0)) return seed;
   const PlaneGrid& g = current.flow().grid;
   const double step_m = options.step_length_m > 0 ? options.step_length_m : 0.5 * std::min(g.dx_m, g.dy_m);
@@ -101,21 +130,27 @@ Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, co
   std::vector<std::size_t> at_point{0};
   for (std::size_t p = 1; p + 1 < seed.points.size(); ++p)
     if (seed.points[p].time >= seed.points[at_point.back()].time + h) at_point.push_back(p);
+  const bool priced = !cost.is_minimum_time();
+  // The cost so far at a point of the seed, and the seed's to the disc.
+  auto used_at = [&](const TrajectoryPoint& q) { return priced ? q.energy_used_j : q.time - seed.departure; };
+  const double seed_cost = used_at(seed.points.back());
+  if (!std::isfinite(seed_cost)) return seed;
   std::vector<UtcSeconds> knot_times;
   std::vector<KnotState> states;
   for (std::size_t p : at_point) {
     const TrajectoryPoint& q = seed.points[p];
     knot_times.push_back(q.time);
-    states.push_back({q.time, q.x_m, q.y_m, q.path_length_m});
+    states.push_back({q.time, q.x_m, q.y_m, q.path_length_m, used_at(q)});
   }
   const std::size_t knots = knot_times.size();
-  const Flier flier(current, target, seed, knot_times, speed_mps, step_m);
+  const Flier flier(current, target, seed, cost, knot_times, step_m, deadline);
 
-  // Each try is cut at the best arrival so far: only a quicker path is of use. `anchor`: the
-  // first knot a kept try changed the path from (the seed's points before it are kept).
+  // Each try is cut at the best cost so far: only a cheaper path is of use. `anchor`: the first
+  // knot a kept try changed the path from (the seed's points before it are kept).
   std::vector<double> turn(knots);  // zeros: the seed
   std::vector<KnotState> trial_states(knots);
-  double best = seed.arrival;
+  double best = seed_cost;
+  std::size_t best_passed = knots - 1;  // the last knot before the best path enters the disc
   std::size_t anchor = knots;
   for (double step = options.first_step_deg; step >= options.last_step_deg - 1e-9; step *= 0.5)
     for (int sweep = 0; sweep < options.sweeps; ++sweep) {
@@ -129,7 +164,7 @@ Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, co
       // A move that helps is made again until it no longer does.
       for (std::size_t k = 0; k < knots; ++k) {
         const std::size_t from = k > 0 ? k - 1 : 0;
-        if (knot_times[from] >= best) break;
+        if (from > best_passed) break;
         auto apply = [&](int kind, double t) {
           if (kind == 1)
             for (std::size_t m = k; m < knots; ++m) turn[m] += t;
@@ -142,9 +177,10 @@ Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, co
           for (;;) {
             apply(kind, t);
             std::copy(states.begin(), states.begin() + static_cast<long>(from) + 1, trial_states.begin());
-            const double a = flier.fly(turn, from, trial_states, best, nullptr);
+            std::size_t passed = from;
+            const double a = flier.fly(turn, from, trial_states, best, passed);
             if (!(a < best - kTimeSlack_s)) break;
-            best = a, helped = true;
+            best = a, best_passed = passed, helped = true;
             anchor = std::min(anchor, from);
             states.swap(trial_states);
           }
@@ -164,9 +200,9 @@ Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, co
   out.departure = seed.departure;
   out.expected_time_s = seed.expected_time_s;
   out.points.assign(seed.points.begin(), seed.points.begin() + static_cast<long>(at_point[anchor]));
-  const double arrival = flier.fly(turn, anchor, states, best + 1, &out.points);
-  if (!(arrival < seed.arrival)) return seed;
-  out.arrival = arrival;
+  std::size_t passed = anchor;
+  if (!(flier.fly(turn, anchor, states, kInf, passed, &out.points) < seed_cost)) return seed;
+  out.arrival = out.points.back().time;
   out.status = TrajectoryStatus::reached;
   out.path_length_m = out.points.back().path_length_m;
   return out;

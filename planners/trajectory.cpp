@@ -226,7 +226,7 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
   }
   PolishOptions po;
   po.step_length_m = options.step_length_m;
-  return polish_path(tr, current, target, vf.speed_mps, po);
+  return polish_path(tr, current, target, time_cost, std::numeric_limits<double>::infinity(), po);
 }
 
 namespace {

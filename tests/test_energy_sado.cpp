@@ -106,9 +106,12 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     std::sort(off.begin(), off.end());
     REQUIRE(off.size() >= 100);
     const double within = double(std::count_if(off.begin(), off.end(), [](double d) { return std::fabs(d) <= 0.01; })) / off.size();
-    std::printf("sado-energy: %zu energy paths (E's, the full-speed plan V steers or the look-ahead on E, the cheapest): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
+    std::printf("sado-energy: %zu energy paths (E's, the full-speed plan V steers or the look-ahead on E, the cheapest, polished where it misses E): %.1f %% within 1 %% of E; 5th percentile %+.2f %%, 95th %+.2f %%, "
                 "worst %+.1f %%\n", off.size(), 100 * within, 100 * off[off.size() / 20], 100 * off[off.size() * 19 / 20],
                 100 * off.back());
+    // 99.1 % (331 of 334), +0.65 % and +1.1 % on 2026-12-25 (later still) with the paths that still miss E polished
+    // (planners/path_polish.hpp): (102, 75) at +0h +1.63 -> +0.66 %; the two 4.5 h paths from 11 km
+    // out it could not better, turning their headings or (tried) their speeds.
     // 98.8 % (330 of 334), +0.68 % and +1.6 % on 2026-12-25 (later), with the approaches flown
     // from 600 m instead of 500 m: of the paths of 4.5 h leaving at +8h 11 km out, (39, 66) came
     // from under +0.7 % to +1.04 % and (39, 57) from +1.02 % to +1.14 % (their final approach flown
@@ -125,7 +128,7 @@ TEST_CASE("sado-energy: E against the bounds V sets, the paths it steers, the pr
     // speed and no approach, 73 % and +2.6 % before the feedback law flew between speed choices.
     // The rest: paths of hours along banks where E is below full speed's cost, and next to the
     // disc where E is above the flown approach. Not yet the 1 % of issue 18; guarded here.
-    CHECK(within >= 0.985);
+    CHECK(within >= 0.99);
     CHECK(off[off.size() * 19 / 20] <= 0.02);
     CHECK(off.back() <= 0.05);
     CHECK(off[off.size() / 20] >= -0.01);  // no path much cheaper than E: E is no underestimate

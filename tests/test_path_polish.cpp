@@ -74,7 +74,7 @@ TEST_CASE("a dog-leg polished in a uniform steady current comes to case 1's stra
   REQUIRE(seed.status == TrajectoryStatus::reached);
   seed.expected_time_s = exact;
   REQUIRE(seed.travel_time_s() > 1.1 * exact);  // a detour worth polishing
-  const Trajectory polished = polish_path(seed, current, kTarget, r);
+  const Trajectory polished = polish_path(seed, current, kTarget, RunningCost::minimum_time(r), INFINITY);
   CAPTURE(exact, seed.travel_time_s(), polished.travel_time_s());
   REQUIRE(polished.status == TrajectoryStatus::reached);
   // A local search: from the dog-leg's +45 % to +1.0 % (2026-12-25); the paths it is for start
@@ -99,7 +99,7 @@ TEST_CASE("a wide way round an island polished in still water comes to case 4's,
   const Trajectory seed = waypoint_path(current, r, x0, y0, {{4000, 6100}, {5000, 6300}, {6000, 6100}, {kTarget.x_m, kTarget.y_m}});
   REQUIRE(seed.status == TrajectoryStatus::reached);
   REQUIRE(seed.travel_time_s() > 1.02 * exact);
-  const Trajectory polished = polish_path(seed, current, kTarget, r);
+  const Trajectory polished = polish_path(seed, current, kTarget, RunningCost::minimum_time(r), INFINITY);
   CAPTURE(exact, seed.travel_time_s(), polished.travel_time_s());
   REQUIRE(polished.status == TrajectoryStatus::reached);
   CHECK(polished.travel_time_s() < seed.travel_time_s());
@@ -126,12 +126,12 @@ TEST_CASE("a path at the least time stays there, and one that did not arrive is 
   // Aimed at the centre, 2.7 s longer than the least time (which aims where it meets the disc).
   const double exact = test::exact_uniform_steady(1500, 3500, kTarget.x_m, kTarget.y_m, kTarget.radius_m, r, wx, wy);
   REQUIRE(straight.travel_time_s() <= exact + 5);
-  const Trajectory polished = polish_path(straight, current, kTarget, r);
+  const Trajectory polished = polish_path(straight, current, kTarget, RunningCost::minimum_time(r), INFINITY);
   CAPTURE(exact, straight.travel_time_s(), polished.travel_time_s());
   CHECK(polished.travel_time_s() <= straight.travel_time_s());
   CHECK(polished.travel_time_s() >= exact - 0.01);
   CHECK(polished.travel_time_s() <= exact + 0.5);
   Trajectory lost = straight;
   lost.status = TrajectoryStatus::lost;
-  CHECK(polish_path(lost, current, kTarget, r).points.size() == straight.points.size());
+  CHECK(polish_path(lost, current, kTarget, RunningCost::minimum_time(r), INFINITY).points.size() == straight.points.size());
 }
