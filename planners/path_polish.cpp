@@ -18,6 +18,8 @@ constexpr double kRadPerDeg = std::numbers::pi / 180;
 // A step's end within this of a knot is at the knot: at epoch seconds (~1.5e9 s) a double
 // resolves 2.4e-7 s (as planners/lookahead_path.cpp).
 constexpr double kTimeSlack_s = 1e-3;
+// A try is kept when it costs this much less (s or J): less would chase round-off.
+constexpr double kLeastGain = 1e-3;
 
 // Where the vehicle is at a knot, and what it has flown to get there.
 struct KnotState {
@@ -29,11 +31,11 @@ struct KnotState {
 
 // A heading schedule: the seed's heading (its points', each held to the next) turned by offsets
 // (degrees) at the knots, linear between them, the last held after it; the speed through the
-// water the seed's at each time (a vehicle choosing its speed: moving it too, a step of the
-// cost's speeds between two knots, found nothing on the sado-energy paths that miss E) or the
-// cost's only one. The knots
-// are points of the seed, so that a try flies on from where the seed was (or an earlier try took
-// it): an open loop replay of a whole path drifts aground along a bank.
+// water the seed's at each time (of a vehicle choosing its speed: moving it too, a step of the
+// cost's speeds between two knots, bettered none of the sado-energy paths that miss E) or the
+// cost's only one. The knots are points of the seed, so that a try flies on from where the seed
+// was (or an earlier try took it): an open loop replay of a whole path drifts aground along a
+// bank.
 class Flier {
  public:
   Flier(const CurrentSampler& current, const TargetDisc& target, const Trajectory& seed, const RunningCost& cost,
@@ -179,7 +181,7 @@ Trajectory polish_path(const Trajectory& seed, const CurrentSampler& current, co
             std::copy(states.begin(), states.begin() + static_cast<long>(from) + 1, trial_states.begin());
             std::size_t passed = from;
             const double a = flier.fly(turn, from, trial_states, best, passed);
-            if (!(a < best - kTimeSlack_s)) break;
+            if (!(a < best - kLeastGain)) break;
             best = a, best_passed = passed, helped = true;
             anchor = std::min(anchor, from);
             states.swap(trial_states);
