@@ -10,6 +10,7 @@
 #include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "planners/lookahead_path.hpp"
+#include "planners/midpoint_step.hpp"
 #include "planners/path_polish.hpp"
 #include "planners/trajectory.hpp"
 
@@ -137,10 +138,8 @@ EnergyPath feedback_energy_path(const ValueSampler& energy, const CurrentSampler
     auto try_heading = [&](double ex, double ey) {
       for (std::size_t k = 0; k < cost.count(); ++k) {
         const double s = cost.speeds_mps[k];
-        const double xm = x + 0.5 * dt * (u + s * ex), ym = y + 0.5 * dt * (v + s * ey);
-        double um, vm;
-        if (!current.current(t + 0.5 * dt, xm, ym, um, vm)) continue;
-        const double xf = x + dt * (um + s * ex), yf = y + dt * (vm + s * ey);
+        double xf, yf;
+        if (!midpoint_step(current, t, x, y, u, v, s, ex, ey, dt, xf, yf)) continue;
         const auto later = energy.value_near_front(t + dt, xf, yf);
         if (!later) continue;
         const double c = cost.rates[k] * dt + *later;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/plane_length.hpp"
+#include "planners/midpoint_step.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -33,12 +34,10 @@ Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double
   const UtcSeconds end = t + duration;
   double here = std::numeric_limits<double>::quiet_NaN();
   while (leg.t < end - kTimeSlack_s) {
-    double u, v, um, vm;
+    double u, v, xf, yf;
     if (!current.current(leg.t, leg.x, leg.y, u, v)) return {};
     const double dt = std::min(step_m / (r + length(u, v)), end - leg.t);
-    const double xm = leg.x + 0.5 * dt * (u + r * hx), ym = leg.y + 0.5 * dt * (v + r * hy);
-    if (!current.current(leg.t + 0.5 * dt, xm, ym, um, vm)) return {};
-    const double xf = leg.x + dt * (um + r * hx), yf = leg.y + dt * (vm + r * hy);
+    if (!midpoint_step(current, leg.t, leg.x, leg.y, u, v, r, hx, hy, dt, xf, yf)) return {};
     double there;
     if (!path_leg_clear(current, leg.t, leg.t + dt, leg.x, leg.y, xf, yf, here, &there)) return {};
     const double sx = xf - leg.x, sy = yf - leg.y, seg = length(sx, sy);

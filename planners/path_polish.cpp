@@ -8,6 +8,7 @@
 
 #include "core/plane_length.hpp"
 #include "core/running_cost.hpp"
+#include "planners/midpoint_step.hpp"
 #include "planners/trajectory.hpp"
 
 namespace tideplan {
@@ -41,7 +42,9 @@ class Flier {
   Flier(const CurrentSampler& current, const TargetDisc& target, const Trajectory& seed, const RunningCost& cost,
         std::vector<UtcSeconds> knot_times, double step_m, UtcSeconds deadline)
       : current_(current), target_(target), seed_(seed.points), cost_(cost), knots_(std::move(knot_times)),
-        step_m_(step_m), deadline_(deadline), priced_(!cost.is_minimum_time()) {}
+        step_m_(step_m), deadline_(deadline), priced_(!cost.is_minimum_time()) {
+    for (const TrajectoryPoint& p : seed_) speed_.push_back(speed_index(cost, p));
+  }
 
   // Flies `turn` from knot m (states[m] its state) until it enters the disc (the cost then) or
   // its cost reaches `limit`, storing the state at each later knot in `states` and the last
@@ -53,21 +56,18 @@ class Flier {
     std::size_t k = m;
     const std::size_t last = knots_.size() - 1;
     while (s.used < limit && s.t <= deadline_) {
-      double u, v;
+      double u, v, xf, yf;
       if (!current_.current(s.t, s.x, s.y, u, v)) return kInf;
       const UtcSeconds next_knot = k < last ? knots_[k + 1] : kInf;
-      const TrajectoryPoint& seed = seed_at(s.t);
-      const std::size_t speed = speed_index(seed);
+      const std::size_t speed = speed_[seed_at(s.t)];
       const double r = cost_.speeds_mps[speed], rate = cost_.rates[speed];
       const double dt = std::min(step_m_ / (r + length(u, v)), next_knot - s.t);
       const double tm = s.t + 0.5 * dt;
       const double w = k < last ? std::clamp((tm - knots_[k]) / (knots_[k + 1] - knots_[k]), 0.0, 1.0) : 0.0;
-      const double deg = seed_at(tm).heading_deg + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
+      const double deg =
+          seed_[seed_at(tm)].heading_deg + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
       const double ex = std::sin(deg * kRadPerDeg), ey = std::cos(deg * kRadPerDeg);
-      double um, vm;
-      const double xm = s.x + 0.5 * dt * (u + r * ex), ym = s.y + 0.5 * dt * (v + r * ey);
-      if (!current_.current(tm, xm, ym, um, vm)) return kInf;
-      const double xf = s.x + dt * (um + r * ex), yf = s.y + dt * (vm + r * ey);
+      if (!midpoint_step(current_, s.t, s.x, s.y, u, v, r, ex, ey, dt, xf, yf)) return kInf;
       double there;
       if (!path_leg_clear(current_, s.t, s.t + dt, s.x, s.y, xf, yf, s.clearance, &there)) return kInf;
       const double sx = xf - s.x, sy = yf - s.y, seg = length(sx, sy);
@@ -94,19 +94,19 @@ class Flier {
   }
 
  private:
-  // The seed's point at or before t (its first before it).
-  const TrajectoryPoint& seed_at(UtcSeconds t) const {
+  // The index of the seed's point at or before t (its first before it).
+  std::size_t seed_at(UtcSeconds t) const {
     const auto after = std::upper_bound(seed_.begin(), seed_.end(), t,
                                         [](UtcSeconds a, const TrajectoryPoint& p) { return a < p.time; });
-    return after == seed_.begin() ? seed_.front() : *std::prev(after);
+    return after == seed_.begin() ? 0 : static_cast<std::size_t>(after - seed_.begin()) - 1;
   }
   // The cost's speed nearest the point's (the top one where the point has none).
-  std::size_t speed_index(const TrajectoryPoint& p) const {
-    if (!priced_ || !std::isfinite(p.speed_through_water_mps)) return cost_.count() - 1;
+  static std::size_t speed_index(const RunningCost& cost, const TrajectoryPoint& p) {
+    if (cost.is_minimum_time() || !std::isfinite(p.speed_through_water_mps)) return cost.count() - 1;
     std::size_t best = 0;
-    for (std::size_t i = 1; i < cost_.count(); ++i)
-      if (std::fabs(cost_.speeds_mps[i] - p.speed_through_water_mps) <
-          std::fabs(cost_.speeds_mps[best] - p.speed_through_water_mps))
+    for (std::size_t i = 1; i < cost.count(); ++i)
+      if (std::fabs(cost.speeds_mps[i] - p.speed_through_water_mps) <
+          std::fabs(cost.speeds_mps[best] - p.speed_through_water_mps))
         best = i;
     return best;
   }
@@ -114,6 +114,7 @@ class Flier {
   const TargetDisc& target_;
   const std::vector<TrajectoryPoint>& seed_;
   const RunningCost& cost_;
+  std::vector<std::size_t> speed_;  // per seed point: its speed among the cost's, found once
   std::vector<UtcSeconds> knots_;
   double step_m_;
   UtcSeconds deadline_;
