@@ -23,7 +23,8 @@
 // (1.0 m/s) and 98 % (0.7 m/s). Next to the target V at most 3 % (1.0 m/s) and 2 % (0.7 m/s)
 // above the references, where the flood sweeps the vehicle past the disc (docs/solver.md). Where V
 // comes out more than 2.5 % below a reference, that reference is searched again on a finer graph
-// before it counts. The tables go
+// before it counts. And the band again against the best of the references and the path V steers
+// from the sample (a feasible path too): 95 %, none beyond +-2.5 %. The tables go
 // to stdout (and a summary by WARN); every comparison to <work>/reference_samples.csv.
 //
 // ("|v|>=r": reference paths that met a current at least as strong as the vehicle; "waited":
@@ -260,6 +261,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   std::fprintf(csv, "region,i,j,x_m,y_m,speed_mps,departure_offset_s,V_s,ref_s,rel,gap_to_disc_m,settled,"
                     "max_current_ratio,waited\n");
   std::map<const ValueFunction*, std::vector<LeastTimeQuery>> starts;  // every sample's (t0, x0, y0)
+  // Each sample's V and reference (NaN where they are not compared), in the order of `starts`.
+  std::map<const ValueFunction*, std::vector<std::pair<double, double>>> compared;
   for (const ValueFunction* V : {fast, slow}) {
     const ReferenceLeastTime ref(flow, target, V->speed_mps, opt);
     std::vector<LeastTimeQuery> q;
@@ -343,6 +346,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
         },
         finest_tried, finest_better);
     std::vector<Comparison> cmp;
+    compared[V].assign(q.size(), {NAN, NAN});
     for (std::size_t m = 0; m < q.size(); ++m) {
       const Sample& s = samples[what[m].first];
       settled_total += res[m].settled;
@@ -363,6 +367,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
       }
       if (r <= 0) continue;
       cmp.push_back({s.region, (v - r) / r, res[m].max_current_ratio >= 1, res[m].waited});
+      compared[V][m] = {v, r};
     }
     char head[300];
     std::snprintf(head, sizeof head,
@@ -520,6 +525,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   // The paths V steers from every sample (planners/trajectory.hpp, with the final approach, as
   // derive flies the plans' paths), against V: the share within 1 % and the tails.
+  std::size_t bounded_total = 0, bounded_in_band = 0;
+  int bounded_beyond = 0, path_better = 0;
+  double bounded_highest = 0;
   const CurrentSampler current(flow);
   for (const ValueFunction* V : {fast, slow}) {
     const ValueSampler value(*V, &current);
@@ -528,11 +536,13 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     o.record_points = false;
     o.final_approach = &approach;
     // (path - V) / V of the path from (t0, x, y), +inf when it is lost; none when V says unreachable.
+    // Returns the path's time when it arrives, else NaN.
     auto add_path = [&](std::vector<double>& to, UtcSeconds t0, double x, double y) {
       const Trajectory t = optimal_trajectory(value, current, target, t0, x, y, o);
-      if (t.status == TrajectoryStatus::unreachable) return;
-      to.push_back(t.status == TrajectoryStatus::reached ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s
-                                                         : INFINITY);
+      if (t.status == TrajectoryStatus::unreachable) return double(NAN);
+      const bool reached = t.status == TrajectoryStatus::reached;
+      to.push_back(reached ? (t.travel_time_s() - t.expected_time_s) / t.expected_time_s : INFINITY);
+      return reached ? t.travel_time_s() : double(NAN);
     };
     // Sorted in place; the share within 1 %.
     auto share_within_1pc = [](std::vector<double>& rel) {
@@ -540,7 +550,20 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
       return double(std::count_if(rel.begin(), rel.end(), [](double e) { return std::fabs(e) <= 0.01; })) / rel.size();
     };
     std::vector<double> late;
-    for (const LeastTimeQuery& q : starts[V]) add_path(late, q.t0, q.x, q.y);
+    for (std::size_t m = 0; m < starts[V].size(); ++m) {
+      const LeastTimeQuery& q = starts[V][m];
+      const double flown = add_path(late, q.t0, q.x, q.y);
+      // A path that arrives is a feasible path too, so an upper bound on the least time like the
+      // references: the band again against the best of the three (below).
+      const auto [v, r] = compared[V][m];
+      if (!std::isfinite(flown) || !std::isfinite(r)) continue;
+      const double best = std::min(r, flown);
+      bounded_total += 1;
+      bounded_in_band += (v - best) / best >= -0.005 && (v - best) / best <= 0.010;
+      bounded_beyond += std::fabs(v - best) > 0.025 * best;
+      bounded_highest = std::max(bounded_highest, (v - best) / best);
+      path_better += flown < (1 - 0.005) * r;
+    }
     REQUIRE(late.size() >= 200);
     const double within = share_within_1pc(late);
     std::printf("r = %.1f m/s: paths steered from %zu samples: %.1f %% within 1 %% of V; 5th percentile %+.2f %%, "
@@ -591,6 +614,20 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
     CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.997 : 0.993));
   }
+  // The band against the best known upper bound: the better of the references and the path V
+  // steers from the sample. Where the path beats the references it shows how long they are
+  // (east of the target at 0.7 m/s, +0: reference 9401 s, path 9172 s, V 9164 s), and next to the
+  // disc how long V is ((149, 32), 0.7 m/s, +1h10: V 1969 s, reference 1971 s, path 1928 s,
+  // +2.1 %). The path is steered by V, so this is no independent check: a second view.
+  // 2026-12-25 (fourth session): 443 of 456 in band (the references alone 439), none beyond 2.5 %,
+  // the highest +2.35 % ((150, 31), 1.0 m/s, +2h10, as against the references), 12 paths more
+  // than 0.5 % quicker than the references.
+  std::printf("against the best of the references and V's own path: %zu of %zu within -0.5 %%..+1.0 %%, %d beyond "
+              "+-2.5 %%, V at most %+.2f %% above it; %d paths more than 0.5 %% quicker than the references\n",
+              bounded_in_band, bounded_total, bounded_beyond, 100 * bounded_highest, path_better);
+  CHECK(bounded_total >= 0.95 * total);
+  CHECK(bounded_in_band >= 0.95 * bounded_total);
+  CHECK(bounded_beyond == 0);
   std::fflush(stdout);
 
   // The plans' paths V steers, at both speeds (the free-time plan's slow vehicle included).
