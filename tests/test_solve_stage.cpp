@@ -120,6 +120,44 @@ TEST_CASE("value.nc records the flown approaches, and derive's request takes the
   CHECK(o.step_cells == SolverSettings{}.approach_step_cells);
 }
 
+// Every setting that shapes V comes back from value.nc as the solve had it, not as a default: a
+// reader needing one (derive needs the approaches') must not get the wrong one silently.
+TEST_CASE("value.nc carries every solver setting, and read_values returns them all") {
+  const Case c = make_case("settings", "solver: {max_step_length_m: 400, internal_step: 2min, unreachable_value: 3d, "
+                                       "approach_reach_m: 450, target_refinement: 3}\n");
+  const StageRun r = run_stage_exe("tideplan-solve", "--scenario " + c.scenario.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  ValueArtefact a = read_values(c.dir / "value.nc");
+  CHECK(a.settings.max_step_length_m == 400);
+  CHECK(a.settings.internal_step_s == 120);
+  CHECK(a.settings.unreachable_s == 3 * 86400);
+  CHECK(a.settings.approach_reach_m == 450);
+  CHECK(a.settings.target_refinement == 3);
+  CHECK(a.settings.terminal == TerminalCondition::unreachable);
+
+  // Those no scenario key sets, written and read back directly.
+  SolverSettings s;
+  s.terminal = TerminalCondition::hold_last;
+  s.internal_step_s = 90, s.max_step_length_m = 250, s.max_step_cells = 4, s.approach_reach_m = 300;
+  s.approach_every_s = 300, s.approach_step_cells = 0.25, s.target_refinement = 4, s.unreachable_s = 5e5;
+  s.steady_tolerance_s = 1e-4, s.steady_max_sweeps = 77;
+  a.settings = s;
+  write_values(c.dir / "again.nc", a, {"test", "settings", ""});
+  const SolverSettings b = read_values(c.dir / "again.nc").settings;
+  CHECK(b.terminal == s.terminal);
+  CHECK(b.internal_step_s == s.internal_step_s);
+  CHECK(b.max_step_length_m == s.max_step_length_m);
+  CHECK(b.max_step_cells == s.max_step_cells);
+  CHECK(b.approach_reach_m == s.approach_reach_m);
+  CHECK(b.approach_every_s == s.approach_every_s);
+  CHECK(b.approach_step_cells == s.approach_step_cells);
+  CHECK(b.target_refinement == s.target_refinement);
+  CHECK(b.unreachable_s == s.unreachable_s);
+  CHECK(b.steady_tolerance_s == s.steady_tolerance_s);
+  CHECK(b.steady_max_sweeps == s.steady_max_sweeps);
+}
+
 TEST_CASE("an internal step shorter than the automatic one is warned of, naming the file and both steps") {
   // The island makes the automatic step 300 s here (500 m at 1.32 m/s, dividing 10 min).
   const Case short_step = make_case("short-step", "solver: {internal_step: 60s}\n");

@@ -14,6 +14,49 @@ namespace fs = std::filesystem;
 namespace tideplan {
 namespace {
 
+// The settings of the solve, every one that shapes V (not the thread count), as global
+// attributes `solver_<name>`, and read back whole: derive's paths fly the final approach V
+// assumes (planners/trajectory.cpp), and a later reader of any other gets the solve's value, not
+// a default. An attribute a file lacks (an older value.nc) comes back as the default.
+void put_solver_settings(NcFile& nc, const SolverSettings& s) {
+  nc.put_att("", "solver_terminal", s.terminal == TerminalCondition::hold_last ? "hold_last" : "unreachable");
+  nc.put_att("", "solver_internal_step_s", s.internal_step_s);
+  nc.put_att("", "solver_max_step_length_m", s.max_step_length_m);
+  nc.put_att("", "solver_max_step_cells", s.max_step_cells);
+  nc.put_att("", "solver_approach_reach_m", s.approach_reach_m);
+  nc.put_att("", "solver_approach_every_s", s.approach_every_s);
+  nc.put_att("", "solver_approach_step_cells", s.approach_step_cells);
+  nc.put_att("", "solver_target_refinement", static_cast<double>(s.target_refinement));
+  nc.put_att("", "solver_unreachable_s", s.unreachable_s);
+  nc.put_att("", "solver_steady_tolerance_s", s.steady_tolerance_s);
+  nc.put_att("", "solver_steady_max_sweeps", static_cast<double>(s.steady_max_sweeps));
+}
+
+SolverSettings read_solver_settings(const NcFile& nc) {
+  SolverSettings s;
+  if (const auto terminal = nc.text_att("", "solver_terminal")) {
+    if (*terminal == "hold_last") s.terminal = TerminalCondition::hold_last;
+    else if (*terminal != "unreachable") nc.fail("attribute 'solver_terminal' must be 'unreachable' or 'hold_last', not '" + *terminal + "'");
+  }
+  auto number = [&](const char* name, double fallback) { return nc.number_att("", name).value_or(fallback); };
+  auto count = [&](const char* name, int fallback) {
+    const double v = number(name, fallback);
+    if (!(v >= 1 && v <= 1e6 && v == std::floor(v))) nc.fail(std::string("attribute '") + name + "' must be a whole number >= 1");
+    return static_cast<int>(v);
+  };
+  s.internal_step_s = number("solver_internal_step_s", s.internal_step_s);
+  s.max_step_length_m = number("solver_max_step_length_m", s.max_step_length_m);
+  s.max_step_cells = number("solver_max_step_cells", s.max_step_cells);
+  s.approach_reach_m = number("solver_approach_reach_m", s.approach_reach_m);
+  s.approach_every_s = number("solver_approach_every_s", s.approach_every_s);
+  s.approach_step_cells = number("solver_approach_step_cells", s.approach_step_cells);
+  s.target_refinement = count("solver_target_refinement", s.target_refinement);
+  s.unreachable_s = number("solver_unreachable_s", s.unreachable_s);
+  s.steady_tolerance_s = number("solver_steady_tolerance_s", s.steady_tolerance_s);
+  s.steady_max_sweeps = count("solver_steady_max_sweeps", s.steady_max_sweeps);
+  return s;
+}
+
 // The shore points' values along a time axis, as value_function.
 void define_shore_values(NcFile& nc, const std::string& var, const std::string& time_dim, double unreachable_s) {
   nc.define_var(var, NC_FLOAT, {"speed", time_dim, "shore_edge"}, true);
@@ -205,13 +248,7 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     nc.put_att("", "unreachable_value_s", first.unreachable_s);
     nc.put_att("", "horizon_end", format_iso8601(first.horizon_end));
     nc.put_att("", "solver_method", "semi-Lagrangian dynamic programming, one backward march (docs/solver.md)");
-    nc.put_att("", "solver_terminal",
-               a.settings.terminal == TerminalCondition::hold_last ? "hold_last" : "unreachable");
-    nc.put_att("", "solver_max_step_length_m", a.settings.max_step_length_m);
-    nc.put_att("", "solver_internal_step_s", a.settings.internal_step_s);
-    nc.put_att("", "solver_approach_reach_m", a.settings.approach_reach_m);
-    nc.put_att("", "solver_approach_step_cells", a.settings.approach_step_cells);
-    nc.put_att("", "solver_target_refinement", static_cast<double>(a.settings.target_refinement));
+    put_solver_settings(nc, a.settings);
     define_time_axis(nc, "time", first.departures.size(), "departure time");
     nc.define_dim("speed", a.by_speed.size());
     nc.define_var("speed", NC_DOUBLE, {"speed"});
@@ -336,11 +373,7 @@ ValueArtefact read_values(const fs::path& path) {
   const std::vector<double> speeds = nc.read_doubles("speed");
   a.target = read_target_attributes(nc);
   const double M = required_global_number(nc, "unreachable_value_s");
-  // The flown approaches V assumes next to the disc: the paths' final approach flies the same
-  // (planners/trajectory.cpp). A file without them was solved with the defaults.
-  a.settings.approach_reach_m = nc.number_att("", "solver_approach_reach_m").value_or(a.settings.approach_reach_m);
-  a.settings.approach_step_cells =
-      nc.number_att("", "solver_approach_step_cells").value_or(a.settings.approach_step_cells);
+  a.settings = read_solver_settings(nc);
   const UtcSeconds horizon = parse_iso8601(nc.text_att("", "horizon_end").value_or("")).value_or(times.back());
   std::vector<UtcSeconds> en_route;
   if (nc.has_var("value_en_route")) {

@@ -21,7 +21,7 @@ struct ValueArtefact {
   std::vector<ValueFunction> by_speed;  // same grid and departures
   TargetDisc target;
   std::string crs_wkt;
-  SolverSettings settings;  // of the solve; read back: the flown approaches' (the rest as defaults)
+  SolverSettings settings;  // of the solve, read back whole (the thread count as the default)
   // A mission's stages, first to last (core/solver/mission_solver.hpp), and the greedy legs to
   // each site (solve_greedy_legs); empty without a mission. The first of each on the launch
   // window, the others on the later stages' departures.
