@@ -348,9 +348,12 @@ inline double sample_later_cubic(const Step& s, double x, double y) {
     const float c0 = row[0], c1 = row[1], c2 = row[2], c3 = row[3];
     const float row_least = std::min(std::min(c0, c1), std::min(c2, c3));
     if (!(row_least >= 0 && c0 + c1 + c2 + c3 < kInvalid)) return std::numeric_limits<double>::quiet_NaN();
-    most = std::max(most, std::max(std::max(c0, c1), std::max(c2, c3)));
-    if (in_cliff_zone) rows[r] = monotone_cubic(c0, c1, c2, c3, a);
-    else sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
+    if (in_cliff_zone) {
+      most = std::max(most, std::max(std::max(c0, c1), std::max(c2, c3)));  // only the rule below reads it
+      rows[r] = monotone_cubic(c0, c1, c2, c3, a);
+    } else {
+      sum += wy[r] * (wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3);
+    }
   }
   if (in_cliff_zone) sum = monotone_cubic(rows[0], rows[1], rows[2], rows[3], b);
   // Not next to the disc where the stencil reaches nodes that cannot arrive: in a current
