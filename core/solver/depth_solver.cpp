@@ -164,11 +164,13 @@ std::vector<ValueFunction> solve_depth_value_functions(const std::vector<FlowFie
         // on edges that depth a's shoreline crosses.
 #pragma omp parallel for schedule(static, 4096) num_threads(threads)
         for (std::size_t e = 0; e < edge_now.size(); ++e) {
+          // Depth b's value first: it is invalid on every edge b's shoreline does not cross (most
+          // edges), and reading it needs no index arithmetic.
+          const float a0 = e0[e];
+          if (!(a0 < kInvalid) || a0 < 0) continue;
           std::size_t ea, eb;
           edge_nodes(g, e, ea, eb);
           if ((clearance_a[ea] > 0) == (clearance_a[eb] > 0)) continue;
-          const float a0 = e0[e];
-          if (!(a0 < kInvalid) || a0 < 0) continue;
           const float value = static_cast<float>(tau + a0);
           if (value < edge_now[e]) edge_now[e] = value;
         }
