@@ -36,12 +36,14 @@ SolverSettings read_solver_settings(const NcFile& nc) {
   SolverSettings s;
   if (const auto terminal = nc.text_att("", "solver_terminal")) {
     if (*terminal == "hold_last") s.terminal = TerminalCondition::hold_last;
-    else if (*terminal != "unreachable") nc.fail("attribute 'solver_terminal' must be 'unreachable' or 'hold_last', not '" + *terminal + "'");
+    else if (*terminal != "unreachable")
+      nc.fail("attribute 'solver_terminal' must be 'unreachable' or 'hold_last', not '" + *terminal + "'");
   }
   auto number = [&](const char* name, double fallback) { return nc.number_att("", name).value_or(fallback); };
   auto count = [&](const char* name, int fallback) {
     const double v = number(name, fallback);
-    if (!(v >= 1 && v <= 1e6 && v == std::floor(v))) nc.fail(std::string("attribute '") + name + "' must be a whole number >= 1");
+    if (!(v >= 1 && v <= 1e6 && v == std::floor(v)))
+      nc.fail(std::string("attribute '") + name + "' must be a whole number >= 1");
     return static_cast<int>(v);
   };
   s.internal_step_s = number("solver_internal_step_s", s.internal_step_s);
