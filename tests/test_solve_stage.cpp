@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <netcdf.h>
+
 #include "core/solver/target_approach.hpp"
 #include "core/solver/value_solver.hpp"
 #include "io/artefacts/flow_artefact.hpp"
@@ -156,6 +158,22 @@ TEST_CASE("value.nc carries every solver setting, and read_values returns them a
   CHECK(b.unreachable_s == s.unreachable_s);
   CHECK(b.steady_tolerance_s == s.steady_tolerance_s);
   CHECK(b.steady_max_sweeps == s.steady_max_sweeps);
+
+  // A hand-edited file: a terminal that is neither, a refinement that is no count.
+  auto edit = [&](const char* att, const std::string& text, double number) {
+    int nc = 0;
+    REQUIRE(nc_open((c.dir / "again.nc").c_str(), NC_WRITE, &nc) == NC_NOERR);
+    REQUIRE(nc_redef(nc) == NC_NOERR);
+    if (!text.empty()) REQUIRE(nc_put_att_text(nc, NC_GLOBAL, att, text.size(), text.c_str()) == NC_NOERR);
+    else REQUIRE(nc_put_att_double(nc, NC_GLOBAL, att, NC_DOUBLE, 1, &number) == NC_NOERR);
+    REQUIRE(nc_close(nc) == NC_NOERR);
+  };
+  edit("solver_terminal", "hold_first", 0);
+  REQUIRE_THROWS_WITH(read_values(c.dir / "again.nc"),
+                      Catch::Contains("again.nc") && Catch::Contains("'solver_terminal' must be 'unreachable' or 'hold_last'"));
+  edit("solver_terminal", "unreachable", 0);
+  edit("solver_target_refinement", "", 2.5);
+  REQUIRE_THROWS_WITH(read_values(c.dir / "again.nc"), Catch::Contains("'solver_target_refinement' must be a whole number"));
 }
 
 TEST_CASE("an internal step shorter than the automatic one is warned of, naming the file and both steps") {
