@@ -12,10 +12,6 @@
 namespace tideplan {
 namespace {
 
-// A leg's end within this of its time is its time: at epoch seconds (~1.5e9 s) a double
-// resolves 2.4e-7 s, and a smaller slack would leave steps of nothing at a leg's end.
-constexpr double kTimeSlack_s = 1e-3;
-
 struct Leg {
   bool flown = false;   // false: aground, off the grid
   bool reached = false;  // into the disc at (t, x, y)
@@ -33,7 +29,7 @@ Leg hold_heading(const CurrentSampler& current, const TargetDisc& target, double
   Leg leg{true, false, t, x, y, 0};
   const UtcSeconds end = t + duration;
   double here = std::numeric_limits<double>::quiet_NaN();
-  while (leg.t < end - kTimeSlack_s) {
+  while (leg.t < end - kStepTimeSlack_s) {
     double u, v, xf, yf;
     if (!current.current(leg.t, leg.x, leg.y, u, v)) return {};
     const double dt = std::min(step_m / (r + length(u, v)), end - leg.t);

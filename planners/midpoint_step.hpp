@@ -5,6 +5,10 @@
 
 namespace tideplan {
 
+// A step's end within this of a leg's or knot's time is at that time: at epoch seconds
+// (~1.5e9 s) a double resolves 2.4e-7 s, and a smaller slack would leave steps of nothing there.
+inline constexpr double kStepTimeSlack_s = 1e-3;
+
 // From (t, x, y), where the current is (u, v), at speed r along (ex, ey) for dt: the end
 // (xf, yf), the current sampled again at the step's midpoint; false where that lies outside
 // the forecast.

@@ -16,9 +16,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRadPerDeg = std::numbers::pi / 180;
-// A step's end within this of a knot is at the knot: at epoch seconds (~1.5e9 s) a double
-// resolves 2.4e-7 s (as planners/lookahead_path.cpp).
-constexpr double kTimeSlack_s = 1e-3;
 // A try is kept when it costs this much less (s or J): less would chase round-off.
 constexpr double kLeastGain = 1e-3;
 
@@ -55,17 +52,21 @@ class Flier {
     KnotState s = states[m];
     std::size_t k = m;
     const std::size_t last = knots_.size() - 1;
+    // The seed's point at or before the step's start: time only moves on, so a cursor, not a
+    // search per step; the midpoint's from it.
+    std::size_t at = seed_at(s.t);
     while (s.used < limit && s.t <= deadline_) {
       double u, v, xf, yf;
       if (!current_.current(s.t, s.x, s.y, u, v)) return kInf;
       const UtcSeconds next_knot = k < last ? knots_[k + 1] : kInf;
-      const std::size_t speed = speed_[seed_at(s.t)];
+      at = seed_from(at, s.t);
+      const std::size_t speed = speed_[at];
       const double r = cost_.speeds_mps[speed], rate = cost_.rates[speed];
       const double dt = std::min(step_m_ / (r + length(u, v)), next_knot - s.t);
       const double tm = s.t + 0.5 * dt;
       const double w = k < last ? std::clamp((tm - knots_[k]) / (knots_[k + 1] - knots_[k]), 0.0, 1.0) : 0.0;
       const double deg =
-          seed_[seed_at(tm)].heading_deg + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
+          seed_[seed_from(at, tm)].heading_deg + (k < last ? (1 - w) * turn[k] + w * turn[k + 1] : turn[last]);
       const double ex = std::sin(deg * kRadPerDeg), ey = std::cos(deg * kRadPerDeg);
       if (!midpoint_step(current_, s.t, s.x, s.y, u, v, r, ex, ey, dt, xf, yf)) return kInf;
       double there;
@@ -84,7 +85,7 @@ class Flier {
         return s.used + rate * f * dt;
       }
       s = {s.t + dt, xf, yf, s.length_m + seg, s.used + rate * dt, there};
-      if (s.t >= next_knot - kTimeSlack_s) {
+      if (s.t >= next_knot - kStepTimeSlack_s) {
         s.t = next_knot;
         states[++k] = s;
         passed = k;
@@ -99,6 +100,11 @@ class Flier {
     const auto after = std::upper_bound(seed_.begin(), seed_.end(), t,
                                         [](UtcSeconds a, const TrajectoryPoint& p) { return a < p.time; });
     return after == seed_.begin() ? 0 : static_cast<std::size_t>(after - seed_.begin()) - 1;
+  }
+  // The same, from the point `at` (at or before t) on.
+  std::size_t seed_from(std::size_t at, UtcSeconds t) const {
+    while (at + 1 < seed_.size() && seed_[at + 1].time <= t) ++at;
+    return at;
   }
   // The cost's speed nearest the point's (the top one where the point has none).
   static std::size_t speed_index(const RunningCost& cost, const TrajectoryPoint& p) {

@@ -525,9 +525,8 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
 
   // The paths V steers from every sample (planners/trajectory.hpp, with the final approach, as
   // derive flies the plans' paths), against V: the share within 1 % and the tails.
-  std::size_t bounded_total = 0, bounded_in_band = 0;
-  int bounded_beyond = 0, path_better = 0;
-  double bounded_highest = 0;
+  Stats bounded;  // V against the best of the references and its own path
+  int path_better = 0;
   const CurrentSampler current(flow);
   for (const ValueFunction* V : {fast, slow}) {
     const ValueSampler value(*V, &current);
@@ -558,10 +557,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
       const auto [v, r] = compared[V][m];
       if (!std::isfinite(flown) || !std::isfinite(r)) continue;
       const double best = std::min(r, flown);
-      bounded_total += 1;
-      bounded_in_band += (v - best) / best >= -0.005 && (v - best) / best <= 0.010;
-      bounded_beyond += std::fabs(v - best) > 0.025 * best;
-      bounded_highest = std::max(bounded_highest, (v - best) / best);
+      bounded.add({"", (v - best) / best, false, false});
       path_better += flown < (1 - 0.005) * r;
     }
     REQUIRE(late.size() >= 200);
@@ -624,10 +620,10 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
   // than 0.5 % quicker than the references.
   std::printf("against the best of the references and V's own path: %zu of %zu within -0.5 %%..+1.0 %%, %d beyond "
               "+-2.5 %%, V at most %+.2f %% above it; %d paths more than 0.5 %% quicker than the references\n",
-              bounded_in_band, bounded_total, bounded_beyond, 100 * bounded_highest, path_better);
-  CHECK(bounded_total >= 0.95 * total);
-  CHECK(bounded_in_band >= 0.95 * bounded_total);
-  CHECK(bounded_beyond == 0);
+              std::size_t(bounded.in_band), bounded.n, bounded.beyond, 100 * bounded.max, path_better);
+  CHECK(bounded.n >= 0.95 * total);
+  CHECK(bounded.in_band >= 0.95 * bounded.n);
+  CHECK(bounded.beyond == 0);
   std::fflush(stdout);
 
   // The plans' paths V steers, at both speeds (the free-time plan's slow vehicle included).
