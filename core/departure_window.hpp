@@ -17,6 +17,9 @@ struct DepartureWindow {
   double step_s = 600;
   int count = 1;            // departures start, start + step, ..., start + (count-1) step
   UtcSeconds horizon_end = 0;  // >= last departure
+  // En-route layers per departure step (en_route_times): 1 where the departures are already as
+  // close as the march's own steps (a mission's stages).
+  int en_route_per_step = 3;
 
   UtcSeconds departure(int k) const { return start + k * step_s; }
   UtcSeconds last_departure() const { return departure(count - 1); }
@@ -25,13 +28,18 @@ struct DepartureWindow {
     for (int k = 0; k < count; ++k) out[k] = departure(k);
     return out;
   }
-  // En-route times: every step after the last departure, before the horizon. No plan leaves
-  // then, but a path that left inside the window is still under way and is steered by V
-  // there (a value function keeps those layers). None for a single departure.
+  // En-route times: en_route_per_step - 1 between consecutive departures and en_route_per_step
+  // per step after the last departure, before the horizon, evenly spaced. No plan leaves then,
+  // but a path under way is steered by V there (a value function keeps those layers): read
+  // linearly in time across a whole departure step of 10 minutes, V misled paths where a drying
+  // bank floods and opens a way within minutes (docs/planners.md). None for a single departure.
   std::vector<UtcSeconds> en_route_times() const {
     std::vector<UtcSeconds> out;
     if (count < 2) return out;
-    for (int m = 1; last_departure() + m * step_s < horizon_end - 1e-3; ++m) out.push_back(last_departure() + m * step_s);
+    const double h = step_s / en_route_per_step;
+    for (int k = 0; k + 1 < count; ++k)
+      for (int m = 1; m < en_route_per_step; ++m) out.push_back(departure(k) + m * h);
+    for (int m = 1; last_departure() + m * h < horizon_end - 1e-3; ++m) out.push_back(last_departure() + m * h);
     return out;
   }
   // The window [start, start + duration] sampled every step (both ends included when the

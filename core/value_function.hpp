@@ -24,9 +24,10 @@ struct ValueFunction {
   bool chooses_speed() const { return !cost.speeds_mps.empty(); }
   UtcSeconds horizon_end = 0;
   std::vector<float> seconds;  // [departure][y][x]
-  // V en route: at DepartureWindow::en_route_times, after the last departure. No product
-  // departs then; trajectories still under way after the window are steered by these layers
-  // (without them the last departure's V, hours stale, would steer them). May be empty.
+  // V en route, ascending: between the departures and after the last (core/solver/layer_march.hpp,
+  // en_route_times). No product departs then; trajectories under way are steered by these
+  // layers too (without those after the window the last departure's V, hours stale, would steer
+  // them; without those between, V read across a departure step). May be empty.
   std::vector<UtcSeconds> en_route_times;
   std::vector<float> en_route_seconds;  // [time][y][x]
   // The shore points' values (core/solver/shore_points.hpp) at every layer, departures then en
@@ -44,6 +45,16 @@ struct ValueFunction {
   std::size_t kept_layers() const { return departures.size() + en_route_times.size(); }
   UtcSeconds kept_time(std::size_t k) const {
     return k < departures.size() ? departures[k] : en_route_times[k - departures.size()];
+  }
+  const float* kept_layer(std::size_t k) const { return k < departures.size() ? layer(k) : en_route_layer(k - departures.size()); }
+  // The kept layers (departures, then en route) in order of time.
+  std::vector<std::size_t> kept_in_time_order() const {
+    std::vector<std::size_t> order;
+    std::size_t d = 0, e = 0;
+    while (d < departures.size() || e < en_route_times.size())
+      if (e == en_route_times.size() || (d < departures.size() && departures[d] < en_route_times[e])) order.push_back(d++);
+      else order.push_back(departures.size() + e++);
+    return order;
   }
   // Kept layer k's shore points (k counts the departures, then the en-route times).
   const float* shore_layer(std::size_t k) const { return shore_seconds.data() + k * shore_edges.size(); }

@@ -234,11 +234,10 @@ namespace {
 // The kept layers of `vf` after t and within kHandoverWithin_s of it, for a law to hand over to.
 std::vector<LaterLayer> layers_after(const ValueFunction& vf, UtcSeconds t) {
   std::vector<LaterLayer> later;
-  for (std::size_t k = 0; k < vf.kept_layers(); ++k) {
+  for (const std::size_t k : vf.kept_in_time_order()) {
     const UtcSeconds tk = vf.kept_time(k);
     if (tk > t + 1e-6 && tk <= t + kHandoverWithin_s)
-      later.push_back({tk, k < vf.departures.size() ? vf.layer(k) : vf.en_route_layer(k - vf.departures.size()),
-                       static_cast<float>(0.5 * vf.unreachable_s)});
+      later.push_back({tk, vf.kept_layer(k), static_cast<float>(0.5 * vf.unreachable_s)});
   }
   return later;
 }

@@ -32,16 +32,17 @@ float axis_slope(float lo, float c, float hi, double h) {
 }  // namespace
 
 ValueSampler::ValueSampler(const ValueFunction& v, const CurrentSampler* water) : v_(v) {
-  for (std::size_t k = 0; k < v.kept_layers(); ++k) {
+  const std::vector<std::size_t> order = v.kept_in_time_order();
+  for (const std::size_t k : order) {
     times_.push_back(v.kept_time(k));
-    layers_.push_back(k < v.departures.size() ? v.layer(k) : v.en_route_layer(k - v.departures.size()));
+    layers_.push_back(v.kept_layer(k));
   }
   if (water && !v.shore_edges.empty()) {
     if (v.shore_seconds.size() != v.kept_layers() * v.shore_edges.size() || !water->flow().grid.same_as(v.grid))
       throw std::logic_error("value sampler: shore points or flow grid do not match the value function");
     water_ = water;
     for (std::size_t k = 0; k < times_.size(); ++k) {
-      shore_layers_.push_back(v.shore_layer(k));
+      shore_layers_.push_back(v.shore_layer(order[k]));
       water_at_layer_.push_back(water->flow().bracket(times_[k]));
     }
     edge_slot_.assign(edge_count(v.grid), -1);

@@ -117,8 +117,10 @@ TEST_CASE("a path that leaves late in the window is steered by V en route, after
     return f;
   }();
   const ValueFunction V = solve(flow, r, 2 * 3600.0, 4 * 3600.0);
-  REQUIRE(V.en_route_times.size() == 23);  // every 10 min of the margin, not its end
-  CHECK(V.en_route_times.front() == Approx(V.departures.back() + 600));
+  // En route: two within each of the 12 departure steps, then every 200 s of the margin, not its end.
+  REQUIRE(V.en_route_times.size() == 12 * 2 + 71);
+  CHECK(V.en_route_times.front() == Approx(V.departures.front() + 200));
+  CHECK(V.en_route_times[24] == Approx(V.departures.back() + 200));
   ValueFunction stale = V;
   stale.en_route_times.clear();
   stale.en_route_seconds.clear();

@@ -80,16 +80,17 @@ TEST_CASE("tideplan-solve writes value.nc that matches the in-process solver") {
   const ValueFunction direct = solve_value_function(small_flow(), a.target, 1.0,
                                                     DepartureWindow::from_duration(kStart, 3600, 600, 3600), SolverSettings{});
   CHECK(V.seconds == direct.seconds);
-  // The margin's hour en route, every departure step before the horizon.
-  REQUIRE(V.en_route_times.size() == 5);
+  // En route: two within each departure step, then the margin's hour every 200 s before the horizon.
+  REQUIRE(V.en_route_times.size() == 6 * 2 + 17);
   CHECK(V.en_route_times == direct.en_route_times);
-  CHECK(V.en_route_times.front() == kStart + 4200);
+  CHECK(V.en_route_times.front() == kStart + 200);
+  CHECK(V.en_route_times[12] == kStart + 3800);
   CHECK(V.en_route_seconds == direct.en_route_seconds);
   // The island's shore points, at every kept layer.
   REQUIRE(!V.shore_edges.empty());
   CHECK(V.shore_edges == direct.shore_edges);
   CHECK(V.shore_seconds == direct.shore_seconds);
-  CHECK(V.shore_seconds.size() == (7 + 5) * V.shore_edges.size());
+  CHECK(V.shore_seconds.size() == (7 + 29) * V.shore_edges.size());
   CHECK(std::count_if(V.shore_seconds.begin(), V.shore_seconds.end(), [&](float s) { return V.reachable(s); }) > 0);
   // Away from the island, the uniform-current formula holds.
   CHECK(V.at(0, 35, 5) == Approx(exact_uniform_steady(503500, 4250500, 503000, 4251500, 100, 1.0, 0.3, 0.1)).epsilon(0.02));

@@ -67,6 +67,41 @@ TEST_CASE("case 2: uniform tidal current, 201 x 201 x 73 (the reference table's 
   CHECK(e.max_abs_s <= 30);    // reference solver: 1098 s
 }
 
+TEST_CASE("case 2: V en route between the departures is as exact as at them, on the march's steps or between them") {
+  // Paths read V between the departures from the en-route layers (core/departure_window.hpp):
+  // at 200 s internal steps those are the march's own steps, at 150 s the blend of the two
+  // steps around each.
+  const TideUniform tide;
+  const FlowField flow = uniform_flow(101, 101, 100, every(300, 43200), [&](double t) {
+    return std::pair{tide.w0 * std::sin(2 * M_PI * t / tide.period_s), tide.wy};
+  });
+  const TargetDisc target{8000, 5000, 100};
+  for (const double step : {200.0, 150.0}) {
+    SolverSettings s;
+    s.internal_step_s = step;
+    const ValueFunction V = solve_value_function(flow, target, 1.0, DepartureWindow::from_duration(0, 43200, 600, 0), s);
+    REQUIRE(V.en_route_times.size() == 72 * 2);  // two within each departure step, none after the last
+    CHECK(V.en_route_times[0] == Approx(200));
+    CHECK(V.en_route_times[1] == Approx(400));
+    ValueFunction en_route = V;
+    en_route.departures = V.en_route_times;
+    en_route.seconds = V.en_route_seconds;
+    auto exact = [&](const ValueFunction& of) {
+      return [&](std::size_t k, int i, int j) {
+        const double t = of.departures[k];
+        if (t > 21600) return -1.0;
+        const double ex = exact_tide_uniform(tide, t, of.grid.x(i), of.grid.y(j), 8000, 5000, 100, 1.0, 43200 - t);
+        return t + ex < 0.9 * 43200 ? ex : -1.0;
+      };
+    };
+    const ErrorStats at = measure(V, exact(V)), between = measure(en_route, exact(en_route));
+    INFO("internal step " << step << " s: at the departures " << at.str() << "; en route " << between.str());
+    CHECK(between.count > 1.9 * at.count);
+    CHECK(between.mean_rel <= 1.05 * at.mean_rel);
+    CHECK(between.max_abs_s <= at.max_abs_s + 1);
+  }
+}
+
 TEST_CASE("case 2: V respects the physical bound at every node and layer, and is 0 in the disc") {
   const TideUniform tide;
   const FlowField flow = uniform_flow(101, 101, 100, every(300, 43200), [&](double t) {

@@ -197,10 +197,9 @@ LayerMarch::LayerMarch(const FlowField& flow, const MarchPlan& plan)
     out_.shore_seconds.assign(out_.kept_layers() * out_.shore_edges.size(), static_cast<float>(M));
   }
   next_departure_ = window.count - 1;
-  // The schedule holds every en-route time (the margin is stepped by divisors of the
-  // departure step from the last departure); they come first, latest first.
+  // The en-route times, latest first, each from the internal times around it (publish_into).
   next_en_route_ = static_cast<int>(out_.en_route_times.size()) - 1;
-  publish_if_kept(plan.times.front());
+  publish_if_kept(plan.times.front(), plan.times.front());
 
   approaches_ = plan.settings.approach_reach_m > 0 && !approach_.nodes().empty();
   // Each point's speed at the later step (kSpeedUnknown: none yet).
@@ -218,34 +217,40 @@ bool LayerMarch::is_departure(UtcSeconds t) const {
   return next_departure_ >= 0 && std::fabs(plan_.window.departure(next_departure_) - t) < 1e-6;
 }
 
-// Kept layer k: departure k, or en-route time k - count.
-void LayerMarch::publish_into(std::size_t k, UtcSeconds t, double cap) {
+// Kept layer k (departure k, or en-route time k - count) at time t: V of the step just taken
+// (later_, at `t1`), or, for an en-route time between the march's internal times, the blend
+// linear in time of it and the step before's (now_, at `t0`), where both can still arrive
+// (the reachable front's cells, which one of them cannot, hold M).
+void LayerMarch::publish_into(std::size_t k, UtcSeconds t, UtcSeconds t0, UtcSeconds t1) {
   const DepartureWindow& window = plan_.window;
-  const double M = plan_.unreachable;
+  const float M = static_cast<float>(plan_.unreachable);
+  const double cap = cap_at(t), cap0 = cap_at(t0), cap1 = cap_at(t1);
+  const bool blend = std::fabs(t - t1) >= 1e-3;
+  const float w0 = blend ? static_cast<float>((t - t1) / (t0 - t1)) : 0.0f, w1 = 1.0f - w0;
+  auto value = [&](float a0, float a1) {
+    if (!(a1 >= 0 && a1 < cap1 - kTolerance)) return M;
+    if (!blend) return a1 < cap - kTolerance ? a1 : M;
+    if (!(a0 >= 0 && a0 < cap0 - kTolerance)) return M;
+    const float v = w0 * a0 + w1 * a1;
+    return v < cap - kTolerance ? v : M;
+  };
   float* dst = k < std::size_t(window.count) ? out_.layer(k) : out_.en_route_seconds.data() + (k - window.count) * n_;
   float* shore_dst = out_.shore_seconds.data() + k * out_.shore_edges.size();
-  for (std::size_t e = 0; e < out_.shore_edges.size(); ++e) {
-    const float a = edge_later_[out_.shore_edges[e]];
-    shore_dst[e] = a >= 0 && a < cap - kTolerance ? a : static_cast<float>(M);
-  }
+  for (std::size_t e = 0; e < out_.shore_edges.size(); ++e)
+    shore_dst[e] = value(edge_now_[out_.shore_edges[e]], edge_later_[out_.shore_edges[e]]);
   const double on_target = valued_target_ ? std::max(0.0, plan_.target_value(t)) : 0.0;
   // In the disc the vehicle has arrived: no time left is needed unless the disc has a value.
-  const float target_v = on_target <= 0 ? 0.0f : on_target < cap - kTolerance ? static_cast<float>(on_target)
-                                                                              : static_cast<float>(M);
-  for (std::size_t p = 0; p < n_; ++p)
-    dst[p] = in_target_[p] ? target_v : (later_[p] < cap - kTolerance ? later_[p] : static_cast<float>(M));
+  const float target_v = on_target <= 0 ? 0.0f : on_target < cap - kTolerance ? static_cast<float>(on_target) : M;
+  for (std::size_t p = 0; p < n_; ++p) dst[p] = in_target_[p] ? target_v : value(now_[p], later_[p]);
 }
 
-void LayerMarch::publish_if_kept(UtcSeconds t) {
+// After the step from t0 back to t1: the departure at t1 and the en-route times in [t1, t0).
+void LayerMarch::publish_if_kept(UtcSeconds t0, UtcSeconds t1) {
   const DepartureWindow& window = plan_.window;
-  while (next_en_route_ >= 0 && std::fabs(out_.en_route_times[next_en_route_] - t) < 1e-3) {
-    publish_into(window.count + next_en_route_, t, cap_at(t));
-    --next_en_route_;
-  }
-  while (next_departure_ >= 0 && std::fabs(window.departure(next_departure_) - t) < 1e-6) {
-    publish_into(next_departure_, t, cap_at(t));
-    --next_departure_;
-  }
+  for (; next_en_route_ >= 0 && out_.en_route_times[next_en_route_] > t1 - 1e-3; --next_en_route_)
+    publish_into(window.count + next_en_route_, out_.en_route_times[next_en_route_], t0, t1);
+  for (; next_departure_ >= 0 && std::fabs(window.departure(next_departure_) - t1) < 1e-6; --next_departure_)
+    publish_into(next_departure_, t1, t0, t1);
 }
 
 semi_lagrangian::Step LayerMarch::sampler(int k, const float* values, const float* edge_values) const {
@@ -358,7 +363,7 @@ void LayerMarch::finish(int k) {
   std::swap(now_, later_);
   std::swap(edge_now_, edge_later_);
   std::swap(clearance_now_, clearance_later_);
-  publish_if_kept(plan_.times[k + 1]);
+  publish_if_kept(plan_.times[k], plan_.times[k + 1]);
 }
 
 ValueFunction LayerMarch::take() {

@@ -73,8 +73,8 @@ class LayerMarch {
   // sample_later reads `values` and `edge_values` as V at times[k + 1] in this march's flow
   // (its obstacles, its disc), for sampling V there.
   semi_lagrangian::Step sampler(int k, const float* values, const float* edge_values) const;
-  // Makes step k's values the march's V at times[k + 1], keeping them when that is a departure
-  // or an en-route time.
+  // Makes step k's values the march's V at times[k + 1], keeping them when that is a departure,
+  // and keeping V at the en-route times in [times[k + 1], times[k]).
   void finish(int k);
   // The value function, after the last step.
   ValueFunction take();
@@ -83,8 +83,8 @@ class LayerMarch {
   int steady_sweeps() const { return steady_sweeps_; }  // of a hold_last terminal layer
 
  private:
-  void publish_if_kept(UtcSeconds t);
-  void publish_into(std::size_t k, UtcSeconds t, double cap);
+  void publish_if_kept(UtcSeconds t0, UtcSeconds t1);
+  void publish_into(std::size_t k, UtcSeconds t, UtcSeconds t0, UtcSeconds t1);
   bool is_departure(UtcSeconds t) const;
 
   // Float rounding of values of order 1e4 s is ~1e-3 s; anything this close to the time left

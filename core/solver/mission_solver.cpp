@@ -16,13 +16,19 @@ double mission_step_s(const DepartureWindow& launch, double internal_step_s) {
   return launch.step_s / n;
 }
 
+// The stages' departures are as close as the march's own steps (mission_step_s): no en-route
+// layers between them.
 DepartureWindow mission_launch_window(const DepartureWindow& launch, double step_s) {
-  return DepartureWindow::from_duration(launch.start, launch.last_departure() - launch.start, step_s,
-                                        launch.horizon_end - launch.last_departure());
+  DepartureWindow w = DepartureWindow::from_duration(launch.start, launch.last_departure() - launch.start, step_s,
+                                                     launch.horizon_end - launch.last_departure());
+  w.en_route_per_step = 1;
+  return w;
 }
 
 DepartureWindow later_stage_window(const DepartureWindow& launch, double step_s) {
-  return DepartureWindow::from_duration(launch.start, launch.horizon_end - launch.start, step_s, 0);
+  DepartureWindow w = DepartureWindow::from_duration(launch.start, launch.horizon_end - launch.start, step_s, 0);
+  w.en_route_per_step = 1;
+  return w;
 }
 
 namespace {

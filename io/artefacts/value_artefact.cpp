@@ -1,5 +1,6 @@
 #include "io/artefacts/value_artefact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -271,10 +272,10 @@ void write_values(const fs::path& path, const ValueArtefact& a, const Provenance
     attach_grid_mapping(nc, "value_function");
     const std::size_t en_route = first.en_route_times.size();
     if (en_route > 0) {
-      define_time_axis(nc, "en_route_time", en_route, "time en route after the last departure");
+      define_time_axis(nc, "en_route_time", en_route, "time en route, between the departures and after the last");
       nc.define_var("value_en_route", NC_FLOAT, {"speed", "en_route_time", "y", "x"}, true);
       nc.put_att("value_en_route", "long_name",
-                 "least time to reach the target from here at this time, after the last departure: for paths under way");
+                 "least time to reach the target from here at this time, between the departures or after the last: for paths under way");
       nc.put_att("value_en_route", "units", "s");
       nc.put_att("value_en_route", "unreachable_value", first.unreachable_s);
       nc.put_att_typed("value_en_route", "_FillValue", NC_FLOAT, {first.unreachable_s});
@@ -383,8 +384,10 @@ ValueArtefact read_values(const fs::path& path) {
       nc.fail("variable 'value_en_route' must have dimensions (speed, en_route_time, y, x)");
     en_route = read_cf_times(nc, "en_route_time");
     for (std::size_t k = 0; k < en_route.size(); ++k)
-      if (!(en_route[k] > (k == 0 ? times.back() : en_route[k - 1])))
-        nc.fail("coordinate 'en_route_time' must increase and start after the last departure time");
+      if (!(k == 0 || en_route[k] > en_route[k - 1]) || !(en_route[k] > times.front()) ||
+          std::any_of(times.begin(), times.end(), [&](UtcSeconds d) { return std::fabs(d - en_route[k]) < 1e-3; }))
+        nc.fail("coordinate 'en_route_time' must increase, start after the first departure time and hold none of the "
+                "departure times");
   }
   std::vector<std::uint32_t> shore_edges;
   if (nc.has_var("value_shore")) {
