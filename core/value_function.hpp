@@ -24,8 +24,8 @@ struct ValueFunction {
   bool chooses_speed() const { return !cost.speeds_mps.empty(); }
   UtcSeconds horizon_end = 0;
   std::vector<float> seconds;  // [departure][y][x]
-  // V en route, ascending: between the departures and after the last (core/solver/layer_march.hpp,
-  // en_route_times). No product departs then; trajectories under way are steered by these
+  // V en route, ascending: between the departures and after the last
+  // (DepartureWindow::en_route_times). No product departs then; trajectories under way are steered by these
   // layers too (without those after the window the last departure's V, hours stale, would steer
   // them; without those between, V read across a departure step). May be empty.
   std::vector<UtcSeconds> en_route_times;

@@ -38,7 +38,7 @@ MemberFiles read_members(const Scenario& s, const ValueArtefact& central) {
   const FlowHeader flow = read_flow_header(s.artefact(names::kFlow));
   const double cells = double(flow.grid.size());
   const double per_member = cells * double(flow.times) * (3 * sizeof(float) + 1) +
-                            cells * double(central.by_speed.front().departures.size()) * sizeof(float) *
+                            cells * double(central.by_speed.front().kept_layers()) * sizeof(float) *
                                 double(central.by_speed.size());
   s.check_memory(per_member * double(s.ensemble.count()),
                  "holding the " + std::to_string(s.ensemble.count()) + " members' flow.nc and value.nc at once",

@@ -109,7 +109,8 @@ void run(const StageContext& ctx) {
     model_bytes = double(forecast.dim_length("time")) * double(forecast.dim_length("row")) *
                   double(forecast.dim_length("col")) * ModelState::kBytesPerValue * (s.ensemble.generated() ? 2 : 1);
   }
-  s.check_memory(model_bytes + solver_memory_bytes(header.grid, header.times, window.count * s.speeds().size(), 1),
+  s.check_memory(model_bytes + solver_memory_bytes(header.grid, header.times,
+                                                       (window.count + window.en_route_times().size()) * s.speeds().size(), 1),
                  central_flow.string() + ": a member's model forecast and grid " + std::to_string(header.grid.nx) +
                      " x " + std::to_string(header.grid.ny) + " x " + std::to_string(header.times) + " times",
                  "use a coarser area.resolution_m or a shorter window");
