@@ -567,6 +567,9 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 V->speed_mps, late.size(), 100 * within, 100 * late[late.size() / 20],
                 100 * late[late.size() * 19 / 20], 100 * late.back());
     INFO("speed " << V->speed_mps);
+    // 98.7 % and 98.7 % on 2026-12-25 (fifth session) with value.nc's en-route layers 200 s apart
+    // between the departures (core/departure_window.hpp): (104, 73) at 1.0 m/s, +0, waited at the
+    // wrong end of a flooding bar, +3.9 % -> +0.26 %; the misses left are next to the disc.
     // 97.4 % and 98.7 % on 2026-12-25 (later) with the paths that still miss V polished
     // (planners/path_polish.hpp): at 1.0 m/s three of the six misses are paths quicker than V by
     // 1.4-1.8 %, next to the disc, where the polish found ways the references did not ((149, 32)
@@ -585,7 +588,7 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
     // "Legs checked at the time the vehicle passes"): along the flooding flats V came down by
     // 1-4 %, to within 0.5 % of the reference refined to 14 m at four of six samples, and the
     // paths, crawling along the shore, did not follow; that gap is open (issue 10).
-    CHECK(within >= (V->speed_mps > 0.9 ? 0.97 : 0.975));
+    CHECK(within >= 0.98);
     CHECK(late[late.size() / 20] >= -0.005);  // no path much quicker than its V
     CHECK(late.back() <= 0.15);               // none lost, none that waits for the next tide
 
@@ -599,16 +602,23 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
             add_path(everywhere, V->departures[k], g.x(i), g.y(j));
     REQUIRE(everywhere.size() >= 2000);
     const double within_everywhere = share_within_1pc(everywhere);
-    std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.1f %% within 1 %% "
-                "of V; 95th percentile %+.2f %%\n",
-                V->speed_mps, everywhere.size(), 100 * within_everywhere, 100 * everywhere[everywhere.size() * 19 / 20]);
+    const auto late_everywhere = std::count_if(everywhere.begin(), everywhere.end(), [](double e) { return e > 0.01; });
+    std::printf("r = %.1f m/s: paths steered from %zu nodes (every fifth, every sixth departure): %.2f %% within 1 %% "
+                "of V, %ld more than 1 %% late; 95th percentile %+.2f %%\n",
+                V->speed_mps, everywhere.size(), 100 * within_everywhere, static_cast<long>(late_everywhere),
+                100 * everywhere[everywhere.size() * 19 / 20]);
+    // 99.91 % and 99.78 % on 2026-12-25 (fifth session) with the en-route layers between the
+    // departures, 1 and 0 paths more than 1 % late (8 at 0.7 m/s before them, along the flooding
+    // flats); the rest are paths quicker than V next to the disc and behind a headland, where V is
+    // above the least time (docs/solver.md).
     // 99.91 % and 99.57 % on 2026-12-25 (later) with the polish (at 0.7 m/s 12 of the 20 misses
     // now paths quicker than V); 99.76 % and 98.97 % on 2026-12-25 with the three look-aheads; 99.70 % and 98.73 % on
     // 2026-12-24 with the finer grid next to the target; 99.25 % and
     // 98.4 % on 2026-12-22 with the handovers and the look-ahead path (99.0 % and
     // 97.6 % with the handovers alone); 99.0 % and 97.1 % on 2026-12-21 (evening; 98.95 % and
     // 96.15 % with the fallback step judged three steps straight ahead, 94.9 % and 87.3 % one step ahead).
-    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.997 : 0.993));
+    CHECK(within_everywhere >= (V->speed_mps > 0.9 ? 0.998 : 0.997));
+    CHECK(late_everywhere <= static_cast<long>(everywhere.size() / 2000));
   }
   // The band against the best known upper bound: the better of the references and the path V
   // steers from the sample. Where the path beats the references it shows how long they are

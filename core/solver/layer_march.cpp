@@ -37,7 +37,9 @@ bool crosses_shore_between(float a0, float a1, float b0, float b1) {
 // (core/solver/target_approach.hpp); laws: each node's best law at the previous time, updated.
 // The wide search runs at every fourth time of a node, staggered over the nodes by `slot` (a
 // count of approach times from the horizon, so that times skipped in weak currents do not
-// shift it).
+// shift it), and at every time within kWideEveryTimeWithin_m of the disc's edge.
+constexpr double kWideEveryTimeWithin_m = 150;
+
 void fly_approaches(const TargetApproach& approach, UtcSeconds t, double cap, long slot,
                     const std::vector<LaterLayer>& later, const std::vector<float>& clearance,
                     const std::vector<float>& heading_x, const std::vector<float>& heading_y,
@@ -54,8 +56,10 @@ void fly_approaches(const TargetApproach& approach, UtcSeconds t, double cap, lo
     if (std::isfinite(heading_x[p]))  // the march's own heading, as a law without a turn
       seeds.push_back({std::atan2(heading_y[p], heading_x[p]) * 180 / std::numbers::pi, 0.0, true});
     ApproachLaw law;
-    const double c = approach.best_cost(t, g.x(static_cast<int>(p % g.nx)), g.y(static_cast<int>(p / g.nx)), bound,
-                                        cap, seeds, (slot + static_cast<long>(m)) % 4 == 0, &law, later);
+    const double x = g.x(static_cast<int>(p % g.nx)), y = g.y(static_cast<int>(p / g.nx));
+    const bool wide = (slot + static_cast<long>(m)) % 4 == 0 ||
+                      approach.target().distance_to_centre(x, y) - approach.target().radius_m < kWideEveryTimeWithin_m;
+    const double c = approach.best_cost(t, x, y, bound, cap, seeds, wide, &law, later);
     laws[m] = c < bound ? law : ApproachLaw{};
     if (c < bound) now[p] = static_cast<float>(c);
   }

@@ -81,6 +81,7 @@ class TargetApproach {
   bool path_of(UtcSeconds t, double x, double y, const ApproachLaw& law, double limit,
                std::vector<ApproachPoint>& path, bool* handed_over = nullptr) const;
   double reach_m() const { return opt_.reach_m; }
+  const TargetDisc& target() const { return target_; }
   const PlaneGrid& grid() const { return sampler_.flow().grid; }
   // Whether the current within reach of the disc (and a kilometre beyond) comes up to
   // min_current_ratio of the vehicle's speed at some forecast time in [t0, t1].
