@@ -607,10 +607,11 @@ TEST_CASE("sado: the solver's V against two independent references, both speeds,
                 "of V, %ld more than 1 %% late; 95th percentile %+.2f %%\n",
                 V->speed_mps, everywhere.size(), 100 * within_everywhere, static_cast<long>(late_everywhere),
                 100 * everywhere[everywhere.size() * 19 / 20]);
-    // 99.91 % and 99.78 % on 2026-12-25 (fifth session) with the en-route layers between the
-    // departures, 1 and 0 paths more than 1 % late (8 at 0.7 m/s before them, along the flooding
-    // flats); the rest are paths quicker than V next to the disc and behind a headland, where V is
-    // above the least time (docs/solver.md).
+    // 99.91 % and 99.83 % on 2026-12-25 (fifth session) with the en-route layers between the
+    // departures and the approaches' wide search at every time next to the disc (99.78 % at 0.7 m/s
+    // with the layers alone), 1 and 0 paths more than 1 % late (8 at 0.7 m/s before the layers,
+    // along the flooding flats); the rest are paths quicker than V next to the disc and behind a
+    // headland, where V is above the least time (docs/solver.md).
     // 99.91 % and 99.57 % on 2026-12-25 (later) with the polish (at 0.7 m/s 12 of the 20 misses
     // now paths quicker than V); 99.76 % and 98.97 % on 2026-12-25 with the three look-aheads; 99.70 % and 98.73 % on
     // 2026-12-24 with the finer grid next to the target; 99.25 % and
