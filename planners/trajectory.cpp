@@ -231,14 +231,15 @@ Trajectory optimal_trajectory(const ValueSampler& value, const CurrentSampler& c
 
 namespace {
 
-// The kept layers of `vf` after t and within kHandoverWithin_s of it, for a law to hand over to.
-std::vector<LaterLayer> layers_after(const ValueFunction& vf, UtcSeconds t) {
+// The kept layers after t and within kHandoverWithin_s of it, for a law to hand over to (the
+// sampler holds them in order of time).
+std::vector<LaterLayer> layers_after(const ValueSampler& value, UtcSeconds t) {
+  const std::vector<UtcSeconds>& times = value.kept_times();
+  const auto unreachable = static_cast<float>(0.5 * value.value_function().unreachable_s);
   std::vector<LaterLayer> later;
-  for (const std::size_t k : vf.kept_in_time_order()) {
-    const UtcSeconds tk = vf.kept_time(k);
-    if (tk > t + 1e-6 && tk <= t + kHandoverWithin_s)
-      later.push_back({tk, vf.kept_layer(k), static_cast<float>(0.5 * vf.unreachable_s)});
-  }
+  for (std::size_t k = std::upper_bound(times.begin(), times.end(), t + 1e-6) - times.begin();
+       k < times.size() && times[k] <= t + kHandoverWithin_s; ++k)
+    later.push_back({times[k], value.kept_layers()[k], unreachable});
   return later;
 }
 
@@ -292,7 +293,7 @@ Trajectory feedback_trajectory(const ValueSampler& value, const CurrentSampler& 
       // The flown path starts with this state, the last point recorded (if any).
       approach = try_final_approach(*options.final_approach, t, x, y, t_limit - t,
                                     tr.points.empty() ? std::size_t{0} : tr.points.size() - 1, tr.path_length_m,
-                                    hand_over && !vf.chooses_speed() ? layers_after(vf, t) : std::vector<LaterLayer>{});
+                                    hand_over && !vf.chooses_speed() ? layers_after(value, t) : std::vector<LaterLayer>{});
     }
     // Reaching the disc within this step: exact for the local current, as in the solver.
     const double T = arrival_time_uniform(dcx, dcy, u, v, r, target.radius_m);

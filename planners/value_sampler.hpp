@@ -37,8 +37,11 @@ class ValueSampler {
   bool descent(UtcSeconds t, double x, double y, double& ex, double& ey) const;
 
   using Bracket = TimeBracket;
-  // Between the value function's layers: its departures, then its en-route layers.
+  // Between the value function's kept layers (departures and en route) in order of time.
   Bracket bracket(UtcSeconds t) const { return bracket_time(times_, t); }
+  // Those layers and their times, in order of time.
+  const std::vector<UtcSeconds>& kept_times() const { return times_; }
+  const std::vector<const float*>& kept_layers() const { return layers_; }
 
  private:
   std::optional<double> sample(UtcSeconds t, double x, double y, bool lend) const;
